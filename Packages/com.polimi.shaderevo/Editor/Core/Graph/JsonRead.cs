@@ -1,0 +1,73 @@
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Graph
+{
+    /// <summary>
+    /// Typed reads of object members. A missing member gives null (Unity keeps the C# default);
+    /// a member of the wrong kind is an error naming the object, the member and what was expected.
+    /// </summary>
+    internal static class JsonRead
+    {
+        public static JsonObject? Object(JsonObject owner, string key, string? objectId) => As<JsonObject>(owner, key, objectId, "an object");
+
+        public static JsonArray? Array(JsonObject owner, string key, string? objectId) => As<JsonArray>(owner, key, objectId, "an array");
+
+        public static string? String(JsonObject owner, string key, string? objectId) => As<JsonString>(owner, key, objectId, "a string")?.Value;
+
+        public static JsonNumber? Number(JsonObject owner, string key, string? objectId) => As<JsonNumber>(owner, key, objectId, "a number");
+
+        public static long? Integer(JsonObject owner, string key, string? objectId)
+        {
+            var number = Number(owner, key, objectId);
+            if (number == null) return null;
+            if (!number.TryToInt64(out long value))
+                throw number.Error($"expected \"{key}\" to be an integer, found {number.Lexeme}", objectId);
+            return value;
+        }
+
+        public static int? Int32(JsonObject owner, string key, string? objectId)
+        {
+            long? value = Integer(owner, key, objectId);
+            if (value == null) return null;
+            if (value < int.MinValue || value > int.MaxValue)
+                throw owner[key]!.Error($"expected \"{key}\" to be a 32-bit integer, found {value}", objectId);
+            return (int)value.Value;
+        }
+
+        public static float? Float(JsonObject owner, string key, string? objectId) => Number(owner, key, objectId)?.ToSingle();
+
+        public static bool? Boolean(JsonObject owner, string key, string? objectId)
+        {
+            var node = owner[key];
+            if (node == null) return null;
+            if (node.Kind == JsonKind.True) return true;
+            if (node.Kind == JsonKind.False) return false;
+            throw node.Error($"expected \"{key}\" to be true or false, found {node.KindName}", objectId);
+        }
+
+        /// <summary>The id in a multi-JSON reference <c>{"m_Id": "..."}</c>; null for a null reference (<c>""</c>).</summary>
+        public static string? ReferenceId(JsonNode reference, string what, string? objectId)
+        {
+            if (!(reference is JsonObject obj))
+                throw reference.Error($"expected {what} to be a reference {{\"m_Id\": \"...\"}}, found {reference.KindName}", objectId);
+            var id = String(obj, "m_Id", objectId);
+            if (id == null) throw reference.Error($"expected {what} to be a reference with an \"m_Id\" member", objectId);
+            return id.Length == 0 ? null : id;
+        }
+
+        /// <summary>The id of member <paramref name="key"/> holding a reference, or null.</summary>
+        public static string? MemberReferenceId(JsonObject owner, string key, string? objectId)
+        {
+            var node = owner[key];
+            return node == null ? null : ReferenceId(node, $"\"{key}\"", objectId);
+        }
+
+        private static T? As<T>(JsonObject owner, string key, string? objectId, string expected) where T : JsonNode
+        {
+            var node = owner[key];
+            if (node == null) return null;
+            if (node is T typed) return typed;
+            throw node.Error($"expected \"{key}\" to be {expected}, found {node.KindName}", objectId);
+        }
+    }
+}

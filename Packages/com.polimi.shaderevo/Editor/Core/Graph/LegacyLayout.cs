@@ -1,0 +1,208 @@
+using System;
+using System.Collections.Generic;
+using System.Text;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Graph
+{
+    /// <summary>
+    /// The legacy format (Shader Graph 8 and older): one JSON object whose nodes, slots, edges and
+    /// properties are "serialized elements", <c>{"typeInfo": {"fullName": ...}, "JSONnodeData": "..."}</c>,
+    /// with the element's own JSON escaped into the string. Those strings are parsed as nested trees,
+    /// so an edit re-encodes only the strings it touched.
+    /// </summary>
+    internal sealed class LegacyLayout : DocumentLayout
+    {
+        private const string EdgeType = "UnityEditor.Graphing.Edge";
+        private readonly JsonObject root;
+        private readonly string prefix;
+        private readonly string suffix;
+        private readonly string newline;
+        private readonly NameTable names = new NameTable();
+
+        public LegacyLayout(GraphDocument document, JsonSource source, string prefix, JsonObject root, int afterRoot)
+            : base(document)
+        {
+            this.root = root;
+            this.prefix = prefix;
+            string text = source.Text;
+            for (int i = afterRoot; i < text.Length; i++)
+            {
+                char c = text[i];
+                if (c == ' ' || c == '\n' || c == '\r' || c == '\t') continue;
+                var (line, column) = source.LineColumn(i);
+                throw new ShaderGraphFormatException(source.Origin, $"expected the end of the file after the legacy graph object, found '{c}'", line, column);
+            }
+            suffix = text.Substring(afterRoot);
+            int firstLineEnd = text.IndexOf('\n');
+            newline = firstLineEnd > 0 && text[firstLineEnd - 1] == '\r' ? "\r\n" : "\n";
+        }
+
+        public override void Build()
+        {
+            var document = Document;
+            var guid = JsonRead.Object(root, "m_GUID", null);
+            document.Root = new GraphObject(document, root, guid == null ? "" : JsonRead.String(guid, "m_GuidSerialized", null) ?? "", "UnityEditor.ShaderGraph.GraphData");
+
+            ReadInputs("m_SerializedProperties", ShaderInputKind.Property, document.properties);
+            ReadInputs("m_SerializedKeywords", ShaderInputKind.Keyword, document.keywords);
+            int index = 0;
+            foreach (var element in Elements("m_SerializableNodes"))
+            {
+                var (type, json) = Unpack(element, $"node {index++}");
+                var id = JsonRead.String(json, "m_GuidSerialized", null);
+                if (string.IsNullOrEmpty(id)) throw json.Error($"expected the {type} node to have \"m_GuidSerialized\"");
+                var node = new GraphNode(document, json, id!, type) { Element = element };
+                int slotIndex = 0;
+                foreach (var slotElement in Elements(json, "m_SerializableSlots", id))
+                {
+                    var (slotType, slotJson) = Unpack(slotElement, $"slot {slotIndex++} of node {id}");
+                    var slotId = JsonRead.Int32(slotJson, "m_Id", id) ?? throw slotJson.Error("expected the slot to have an integer \"m_Id\"", id);
+                    node.AddSlot(new GraphSlot(document, node, slotJson, id + "/" + slotId, slotType) { Element = slotElement });
+                }
+                document.Register(node);
+                foreach (var slot in node.Slots) document.Register(slot);
+                document.nodes.Add(node);
+            }
+            foreach (var item in JsonRead.Array(root, "m_Groups", null)?.Items ?? Array.Empty<JsonNode>())
+            {
+                var json = item as JsonObject ?? throw item.Error("expected an entry of \"m_Groups\" to be an object");
+                var group = new GraphGroup(document, json, JsonRead.String(json, "m_GuidSerialized", null) ?? "", "UnityEditor.ShaderGraph.GroupData");
+                document.Register(group);
+                document.groups.Add(group);
+            }
+            foreach (var item in JsonRead.Array(root, "m_StickyNotes", null)?.Items ?? Array.Empty<JsonNode>())
+            {
+                var json = item as JsonObject ?? throw item.Error("expected an entry of \"m_StickyNotes\" to be an object");
+                var note = new GraphStickyNote(document, json, JsonRead.String(json, "m_GuidSerialized", null) ?? "", "UnityEditor.ShaderGraph.StickyNoteData");
+                document.Register(note);
+                document.stickyNotes.Add(note);
+            }
+            index = 0;
+            foreach (var element in Elements("m_SerializableEdges"))
+            {
+                var (_, json) = Unpack(element, $"edge {index++}");
+                document.edges.Add(new GraphEdge(ReadEnd(json, "m_OutputSlot"), ReadEnd(json, "m_InputSlot"), json, element));
+            }
+
+            var master = JsonRead.String(root, "m_ActiveOutputNodeGuidSerialized", null);
+            document.MasterNode = string.IsNullOrEmpty(master)
+                ? document.nodes.Find(n => n.Kind == NodeKind.Master)
+                : document.FindNode(master!);
+            if (!string.IsNullOrEmpty(master) && document.MasterNode == null)
+                document.Warn(null, $"\"m_ActiveOutputNodeGuidSerialized\" points at {master}, which is not a node of the graph");
+            document.OutputNode = document.nodes.Find(n => n.Kind == NodeKind.SubGraphOutput);
+            CheckReferences();
+        }
+
+        private void CheckReferences()
+        {
+            var document = Document;
+            foreach (var edge in document.edges)
+            {
+                foreach (var end in new[] { edge.Output, edge.Input })
+                {
+                    var node = document.FindNode(end.NodeId);
+                    if (node == null) document.Warn(end.NodeId, $"the edge {edge} refers to node {end.NodeId}, which is not in the graph; Unity drops the edge on load");
+                    else if (node.FindSlot(end.SlotId) == null) document.Warn(end.NodeId, $"the edge {edge} refers to slot {end.SlotId}, which node {node.ShortTypeName} {node.Id} does not have; Unity drops the edge on load");
+                }
+            }
+            foreach (var node in document.nodes)
+            {
+                var property = node.PropertyId;
+                if (property != null && document.FindInput(property) == null) document.Warn(node.Id, $"the property node reads property {property}, which is not on the blackboard");
+            }
+        }
+
+        private void ReadInputs(string key, ShaderInputKind kind, List<ShaderInput> into)
+        {
+            int index = 0;
+            foreach (var element in Elements(key))
+            {
+                var (type, json) = Unpack(element, $"{kind.ToString().ToLowerInvariant()} {index}");
+                var guid = JsonRead.Object(json, "m_Guid", null);
+                var id = guid == null ? null : JsonRead.String(guid, "m_GuidSerialized", null);
+                var input = new ShaderInput(Document, json, string.IsNullOrEmpty(id) ? $"{key}/{index}" : id!, type, kind) { Element = element };
+                Document.Register(input);
+                into.Add(input);
+                index++;
+            }
+        }
+
+        private IEnumerable<JsonObject> Elements(string key) => Elements(root, key, null);
+
+        private static IEnumerable<JsonObject> Elements(JsonObject owner, string key, string? ownerId)
+        {
+            foreach (var item in JsonRead.Array(owner, key, ownerId)?.Items ?? Array.Empty<JsonNode>())
+                yield return item as JsonObject ?? throw item.Error($"expected an entry of \"{key}\" to be a serialized element {{\"typeInfo\": ..., \"JSONnodeData\": ...}}, found {item.KindName}", ownerId);
+        }
+
+        /// <summary>The type name and parsed JSON of a serialized element.</summary>
+        private (string Type, JsonObject Json) Unpack(JsonObject element, string what)
+        {
+            var typeInfo = JsonRead.Object(element, "typeInfo", null) ?? throw element.Error($"expected {what} to have \"typeInfo\"");
+            var type = JsonRead.String(typeInfo, "fullName", null);
+            if (string.IsNullOrEmpty(type)) throw typeInfo.Error($"expected \"typeInfo\" of {what} to have a non-empty \"fullName\"");
+            var data = element["JSONnodeData"] ?? throw element.Error($"expected {what} ({type}) to have \"JSONnodeData\"");
+            var holder = data as JsonString ?? throw data.Error($"expected \"JSONnodeData\" of {what} ({type}) to be a string holding JSON, found {data.KindName}");
+            var tree = JsonParser.ParseNested(holder, $"the JSON of {what} ({type})", names);
+            return (type!, tree as JsonObject ?? throw holder.Error($"expected \"JSONnodeData\" of {what} ({type}) to hold a JSON object, found {tree.KindName}"));
+        }
+
+        private static SlotReference ReadEnd(JsonObject edge, string key)
+        {
+            var end = JsonRead.Object(edge, key, null) ?? throw edge.Error($"expected the edge to have \"{key}\"");
+            var slot = JsonRead.Int32(end, "m_SlotId", null) ?? throw end.Error($"expected \"{key}\" of the edge to have an integer \"m_SlotId\"");
+            var node = JsonRead.String(end, "m_NodeGUIDSerialized", null) ?? throw end.Error($"expected \"{key}\" of the edge to have \"m_NodeGUIDSerialized\"");
+            return new SlotReference(node, slot);
+        }
+
+        public override string Write()
+        {
+            var builder = new StringBuilder(prefix);
+            JsonPrinter.Append(builder, root, 0, newline);
+            return builder.Append(suffix).ToString();
+        }
+
+        public override GraphEdge AddEdge(SlotReference output, SlotReference input)
+        {
+            var json = new JsonObject().Set("m_OutputSlot", End(output)).Set("m_InputSlot", End(input));
+            var holder = new JsonString("");
+            holder.SetNested(json);
+            var element = new JsonObject()
+                .Set("typeInfo", new JsonObject().Set("fullName", new JsonString(EdgeType)))
+                .Set("JSONnodeData", holder);
+            List("m_SerializableEdges").Add(element);
+            return new GraphEdge(output, input, json, element);
+        }
+
+        public override void RemoveEdge(GraphEdge edge) => RemoveItem(List("m_SerializableEdges"), edge.Element!);
+
+        public override void RemoveNode(GraphNode node) => RemoveItem(List("m_SerializableNodes"), node.Element!);
+
+        // Legacy Shader Graph kept edges in the order they were made.
+        public override void SortEdges(List<GraphEdge> edges) { }
+
+        private JsonArray List(string key)
+        {
+            if (root[key] is JsonArray list) return list;
+            list = new JsonArray();
+            root.Set(key, list);
+            return list;
+        }
+
+        private static JsonObject End(SlotReference end) => new JsonObject()
+            .Set("m_SlotId", JsonNumber.FromInteger(end.SlotId))
+            .Set("m_NodeGUIDSerialized", new JsonString(end.NodeId));
+
+        private static void RemoveItem(JsonArray list, JsonNode item)
+        {
+            for (int i = 0; i < list.Count; i++)
+            {
+                if (!ReferenceEquals(list[i], item)) continue;
+                list.RemoveAt(i);
+                return;
+            }
+        }
+    }
+}

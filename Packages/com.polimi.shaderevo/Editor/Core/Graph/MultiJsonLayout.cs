@@ -1,0 +1,451 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Text;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Graph
+{
+    /// <summary>
+    /// The multi-JSON format (Shader Graph 10+): the root <c>GraphData</c> object, then every other
+    /// object on its own, each followed by a blank line; objects refer to each other by
+    /// <c>{"m_Id": ...}</c>. Unchanged objects keep their exact text and the file keeps its order;
+    /// once objects are added or removed the file is written in Unity's order (root first, then by id).
+    /// </summary>
+    internal sealed class MultiJsonLayout : DocumentLayout
+    {
+        private const string GraphDataType = "UnityEditor.ShaderGraph.GraphData";
+        private readonly string prefix;
+        private readonly List<Chunk> chunks = new List<Chunk>();
+        private readonly Dictionary<string, Chunk> byId = new Dictionary<string, Chunk>(StringComparer.Ordinal);
+        private readonly string newline;
+        private readonly string separator;
+        private string suffix = "";
+        private bool reordered;
+
+        public MultiJsonLayout(GraphDocument document, JsonSource source, NameTable names, string prefix, JsonObject root, int afterRoot)
+            : base(document)
+        {
+            this.prefix = prefix;
+            string text = source.Text;
+            int firstLineEnd = text.IndexOf('\n');
+            newline = firstLineEnd > 0 && text[firstLineEnd - 1] == '\r' ? "\r\n" : "\n";
+            separator = newline + newline;
+            chunks.Add(new Chunk(root));
+            int position = afterRoot;
+            while (true)
+            {
+                int gapStart = position;
+                while (position < text.Length && IsWhitespace(text[position])) position++;
+                string gap = text.Substring(gapStart, position - gapStart);
+                if (position >= text.Length)
+                {
+                    suffix = gap;
+                    break;
+                }
+                if (text[position] != '{')
+                {
+                    var (line, column) = source.LineColumn(position);
+                    throw new ShaderGraphFormatException(source.Origin, $"expected the next object ('{{') or the end of the file after an object, found '{text[position]}'", line, column);
+                }
+                chunks[chunks.Count - 1].Separator = gap;
+                var value = JsonParser.ParseNext(source, ref position, text.Length, "an object", names);
+                chunks.Add(new Chunk(value as JsonObject ?? throw value.Error("expected an object")));
+            }
+        }
+
+        public override void Build()
+        {
+            var document = Document;
+            var root = chunks[0].Json;
+            string rootId = JsonRead.String(root, "m_ObjectId", null) ?? "";
+            string rootType = JsonRead.String(root, "m_Type", null) ?? GraphDataType;
+            JsonRead.Int32(root, "m_SGVersion", rootId);
+            chunks[0].Id = rootId;
+            for (int i = 1; i < chunks.Count; i++)
+            {
+                var json = chunks[i].Json;
+                var type = JsonRead.String(json, "m_Type", null);
+                var id = JsonRead.String(json, "m_ObjectId", null);
+                if (string.IsNullOrEmpty(type)) throw json.Error("expected every object after the first to have a non-empty \"m_Type\" (its C# type name)", id);
+                if (string.IsNullOrEmpty(id)) throw json.Error($"expected the {type} object to have a non-empty \"m_ObjectId\"");
+                JsonRead.Int32(json, "m_SGVersion", id);
+                chunks[i].Id = id!;
+                chunks[i].Type = type!;
+                if (byId.ContainsKey(id!) || id == rootId)
+                    document.diagnostics.Add(new GraphDiagnostic(DiagnosticSeverity.Error, id,
+                        $"the id {id} is used by more than one object; Unity applies both to one object and keeps only one"));
+                byId[id!] = chunks[i];
+            }
+            document.Root = new GraphObject(document, root, rootId, rootType);
+            if (rootId.Length > 0) document.objects[rootId] = document.Root;
+
+            foreach (var json in Owned(root, "m_Properties", "property"))
+                document.properties.Add(Claim(new ShaderInput(document, json.Json, json.Id, json.Type, ShaderInputKind.Property)));
+            foreach (var json in Owned(root, "m_Keywords", "keyword"))
+                document.keywords.Add(Claim(new ShaderInput(document, json.Json, json.Id, json.Type, ShaderInputKind.Keyword)));
+            foreach (var json in Owned(root, "m_Dropdowns", "dropdown"))
+                document.dropdowns.Add(Claim(new ShaderInput(document, json.Json, json.Id, json.Type, ShaderInputKind.Dropdown)));
+            foreach (var json in Owned(root, "m_CategoryData", "category"))
+                document.categories.Add(Claim(new GraphCategory(document, json.Json, json.Id, json.Type)));
+            foreach (var json in Owned(root, "m_Nodes", "node"))
+            {
+                var node = Claim(new GraphNode(document, json.Json, json.Id, json.Type));
+                foreach (var slot in Owned(json.Json, "m_Slots", "slot"))
+                    node.AddSlot(Claim(new GraphSlot(document, node, slot.Json, slot.Id, slot.Type)));
+                document.nodes.Add(node);
+            }
+            foreach (var json in Owned(root, "m_GroupDatas", "group"))
+                document.groups.Add(Claim(new GraphGroup(document, json.Json, json.Id, json.Type)));
+            foreach (var json in Owned(root, "m_StickyNoteDatas", "sticky note"))
+                document.stickyNotes.Add(Claim(new GraphStickyNote(document, json.Json, json.Id, json.Type)));
+            foreach (var json in Owned(root, "m_ActiveTargets", "target"))
+            {
+                var target = Claim(new GraphTarget(document, json.Json, json.Id, json.Type));
+                var subId = JsonRead.MemberReferenceId(json.Json, "m_ActiveSubTarget", json.Id);
+                if (subId != null)
+                {
+                    var sub = Resolve(subId, "sub-target", json.Id);
+                    if (sub != null) target.SubTarget = Claim(new GraphObject(document, sub.Json, sub.Id, sub.Type));
+                }
+                foreach (var data in Owned(json.Json, "m_Datas", "target data"))
+                    target.AddData(Claim(new GraphObject(document, data.Json, data.Id, data.Type)));
+                document.targets.Add(target);
+            }
+            foreach (var json in Owned(root, "m_SubDatas", "sub-data"))
+                Claim(new GraphObject(document, json.Json, json.Id, json.Type));
+
+            foreach (var item in JsonRead.Array(root, "m_Edges", rootId)?.Items ?? Array.Empty<JsonNode>())
+                document.edges.Add(ReadEdge(item, rootId));
+            document.VertexContext = ReadContext(root, "m_VertexContext", ShaderStage.Vertex, rootId);
+            document.FragmentContext = ReadContext(root, "m_FragmentContext", ShaderStage.Fragment, rootId);
+            var outputId = JsonRead.MemberReferenceId(root, "m_OutputNode", rootId);
+            if (outputId != null)
+            {
+                document.OutputNode = document.FindNode(outputId);
+                if (document.OutputNode == null) document.Warn(rootId, $"\"m_OutputNode\" points at {outputId}, which is not a node of the graph");
+            }
+
+            for (int i = 1; i < chunks.Count; i++)
+            {
+                var chunk = chunks[i];
+                if (!chunk.Claimed && ReferenceEquals(byId[chunk.Id], chunk))
+                    document.unownedObjects.Add(Claim(new GraphObject(document, chunk.Json, chunk.Id, chunk.Type)));
+            }
+            CheckReferences();
+        }
+
+        private void CheckReferences()
+        {
+            var document = Document;
+            foreach (var edge in document.edges)
+            {
+                foreach (var end in new[] { edge.Output, edge.Input })
+                {
+                    var node = document.FindNode(end.NodeId);
+                    if (node == null) document.Warn(end.NodeId, $"the edge {edge} refers to node {end.NodeId}, which is not in the graph; Unity drops the edge on load");
+                    else if (node.FindSlot(end.SlotId) == null) document.Warn(end.NodeId, $"the edge {edge} refers to slot {end.SlotId}, which node {node.ShortTypeName} {node.Id} does not have; Unity drops the edge on load");
+                }
+            }
+            foreach (var node in document.nodes)
+            {
+                var group = node.GroupId;
+                if (group != null && !(document.FindObject(group) is GraphGroup)) document.Warn(node.Id, $"the node's group {group} is not in the graph; Unity ungroups it");
+                var property = node.PropertyId;
+                if (property != null && document.FindInput(property) == null) document.Warn(node.Id, $"the property node reads property {property}, which is not on the blackboard");
+                var keyword = node.KeywordId;
+                if (keyword != null && document.FindInput(keyword) == null) document.Warn(node.Id, $"the keyword node uses keyword {keyword}, which is not on the blackboard");
+            }
+            foreach (var category in document.categories)
+                foreach (var child in category.ChildIds)
+                    if (document.FindInput(child) == null) document.Warn(category.Id, $"the category lists input {child}, which is not on the blackboard");
+        }
+
+        private T Claim<T>(T obj) where T : GraphObject
+        {
+            if (byId.TryGetValue(obj.Id, out var chunk)) chunk.Claimed = true;
+            Document.Register(obj);
+            return obj;
+        }
+
+        private IEnumerable<Chunk> Owned(JsonObject owner, string key, string what)
+        {
+            string ownerId = JsonRead.String(owner, "m_ObjectId", null) ?? "";
+            var list = JsonRead.Array(owner, key, ownerId);
+            if (list == null) yield break;
+            foreach (var item in list.Items)
+            {
+                var id = JsonRead.ReferenceId(item, $"an entry of \"{key}\"", ownerId);
+                if (id == null) continue;
+                var chunk = Resolve(id, what, ownerId);
+                if (chunk == null || chunk.Claimed) continue;
+                yield return chunk;
+            }
+        }
+
+        private Chunk? Resolve(string id, string what, string ownerId)
+        {
+            if (byId.TryGetValue(id, out var chunk)) return chunk;
+            Document.Warn(ownerId, $"the {what} {id} is listed but not in the file; Unity logs it as missing and leaves it out");
+            return null;
+        }
+
+        private GraphEdge ReadEdge(JsonNode item, string rootId)
+        {
+            var json = item as JsonObject ?? throw item.Error("expected an entry of \"m_Edges\" to be an edge object", rootId);
+            return new GraphEdge(ReadSlotReference(json, "m_OutputSlot", rootId), ReadSlotReference(json, "m_InputSlot", rootId), json, null);
+        }
+
+        private static SlotReference ReadSlotReference(JsonObject edge, string key, string rootId)
+        {
+            var end = JsonRead.Object(edge, key, rootId) ?? throw edge.Error($"expected the edge to have \"{key}\"", rootId);
+            var nodeRef = end["m_Node"] ?? throw end.Error($"expected \"{key}\" of the edge to have \"m_Node\"", rootId);
+            var nodeId = JsonRead.ReferenceId(nodeRef, $"\"m_Node\" of the edge's {key}", rootId) ?? "";
+            var slotId = JsonRead.Int32(end, "m_SlotId", rootId) ?? throw end.Error($"expected \"{key}\" of the edge to have an integer \"m_SlotId\"", rootId);
+            return new SlotReference(nodeId, slotId);
+        }
+
+        private GraphContext? ReadContext(JsonObject root, string key, ShaderStage stage, string rootId)
+        {
+            var json = JsonRead.Object(root, key, rootId);
+            if (json == null) return null;
+            var context = new GraphContext(stage, json);
+            foreach (var item in JsonRead.Array(json, "m_Blocks", rootId)?.Items ?? Array.Empty<JsonNode>())
+            {
+                var id = JsonRead.ReferenceId(item, $"an entry of \"m_Blocks\" in {key}", rootId);
+                if (id == null) continue;
+                var block = Document.FindNode(id);
+                if (block == null) Document.Warn(rootId, $"{key} lists block {id}, which is not a node of the graph; Unity drops it");
+                else context.AddBlock(block);
+            }
+            return context;
+        }
+
+        public override string Write()
+        {
+            var builder = new StringBuilder(prefix);
+            IList<Chunk> order = chunks;
+            if (reordered)
+            {
+                var sorted = new List<Chunk>(chunks.GetRange(1, chunks.Count - 1));
+                sorted.Sort((a, b) => string.CompareOrdinal(a.Id, b.Id));
+                sorted.Insert(0, chunks[0]);
+                order = sorted;
+            }
+            for (int i = 0; i < order.Count; i++)
+            {
+                JsonPrinter.Append(builder, order[i].Json, 0, newline);
+                if (i + 1 == order.Count) builder.Append(suffix);
+                else builder.Append(reordered || order[i].Separator == null ? separator : order[i].Separator);
+            }
+            return builder.ToString();
+        }
+
+        // ---- edits ----
+
+        public GraphNode AddNode(NodeSpec spec)
+        {
+            var document = Document;
+            string id = document.Ids.NewObjectId();
+            var slotRefs = new JsonArray();
+            var slotJsons = new List<(JsonObject Json, string Id, SlotSpec Spec)>();
+            foreach (var slot in spec.Slots)
+            {
+                string slotId = document.Ids.NewObjectId();
+                var json = Header(slot.TypeName, slotId, 0);
+                json.Set("m_Id", JsonNumber.FromInteger(slot.SlotId));
+                json.Set("m_DisplayName", new JsonString(slot.DisplayName));
+                json.Set("m_SlotType", JsonNumber.FromInteger((int)slot.Direction));
+                json.Set("m_Hidden", JsonLiteral.FromBoolean(slot.Hidden));
+                json.Set("m_ShaderOutputName", new JsonString(slot.ShaderOutputName));
+                json.Set("m_StageCapability", JsonNumber.FromInteger((int)slot.Stage));
+                foreach (var field in slot.Fields) json.Set(field.Key, field.Value);
+                slotRefs.Add(Reference(slotId));
+                slotJsons.Add((json, slotId, slot));
+            }
+            var node = Header(spec.TypeName, id, spec.SgVersion ?? SgVersions.Latest(spec.TypeName));
+            node.Set("m_Group", Reference(""));
+            node.Set("m_Name", new JsonString(spec.Name));
+            var rect = new JsonObject()
+                .Set("serializedVersion", new JsonString("2"))
+                .Set("x", JsonNumber.FromFloat(spec.X))
+                .Set("y", JsonNumber.FromFloat(spec.Y))
+                .Set("width", JsonNumber.FromFloat(spec.Width))
+                .Set("height", JsonNumber.FromFloat(spec.Height));
+            node.Set("m_DrawState", new JsonObject().Set("m_Expanded", JsonLiteral.FromBoolean(true)).Set("m_Position", rect));
+            node.Set("m_Slots", slotRefs);
+            var synonyms = new JsonArray();
+            foreach (var synonym in spec.Synonyms) synonyms.Add(new JsonString(synonym));
+            node.Set("synonyms", synonyms);
+            node.Set("m_Precision", JsonNumber.FromInteger(spec.Precision));
+            node.Set("m_PreviewExpanded", JsonLiteral.FromBoolean(spec.PreviewExpanded));
+            node.Set("m_DismissedVersion", JsonNumber.FromInteger(0));
+            node.Set("m_PreviewMode", JsonNumber.FromInteger(spec.PreviewMode));
+            node.Set("m_CustomColors", new JsonObject().Set("m_SerializableColors", new JsonArray()));
+            foreach (var setting in spec.Settings) node.Set(setting.Key, setting.Value);
+
+            var model = new GraphNode(document, node, id, spec.TypeName);
+            foreach (var slot in slotJsons)
+            {
+                AddChunk(slot.Json, slot.Id, slot.Spec.TypeName);
+                model.AddSlot(new GraphSlot(document, model, slot.Json, slot.Id, slot.Spec.TypeName));
+            }
+            AddChunk(node, id, spec.TypeName);
+            RootList("m_Nodes").Add(Reference(id));
+            if (spec.BlockStage is ShaderStage stage)
+            {
+                var context = (stage == ShaderStage.Vertex ? document.VertexContext : document.FragmentContext)
+                    ?? throw new InvalidOperationException($"{document.FilePath} has no {stage} context to add the block to.");
+                (context.Json["m_Blocks"] as JsonArray ?? SetArray(context.Json, "m_Blocks")).Add(Reference(id));
+                context.AddBlock(model);
+            }
+            return model;
+        }
+
+        public ShaderInput AddProperty(PropertySpec spec, string referenceName)
+        {
+            var document = Document;
+            string id = document.Ids.NewObjectId();
+            var json = Header(spec.TypeName, id, SgVersions.Latest(spec.TypeName));
+            json.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(document.Ids.NewGuid())));
+            json.Set("m_Name", new JsonString(spec.DisplayName));
+            json.Set("m_DefaultRefNameVersion", JsonNumber.FromInteger(1));
+            json.Set("m_RefNameGeneratedByDisplayName", new JsonString(spec.DisplayName));
+            json.Set("m_DefaultReferenceName", new JsonString(referenceName));
+            json.Set("m_OverrideReferenceName", new JsonString(""));
+            json.Set("m_GeneratePropertyBlock", JsonLiteral.FromBoolean(spec.Exposed));
+            json.Set("m_UseCustomSlotLabel", JsonLiteral.FromBoolean(false));
+            json.Set("m_CustomSlotLabel", new JsonString(""));
+            json.Set("m_DismissedVersion", JsonNumber.FromInteger(0));
+            json.Set("m_Precision", JsonNumber.FromInteger(0));
+            json.Set("overrideHLSLDeclaration", JsonLiteral.FromBoolean(false));
+            json.Set("hlslDeclarationOverride", JsonNumber.FromInteger(spec.HlslDeclarationOverride));
+            json.Set("m_Hidden", JsonLiteral.FromBoolean(false));
+            json.Set("m_Value", spec.Value);
+            foreach (var field in spec.Fields) json.Set(field.Key, field.Value);
+            AddChunk(json, id, spec.TypeName);
+            RootList("m_Properties").Add(Reference(id));
+
+            if (chunks[0].Json["m_CategoryData"] is JsonArray categoryList)
+            {
+                var category = document.categories.Find(c => c.Name.Length == 0);
+                if (category == null)
+                {
+                    string categoryId = document.Ids.NewObjectId();
+                    const string categoryType = "UnityEditor.ShaderGraph.CategoryData";
+                    var categoryJson = Header(categoryType, categoryId, 0)
+                        .Set("m_Name", new JsonString(""))
+                        .Set("m_ChildObjectList", new JsonArray());
+                    AddChunk(categoryJson, categoryId, categoryType);
+                    categoryList.Add(Reference(categoryId));
+                    category = new GraphCategory(document, categoryJson, categoryId, categoryType);
+                    document.Register(category);
+                    document.categories.Add(category);
+                }
+                (category.Json["m_ChildObjectList"] as JsonArray ?? SetArray(category.Json, "m_ChildObjectList")).Add(Reference(id));
+            }
+            return new ShaderInput(document, json, id, spec.TypeName, ShaderInputKind.Property);
+        }
+
+        public override GraphEdge AddEdge(SlotReference output, SlotReference input)
+        {
+            var json = new JsonObject()
+                .Set("m_OutputSlot", EdgeEnd(output))
+                .Set("m_InputSlot", EdgeEnd(input));
+            RootList("m_Edges").Add(json);
+            return new GraphEdge(output, input, json, null);
+        }
+
+        public override void RemoveEdge(GraphEdge edge) => RemoveItem(RootList("m_Edges"), edge.Json);
+
+        public override void RemoveNode(GraphNode node)
+        {
+            RemoveReference(RootList("m_Nodes"), node.Id);
+            foreach (var context in new[] { Document.VertexContext, Document.FragmentContext })
+                if (context?.Json["m_Blocks"] is JsonArray blocks) RemoveReference(blocks, node.Id);
+            var root = chunks[0].Json;
+            if (JsonRead.MemberReferenceId(root, "m_OutputNode", null) == node.Id) root.Set("m_OutputNode", Reference(""));
+            chunks.RemoveAll(c => c.Id == node.Id || node.Slots.Any(s => s.Id == c.Id));
+            reordered = true;
+        }
+
+        public override void SortEdges(List<GraphEdge> edges)
+        {
+            edges.Sort(CompareEdges);
+            var position = new Dictionary<JsonObject, int>();
+            for (int i = 0; i < edges.Count; i++) position[edges[i].Json] = i;
+            RootList("m_Edges").Sort((a, b) =>
+                position.TryGetValue((JsonObject)a, out int x) && position.TryGetValue((JsonObject)b, out int y) ? x.CompareTo(y) : 0);
+        }
+
+        /// <summary>Unity's save order: output node id, output slot id, input node id, input slot id.</summary>
+        private static int CompareEdges(GraphEdge a, GraphEdge b)
+        {
+            int c = string.CompareOrdinal(a.Output.NodeId, b.Output.NodeId);
+            if (c == 0) c = a.Output.SlotId.CompareTo(b.Output.SlotId);
+            if (c == 0) c = string.CompareOrdinal(a.Input.NodeId, b.Input.NodeId);
+            if (c == 0) c = a.Input.SlotId.CompareTo(b.Input.SlotId);
+            return c;
+        }
+
+        private void AddChunk(JsonObject json, string id, string type)
+        {
+            chunks.Add(new Chunk(json) { Id = id, Type = type, Claimed = true });
+            reordered = true;
+        }
+
+        private JsonArray RootList(string key) => chunks[0].Json[key] as JsonArray ?? SetArray(chunks[0].Json, key);
+
+        private static JsonArray SetArray(JsonObject owner, string key)
+        {
+            var array = new JsonArray();
+            owner.Set(key, array);
+            return array;
+        }
+
+        private static JsonObject Header(string type, string id, int version) => new JsonObject()
+            .Set("m_SGVersion", JsonNumber.FromInteger(version))
+            .Set("m_Type", new JsonString(type))
+            .Set("m_ObjectId", new JsonString(id));
+
+        private static JsonObject Reference(string id) => new JsonObject().Set("m_Id", new JsonString(id));
+
+        private static JsonObject EdgeEnd(SlotReference end) => new JsonObject()
+            .Set("m_Node", Reference(end.NodeId))
+            .Set("m_SlotId", JsonNumber.FromInteger(end.SlotId));
+
+        private static void RemoveReference(JsonArray list, string id)
+        {
+            for (int i = list.Count - 1; i >= 0; i--)
+                if (list[i] is JsonObject reference && (reference["m_Id"] as JsonString)?.Value == id) list.RemoveAt(i);
+        }
+
+        private static void RemoveItem(JsonArray list, JsonNode item)
+        {
+            for (int i = 0; i < list.Count; i++)
+            {
+                if (!ReferenceEquals(list[i], item)) continue;
+                list.RemoveAt(i);
+                return;
+            }
+        }
+
+        private static bool IsWhitespace(char c) => c == ' ' || c == '\n' || c == '\r' || c == '\t';
+
+        private sealed class Chunk
+        {
+            public Chunk(JsonObject json) => Json = json;
+
+            public JsonObject Json { get; }
+
+            public string Id { get; set; } = "";
+
+            public string Type { get; set; } = "";
+
+            /// <summary>The text between this object and the next one (null for new objects).</summary>
+            public string? Separator { get; set; }
+
+            public bool Claimed { get; set; }
+        }
+    }
+}

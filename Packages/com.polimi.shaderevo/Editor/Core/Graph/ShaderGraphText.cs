@@ -1,0 +1,51 @@
+using System;
+using System.Text;
+
+namespace Polimi.ShaderEvo.Core.Graph
+{
+    /// <summary>
+    /// Bytes to text and back for Shader Graph files: UTF-8, with or without a byte order mark
+    /// (Unity accepts one and never writes one). Anything else is rejected with the offset of the
+    /// first bad byte, so binary garbage gives a clear error instead of a confusing JSON one.
+    /// </summary>
+    public static class ShaderGraphText
+    {
+        private static readonly UTF8Encoding StrictUtf8 = new UTF8Encoding(false, true);
+
+        /// <summary>Decodes a file's bytes; <paramref name="byteOrderMark"/> tells whether it started with one.</summary>
+        public static string Decode(byte[] bytes, string path, out bool byteOrderMark)
+        {
+            byteOrderMark = bytes.Length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF;
+            if (!byteOrderMark && bytes.Length >= 2 && ((bytes[0] == 0xFF && bytes[1] == 0xFE) || (bytes[0] == 0xFE && bytes[1] == 0xFF)))
+                throw new ShaderGraphFormatException(path, "the file is UTF-16 text: expected UTF-8, as Unity writes Shader Graph files", 1, 1);
+            int start = byteOrderMark ? 3 : 0;
+            int nul = Array.IndexOf(bytes, (byte)0, start);
+            if (nul >= 0)
+                throw new ShaderGraphFormatException(path, $"the file holds binary data (a NUL byte at byte offset {nul}): expected UTF-8 JSON text");
+            try
+            {
+                return StrictUtf8.GetString(bytes, start, bytes.Length - start);
+            }
+            catch (DecoderFallbackException e)
+            {
+                throw new ShaderGraphFormatException(path, $"the file is not valid UTF-8 text (bad byte near byte offset {start + Math.Max(0, e.Index)}): expected UTF-8 JSON text", inner: e);
+            }
+        }
+
+        /// <summary>Encodes text as UTF-8, with a byte order mark when asked.</summary>
+        public static byte[] Encode(string text, bool byteOrderMark)
+        {
+            int length = StrictUtf8.GetByteCount(text);
+            int start = byteOrderMark ? 3 : 0;
+            var bytes = new byte[start + length];
+            if (byteOrderMark)
+            {
+                bytes[0] = 0xEF;
+                bytes[1] = 0xBB;
+                bytes[2] = 0xBF;
+            }
+            StrictUtf8.GetBytes(text, 0, text.Length, bytes, start);
+            return bytes;
+        }
+    }
+}
