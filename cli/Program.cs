@@ -1,0 +1,17 @@
+using System.CommandLine;
+
+namespace Polimi.ShaderEvo.Cli
+{
+    /// <summary>The <c>shaderevo</c> command-line host.</summary>
+    public static class Program
+    {
+        /// <summary>Runs one command; the exit code is 0 on success.</summary>
+        public static int Main(string[] args)
+        {
+            var root = new RootCommand("ShaderEvo: read, check and evolve Unity Shader Graph files.");
+            root.Subcommands.Add(RoundTripCommand.Create());
+            root.Subcommands.Add(InfoCommand.Create());
+            return root.Parse(args).Invoke();
+        }
+    }
+}
