@@ -37,14 +37,16 @@ namespace Polimi.ShaderEvo.Core.Graph
             if (typeName.StartsWith("UnityEditor.Rendering.Universal.", StringComparison.Ordinal)) return RenderPipeline.Universal;
             if (typeName.StartsWith("UnityEditor.Rendering.HighDefinition.", StringComparison.Ordinal)) return RenderPipeline.HighDefinition;
             if (typeName.StartsWith("UnityEditor.Rendering.BuiltIn.", StringComparison.Ordinal)) return RenderPipeline.BuiltIn;
-            if (typeName.StartsWith("UnityEditor.VFX.", StringComparison.Ordinal)) return RenderPipeline.VisualEffect;
+            if (typeName.StartsWith("UnityEditor.VFX.", StringComparison.Ordinal) || typeName == "UnityEditor.ShaderGraph.VFXTarget") return RenderPipeline.VisualEffect;
             return RenderPipeline.Unknown;
         }
 
         /// <summary>Lit or unlit from a sub-target's or legacy master node's short type name.</summary>
-        internal static ShadingModel ShadingOf(string shortTypeName)
+        public static ShadingModel ShadingOf(string shortTypeName)
         {
-            if (shortTypeName.IndexOf("Unlit", StringComparison.Ordinal) >= 0) return ShadingModel.Unlit;
+            // Fullscreen passes output their color as is: unlit.
+            if (shortTypeName.IndexOf("Unlit", StringComparison.Ordinal) >= 0 || shortTypeName.IndexOf("Fullscreen", StringComparison.OrdinalIgnoreCase) >= 0)
+                return ShadingModel.Unlit;
             foreach (var other in NeitherLitNorUnlit)
                 if (shortTypeName.IndexOf(other, StringComparison.Ordinal) >= 0) return ShadingModel.Other;
             foreach (var lit in LitModels)
@@ -52,7 +54,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             return ShadingModel.Other;
         }
 
-        private static readonly string[] NeitherLitNorUnlit = { "Decal", "Fullscreen", "FullScreen", "Canvas", "Vfx", "VFX", "Custom" };
+        private static readonly string[] NeitherLitNorUnlit = { "Decal", "Canvas", "Vfx", "VFX", "Custom" };
 
         // Lit sub-targets and master nodes: URP/Built-in Lit, sprite lit, PBR and the HDRP lit models.
         private static readonly string[] LitModels = { "Lit", "PBR", "Fabric", "Hair", "Eye", "Water", "SixWay" };
