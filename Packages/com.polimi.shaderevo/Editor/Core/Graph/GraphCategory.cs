@@ -22,7 +22,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 if (list == null) return result;
                 foreach (var item in list.Items)
                 {
-                    var id = JsonRead.ReferenceId(item, "an entry of \"m_ChildObjectList\"", Id);
+                    var id = JsonRead.ReferenceId(item, "m_ChildObjectList", Id);
                     if (id != null) result.Add(id);
                 }
                 return result;

@@ -33,7 +33,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         internal readonly Dictionary<string, GraphObject> objects = new Dictionary<string, GraphObject>(StringComparer.Ordinal);
         private readonly DocumentLayout layout;
         private readonly bool byteOrderMark;
-        private IIdSource ids = new SeededIdSource(new Random());
+        private IIdSource? ids;
 
         private GraphDocument(string path, bool byteOrderMark, DocumentFormat format, Func<GraphDocument, DocumentLayout> makeLayout)
         {
@@ -105,7 +105,8 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>Where new ids come from; set a seeded source for reproducible edits.</summary>
         public IIdSource Ids
         {
-            get => ids;
+            // Created on first use: most documents are only read.
+            get => ids ??= new SeededIdSource(new Random());
             set => ids = value ?? throw new ArgumentNullException(nameof(value));
         }
 

@@ -45,13 +45,16 @@ namespace Polimi.ShaderEvo.Core.Graph
             throw node.Error($"expected \"{key}\" to be true or false, found {node.KindName}", objectId);
         }
 
-        /// <summary>The id in a multi-JSON reference <c>{"m_Id": "..."}</c>; null for a null reference (<c>""</c>).</summary>
-        public static string? ReferenceId(JsonNode reference, string what, string? objectId)
+        /// <summary>
+        /// The id in a multi-JSON reference <c>{"m_Id": "..."}</c> held by member <paramref name="key"/>
+        /// (or an entry of it); null for a null reference (<c>""</c>).
+        /// </summary>
+        public static string? ReferenceId(JsonNode reference, string key, string? objectId)
         {
             if (!(reference is JsonObject obj))
-                throw reference.Error($"expected {what} to be a reference {{\"m_Id\": \"...\"}}, found {reference.KindName}", objectId);
+                throw reference.Error($"expected \"{key}\" to hold references {{\"m_Id\": \"...\"}}, found {reference.KindName}", objectId);
             var id = String(obj, "m_Id", objectId);
-            if (id == null) throw reference.Error($"expected {what} to be a reference with an \"m_Id\" member", objectId);
+            if (id == null) throw reference.Error($"expected \"{key}\" to hold references with an \"m_Id\" member", objectId);
             return id.Length == 0 ? null : id;
         }
 
@@ -59,7 +62,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         public static string? MemberReferenceId(JsonObject owner, string key, string? objectId)
         {
             var node = owner[key];
-            return node == null ? null : ReferenceId(node, $"\"{key}\"", objectId);
+            return node == null ? null : ReferenceId(node, key, objectId);
         }
 
         private static T? As<T>(JsonObject owner, string key, string? objectId, string expected) where T : JsonNode

@@ -49,14 +49,14 @@ namespace Polimi.ShaderEvo.Core.Graph
             int index = 0;
             foreach (var element in Elements("m_SerializableNodes"))
             {
-                var (type, json) = Unpack(element, $"node {index++}");
+                var (type, json) = Unpack(element, "node", index++, null);
                 var id = JsonRead.String(json, "m_GuidSerialized", null);
                 if (string.IsNullOrEmpty(id)) throw json.Error($"expected the {type} node to have \"m_GuidSerialized\"");
                 var node = new GraphNode(document, json, id!, type) { Element = element };
                 int slotIndex = 0;
                 foreach (var slotElement in Elements(json, "m_SerializableSlots", id))
                 {
-                    var (slotType, slotJson) = Unpack(slotElement, $"slot {slotIndex++} of node {id}");
+                    var (slotType, slotJson) = Unpack(slotElement, "slot", slotIndex++, id);
                     var slotId = JsonRead.Int32(slotJson, "m_Id", id) ?? throw slotJson.Error("expected the slot to have an integer \"m_Id\"", id);
                     node.AddSlot(new GraphSlot(document, node, slotJson, id + "/" + slotId, slotType) { Element = slotElement });
                 }
@@ -81,7 +81,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             index = 0;
             foreach (var element in Elements("m_SerializableEdges"))
             {
-                var (_, json) = Unpack(element, $"edge {index++}");
+                var (_, json) = Unpack(element, "edge", index++, null);
                 document.edges.Add(new GraphEdge(ReadEnd(json, "m_OutputSlot"), ReadEnd(json, "m_InputSlot"), json, element));
             }
 
@@ -119,7 +119,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             int index = 0;
             foreach (var element in Elements(key))
             {
-                var (type, json) = Unpack(element, $"{kind.ToString().ToLowerInvariant()} {index}");
+                var (type, json) = Unpack(element, kind == ShaderInputKind.Property ? "property" : "keyword", index, null);
                 var guid = JsonRead.Object(json, "m_Guid", null);
                 var id = guid == null ? null : JsonRead.String(guid, "m_GuidSerialized", null);
                 var input = new ShaderInput(Document, json, string.IsNullOrEmpty(id) ? $"{key}/{index}" : id!, type, kind) { Element = element };
@@ -137,16 +137,17 @@ namespace Polimi.ShaderEvo.Core.Graph
                 yield return item as JsonObject ?? throw item.Error($"expected an entry of \"{key}\" to be a serialized element {{\"typeInfo\": ..., \"JSONnodeData\": ...}}, found {item.KindName}", ownerId);
         }
 
-        /// <summary>The type name and parsed JSON of a serialized element.</summary>
-        private (string Type, JsonObject Json) Unpack(JsonObject element, string what)
+        /// <summary>The type name and parsed JSON of serialized element <paramref name="index"/> of the kind named (of node <paramref name="owner"/>).</summary>
+        private (string Type, JsonObject Json) Unpack(JsonObject element, string kind, int index, string? owner)
         {
-            var typeInfo = JsonRead.Object(element, "typeInfo", null) ?? throw element.Error($"expected {what} to have \"typeInfo\"");
-            var type = JsonRead.String(typeInfo, "fullName", null);
-            if (string.IsNullOrEmpty(type)) throw typeInfo.Error($"expected \"typeInfo\" of {what} to have a non-empty \"fullName\"");
-            var data = element["JSONnodeData"] ?? throw element.Error($"expected {what} ({type}) to have \"JSONnodeData\"");
-            var holder = data as JsonString ?? throw data.Error($"expected \"JSONnodeData\" of {what} ({type}) to be a string holding JSON, found {data.KindName}");
-            var tree = JsonParser.ParseNested(holder, $"the JSON of {what} ({type})", names);
-            return (type!, tree as JsonObject ?? throw holder.Error($"expected \"JSONnodeData\" of {what} ({type}) to hold a JSON object, found {tree.KindName}"));
+            string What() => owner == null ? $"{kind} {index}" : $"{kind} {index} of node {owner}";
+            var typeInfo = JsonRead.Object(element, "typeInfo", owner) ?? throw element.Error($"expected {What()} to have \"typeInfo\"", owner);
+            var type = JsonRead.String(typeInfo, "fullName", owner);
+            if (string.IsNullOrEmpty(type)) throw typeInfo.Error($"expected \"typeInfo\" of {What()} to have a non-empty \"fullName\"", owner);
+            var data = element["JSONnodeData"] ?? throw element.Error($"expected {What()} ({type}) to have \"JSONnodeData\"", owner);
+            var holder = data as JsonString ?? throw data.Error($"expected \"JSONnodeData\" of {What()} ({type}) to be a string holding JSON, found {data.KindName}", owner);
+            var tree = JsonParser.ParseNested(holder, "the JSON of a serialized element", names);
+            return (type!, tree as JsonObject ?? throw holder.Error($"expected \"JSONnodeData\" of {What()} ({type}) to hold a JSON object, found {tree.KindName}", owner));
         }
 
         private static SlotReference ReadEnd(JsonObject edge, string key)

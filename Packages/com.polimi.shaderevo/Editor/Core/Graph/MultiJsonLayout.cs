@@ -175,7 +175,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             if (list == null) yield break;
             foreach (var item in list.Items)
             {
-                var id = JsonRead.ReferenceId(item, $"an entry of \"{key}\"", ownerId);
+                var id = JsonRead.ReferenceId(item, key, ownerId);
                 if (id == null) continue;
                 var chunk = Resolve(id, what, ownerId);
                 if (chunk == null || chunk.Claimed) continue;
@@ -200,7 +200,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         {
             var end = JsonRead.Object(edge, key, rootId) ?? throw edge.Error($"expected the edge to have \"{key}\"", rootId);
             var nodeRef = end["m_Node"] ?? throw end.Error($"expected \"{key}\" of the edge to have \"m_Node\"", rootId);
-            var nodeId = JsonRead.ReferenceId(nodeRef, $"\"m_Node\" of the edge's {key}", rootId) ?? "";
+            var nodeId = JsonRead.ReferenceId(nodeRef, "m_Node", rootId) ?? "";
             var slotId = JsonRead.Int32(end, "m_SlotId", rootId) ?? throw end.Error($"expected \"{key}\" of the edge to have an integer \"m_SlotId\"", rootId);
             return new SlotReference(nodeId, slotId);
         }
@@ -212,7 +212,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             var context = new GraphContext(stage, json);
             foreach (var item in JsonRead.Array(json, "m_Blocks", rootId)?.Items ?? Array.Empty<JsonNode>())
             {
-                var id = JsonRead.ReferenceId(item, $"an entry of \"m_Blocks\" in {key}", rootId);
+                var id = JsonRead.ReferenceId(item, "m_Blocks", rootId);
                 if (id == null) continue;
                 var block = Document.FindNode(id);
                 if (block == null) Document.Warn(rootId, $"{key} lists block {id}, which is not a node of the graph; Unity drops it");

@@ -19,6 +19,11 @@ namespace Polimi.ShaderEvo.Core.Json
         private readonly NameTable names;
         private int position;
 
+        // Members and items are gathered on shared stacks and copied into exactly sized lists once an
+        // object or array closes: growing a list per container was most of the garbage of a read.
+        [System.ThreadStatic] private static List<KeyValuePair<string, JsonNode>>? memberStack;
+        [System.ThreadStatic] private static List<JsonNode>? itemStack;
+
         private JsonParser(JsonSource source, int start, int end, NameTable names)
         {
             this.source = source;
@@ -37,7 +42,7 @@ namespace Polimi.ShaderEvo.Core.Json
             var parser = new JsonParser(source, start, end, names ?? new NameTable());
             parser.SkipWhitespace();
             if (parser.position >= end) throw parser.ErrorAt(start, $"expected {context}, found no JSON at all");
-            var value = parser.ParseAny(0);
+            var value = parser.ParseTop();
             parser.SkipWhitespace();
             if (parser.position < end)
                 throw parser.ErrorAt(parser.position, $"expected the end of {context} after its closing bracket, found {parser.Describe(parser.position)}");
@@ -53,7 +58,7 @@ namespace Polimi.ShaderEvo.Core.Json
             var parser = new JsonParser(source, position, end, names);
             parser.SkipWhitespace();
             if (parser.position >= end) throw parser.ErrorAt(parser.position, $"expected {context}, found {parser.Describe(parser.position)}");
-            var value = parser.ParseAny(0);
+            var value = parser.ParseTop();
             position = parser.position;
             return value;
         }
@@ -70,6 +75,20 @@ namespace Polimi.ShaderEvo.Core.Json
             var tree = ParseValue(nestedSource, 0, nestedSource.Text.Length, context, names);
             holder.SetNested(tree);
             return tree;
+        }
+
+        private JsonNode ParseTop()
+        {
+            try
+            {
+                return ParseAny(0);
+            }
+            finally
+            {
+                // After an error the stacks hold the partial containers; drop them.
+                memberStack?.Clear();
+                itemStack?.Clear();
+            }
         }
 
         private JsonNode ParseAny(int depth)
@@ -93,12 +112,13 @@ namespace Polimi.ShaderEvo.Core.Json
         {
             if (depth >= MaxDepth) throw ErrorAt(position, $"expected JSON nested at most {MaxDepth} levels deep, found deeper nesting");
             int start = position++;
-            var members = new List<KeyValuePair<string, JsonNode>>();
+            var stack = memberStack ??= new List<KeyValuePair<string, JsonNode>>();
+            int first = stack.Count;
             SkipWhitespace();
             if (Peek() == '}')
             {
                 position++;
-                return Finish(new JsonObject(members), start, depth);
+                return Finish(new JsonObject(new List<KeyValuePair<string, JsonNode>>(0)), start, depth);
             }
             while (true)
             {
@@ -110,12 +130,12 @@ namespace Polimi.ShaderEvo.Core.Json
                 position++;
                 SkipWhitespace();
                 if (position >= end) throw ErrorAt(position, $"expected the value of \"{name}\", found {Describe(position)}");
-                members.Add(new KeyValuePair<string, JsonNode>(name, ParseAny(depth + 1)));
+                stack.Add(new KeyValuePair<string, JsonNode>(name, ParseAny(depth + 1)));
                 SkipWhitespace();
                 char c = Peek();
                 position++;
                 if (c == ',') continue;
-                if (c == '}') return Finish(new JsonObject(members), start, depth);
+                if (c == '}') return Finish(new JsonObject(PopRange(stack, first)), start, depth);
                 throw ErrorAt(position - 1, $"expected ',' or '}}' after the value of \"{name}\", found {Describe(position - 1)}");
             }
         }
@@ -124,25 +144,34 @@ namespace Polimi.ShaderEvo.Core.Json
         {
             if (depth >= MaxDepth) throw ErrorAt(position, $"expected JSON nested at most {MaxDepth} levels deep, found deeper nesting");
             int start = position++;
-            var items = new List<JsonNode>();
+            var stack = itemStack ??= new List<JsonNode>();
+            int first = stack.Count;
             SkipWhitespace();
             if (Peek() == ']')
             {
                 position++;
-                return Finish(new JsonArray(items), start, depth);
+                return Finish(new JsonArray(new List<JsonNode>(0)), start, depth);
             }
             while (true)
             {
                 SkipWhitespace();
                 if (position >= end) throw ErrorAt(position, $"expected an array element, found {Describe(position)}");
-                items.Add(ParseAny(depth + 1));
+                stack.Add(ParseAny(depth + 1));
                 SkipWhitespace();
                 char c = Peek();
                 position++;
                 if (c == ',') continue;
-                if (c == ']') return Finish(new JsonArray(items), start, depth);
+                if (c == ']') return Finish(new JsonArray(PopRange(stack, first)), start, depth);
                 throw ErrorAt(position - 1, $"expected ',' or ']' after an array element, found {Describe(position - 1)}");
             }
+        }
+
+        private static List<T> PopRange<T>(List<T> stack, int first)
+        {
+            var result = new List<T>(stack.Count - first);
+            for (int i = first; i < stack.Count; i++) result.Add(stack[i]);
+            stack.RemoveRange(first, stack.Count - first);
+            return result;
         }
 
         private T Finish<T>(T node, int start, int depth) where T : JsonNode
@@ -173,44 +202,42 @@ namespace Polimi.ShaderEvo.Core.Json
         private int ScanString()
         {
             int start = position;
-            int i = position + 1;
-            while (true)
+            int i = IndexOfQuoteOrBackslash(position + 1);
+            if (i < 0) throw ErrorAt(start, "expected a closing '\"' for this string, found the end of the text");
+            // After the first escape, a plain loop: strings holding nested JSON escape every few characters.
+            for (; i < end; i++)
             {
-                int stop = IndexOfQuoteOrBackslash(i);
-                if (stop < 0) throw ErrorAt(start, "expected a closing '\"' for this string, found the end of the text");
-                if (text[stop] == '"')
+                char c = text[i];
+                if (c == '"')
                 {
-                    position = stop + 1;
-                    return stop;
+                    position = i + 1;
+                    return i;
                 }
-                if (stop + 1 >= end) throw ErrorAt(start, "expected a closing '\"' for this string, found the end of the text");
-                char e = text[stop + 1];
+                if (c != '\\') continue;
+                if (i + 1 >= end) break;
+                char e = text[i + 1];
                 if (e == 'u')
                 {
                     for (int k = 2; k <= 5; k++)
                     {
-                        if (stop + k >= end || !IsHex(text[stop + k]))
-                            throw ErrorAt(stop, "expected four hex digits after \\u");
+                        if (i + k >= end || !IsHex(text[i + k]))
+                            throw ErrorAt(i, "expected four hex digits after \\u");
                     }
-                    i = stop + 6;
+                    i += 5;
                 }
                 else if (e == '"' || e == '\\' || e == '/' || e == 'b' || e == 'f' || e == 'n' || e == 'r' || e == 't')
                 {
-                    i = stop + 2;
+                    i++;
                 }
                 else
                 {
-                    throw ErrorAt(stop, $"expected an escape such as \\n or \\\" after the backslash, found {Describe(stop + 1)}");
+                    throw ErrorAt(i, $"expected an escape such as \\n or \\\" after the backslash, found {Describe(i + 1)}");
                 }
             }
+            throw ErrorAt(start, "expected a closing '\"' for this string, found the end of the text");
         }
 
-        private int IndexOfQuoteOrBackslash(int from)
-        {
-            if (from >= end) return -1;
-            int index = text.IndexOfAny(QuoteOrBackslash, from, end - from);
-            return index;
-        }
+        private int IndexOfQuoteOrBackslash(int from) => from >= end ? -1 : text.IndexOfAny(QuoteOrBackslash, from, end - from);
 
         private JsonNumber ParseNumber()
         {

@@ -1,3 +1,4 @@
+using System;
 using System.Globalization;
 using System.Text;
 
@@ -15,32 +16,46 @@ namespace Polimi.ShaderEvo.Core.Json
             int end = start + length;
             int backslash = text.IndexOf('\\', start, length);
             if (backslash < 0) return text.Substring(start, length);
-            var result = new StringBuilder(length);
-            result.Append(text, start, backslash - start);
+            // Count the decoded length first so the result is allocated once, at its exact size.
+            // Plain loops, not IndexOf: legacy files nest JSON in strings with an escape every few
+            // characters, where a call per escape costs more than the scan.
+            int decoded = length;
             for (int i = backslash; i < end; i++)
             {
-                char c = text[i];
-                if (c != '\\')
-                {
-                    result.Append(c);
-                    continue;
-                }
-                char e = text[++i];
-                switch (e)
-                {
-                    case 'n': result.Append('\n'); break;
-                    case 'r': result.Append('\r'); break;
-                    case 't': result.Append('\t'); break;
-                    case 'b': result.Append('\b'); break;
-                    case 'f': result.Append('\f'); break;
-                    case 'u':
-                        result.Append((char)int.Parse(text.Substring(i + 1, 4), NumberStyles.HexNumber, CultureInfo.InvariantCulture));
-                        i += 4;
-                        break;
-                    default: result.Append(e); break; // \" \\ \/
-                }
+                if (text[i] != '\\') continue;
+                int width = text[i + 1] == 'u' ? 6 : 2;
+                decoded -= width - 1;
+                i += width - 1;
             }
-            return result.ToString();
+            return string.Create(decoded, (text, backslash, start, end), (span, state) =>
+            {
+                var (source, first, from, to) = state;
+                source.AsSpan(from, first - from).CopyTo(span);
+                int written = first - from;
+                for (int i = first; i < to; i++)
+                {
+                    char c = source[i];
+                    if (c != '\\')
+                    {
+                        span[written++] = c;
+                        continue;
+                    }
+                    char e = source[++i];
+                    switch (e)
+                    {
+                        case 'n': span[written++] = '\n'; break;
+                        case 'r': span[written++] = '\r'; break;
+                        case 't': span[written++] = '\t'; break;
+                        case 'b': span[written++] = '\b'; break;
+                        case 'f': span[written++] = '\f'; break;
+                        case 'u':
+                            span[written++] = (char)int.Parse(source.Substring(i + 1, 4), NumberStyles.HexNumber, CultureInfo.InvariantCulture);
+                            i += 4;
+                            break;
+                        default: span[written++] = e; break; // \" \\ \/
+                    }
+                }
+            });
         }
 
         /// <summary>Appends <paramref name="value"/> as a quoted JSON string literal.</summary>
