@@ -191,25 +191,26 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>Reads a file's bytes; <paramref name="path"/> names it in errors and tells graphs from sub-graphs.</summary>
         public static GraphDocument FromBytes(byte[] bytes, string path)
         {
-            string text = ShaderGraphText.Decode(bytes, path, out bool bom);
-            return Parse(text, path, bom);
+            int start = ShaderGraphText.ContentStart(bytes, path, out bool bom);
+            return Parse(TextSegments.FromBytes(bytes, start, path), path, bom);
         }
 
         /// <summary>Reads a document from text (without a byte order mark).</summary>
-        public static GraphDocument Parse(string text, string path) => Parse(text, path, false);
+        public static GraphDocument Parse(string text, string path) => Parse(TextSegments.FromText(text, path), path, false);
 
-        private static GraphDocument Parse(string text, string path, bool bom)
+        private static GraphDocument Parse(List<JsonSource> pieces, string path, bool bom)
         {
-            var source = new JsonSource(text, path);
+            var source = pieces[0];
+            string text = source.Text;
             var names = new NameTable();
             int position = 0;
-            while (position < text.Length && char.IsWhiteSpace(text[position])) position++;
-            if (position == text.Length)
+            while (position < text.Length && IsWhitespace(text[position])) position++;
+            if (position == text.Length && pieces.Count == 1)
                 throw new ShaderGraphFormatException(path, text.Length == 0 ? "the file is empty: expected a Shader Graph document (a JSON object)" : "the file holds only whitespace: expected a Shader Graph document (a JSON object)", 1, 1);
-            if (text[position] != '{')
+            if (position == text.Length || text[position] != '{')
             {
                 var (line, column) = source.LineColumn(position);
-                throw new ShaderGraphFormatException(path, $"expected a Shader Graph document starting with '{{', found '{Printable(text[position])}'", line, column);
+                throw new ShaderGraphFormatException(path, $"expected a Shader Graph document starting with '{{', found {(position == text.Length ? "a blank line" : "'" + Printable(text[position]) + "'")}", line, column);
             }
             string prefix = text.Substring(0, position);
             var first = JsonParser.ParseNext(source, ref position, text.Length, "the graph object", names);
@@ -219,11 +220,13 @@ namespace Polimi.ShaderEvo.Core.Graph
             if (!multi && !legacy)
                 throw root.Error("expected a Shader Graph document: the first object has neither \"m_Type\" (multi-JSON, Shader Graph 10+) nor \"m_SerializableNodes\" (legacy, Shader Graph 8 and older)");
             var document = legacy
-                ? new GraphDocument(path, bom, DocumentFormat.Legacy, d => new LegacyLayout(d, source, prefix, root, position))
-                : new GraphDocument(path, bom, DocumentFormat.MultiJson, d => new MultiJsonLayout(d, source, names, prefix, root, position));
+                ? new GraphDocument(path, bom, DocumentFormat.Legacy, d => new LegacyLayout(d, pieces, prefix, root, position))
+                : new GraphDocument(path, bom, DocumentFormat.MultiJson, d => new MultiJsonLayout(d, pieces, names, prefix, root, position));
             document.layout.Build();
             return document;
         }
+
+        private static bool IsWhitespace(char c) => c == ' ' || c == '\n' || c == '\r' || c == '\t';
 
         private static string Printable(char c) => c < ' ' ? $"U+{(int)c:X4}" : c.ToString();
 

@@ -20,22 +20,30 @@ namespace Polimi.ShaderEvo.Core.Graph
         private readonly string newline;
         private readonly NameTable names = new NameTable();
 
-        public LegacyLayout(GraphDocument document, JsonSource source, string prefix, JsonObject root, int afterRoot)
+        public LegacyLayout(GraphDocument document, List<JsonSource> pieces, string prefix, JsonObject root, int afterRoot)
             : base(document)
         {
             this.root = root;
             this.prefix = prefix;
-            string text = source.Text;
-            for (int i = afterRoot; i < text.Length; i++)
+            var rest = new StringBuilder();
+            for (int p = 0; p < pieces.Count; p++)
             {
-                char c = text[i];
-                if (c == ' ' || c == '\n' || c == '\r' || c == '\t') continue;
-                var (line, column) = source.LineColumn(i);
-                throw new ShaderGraphFormatException(source.Origin, $"expected the end of the file after the legacy graph object, found '{c}'", line, column);
+                var source = pieces[p];
+                string text = source.Text;
+                int from = p == 0 ? afterRoot : 0;
+                for (int i = from; i < text.Length; i++)
+                {
+                    char c = text[i];
+                    if (c == ' ' || c == '\n' || c == '\r' || c == '\t') continue;
+                    var (line, column) = source.LineColumn(i);
+                    throw new ShaderGraphFormatException(source.Origin, $"expected the end of the file after the legacy graph object, found '{c}'", line, column);
+                }
+                rest.Append(text, from, text.Length - from);
             }
-            suffix = text.Substring(afterRoot);
-            int firstLineEnd = text.IndexOf('\n');
-            newline = firstLineEnd > 0 && text[firstLineEnd - 1] == '\r' ? "\r\n" : "\n";
+            suffix = rest.ToString();
+            string firstText = pieces[0].Text;
+            int firstLineEnd = firstText.IndexOf('\n');
+            newline = firstLineEnd > 0 && firstText[firstLineEnd - 1] == '\r' ? "\r\n" : "\n";
         }
 
         public override void Build()

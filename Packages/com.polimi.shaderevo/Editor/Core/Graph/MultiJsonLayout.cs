@@ -23,35 +23,53 @@ namespace Polimi.ShaderEvo.Core.Graph
         private string suffix = "";
         private bool reordered;
 
-        public MultiJsonLayout(GraphDocument document, JsonSource source, NameTable names, string prefix, JsonObject root, int afterRoot)
+        public MultiJsonLayout(GraphDocument document, List<JsonSource> pieces, NameTable names, string prefix, JsonObject root, int afterRoot)
             : base(document)
         {
             this.prefix = prefix;
-            string text = source.Text;
-            int firstLineEnd = text.IndexOf('\n');
-            newline = firstLineEnd > 0 && text[firstLineEnd - 1] == '\r' ? "\r\n" : "\n";
+            string firstText = pieces[0].Text;
+            int firstLineEnd = firstText.IndexOf('\n');
+            newline = firstLineEnd > 0 && firstText[firstLineEnd - 1] == '\r' ? "\r\n" : "\n";
             separator = newline + newline;
             chunks.Add(new Chunk(root));
+            var gap = new StringBuilder();
+            int piece = 0;
             int position = afterRoot;
             while (true)
             {
+                var source = pieces[piece];
+                string text = source.Text;
                 int gapStart = position;
                 while (position < text.Length && IsWhitespace(text[position])) position++;
-                string gap = text.Substring(gapStart, position - gapStart);
-                if (position >= text.Length)
+                gap.Append(text, gapStart, position - gapStart);
+                if (position < text.Length)
                 {
-                    suffix = gap;
-                    break;
+                    // Unity ends every object at a blank line: a second object needs one before it.
+                    bool afterBlankLine = gapStart == 0 || HasBlankLine(gap);
+                    if (text[position] != '{' || !afterBlankLine)
+                    {
+                        var (line, column) = source.LineColumn(position);
+                        throw new ShaderGraphFormatException(source.Origin, text[position] == '{'
+                            ? "expected a blank line between two objects (Unity separates objects with one), found '{' on the next line"
+                            : $"expected the next object ('{{') or the end of the file after an object, found '{text[position]}'", line, column);
+                    }
+                    chunks[chunks.Count - 1].Separator = gap.ToString();
+                    gap.Clear();
+                    var value = JsonParser.ParseNext(source, ref position, text.Length, "an object", names);
+                    chunks.Add(new Chunk(value as JsonObject ?? throw value.Error("expected an object")));
+                    continue;
                 }
-                if (text[position] != '{')
-                {
-                    var (line, column) = source.LineColumn(position);
-                    throw new ShaderGraphFormatException(source.Origin, $"expected the next object ('{{') or the end of the file after an object, found '{text[position]}'", line, column);
-                }
-                chunks[chunks.Count - 1].Separator = gap;
-                var value = JsonParser.ParseNext(source, ref position, text.Length, "an object", names);
-                chunks.Add(new Chunk(value as JsonObject ?? throw value.Error("expected an object")));
+                if (++piece == pieces.Count) break;
+                position = 0;
             }
+            suffix = gap.ToString();
+        }
+
+        private static bool HasBlankLine(StringBuilder gap)
+        {
+            for (int i = 0; i + 1 < gap.Length; i++)
+                if (gap[i] == '\n' && (gap[i + 1] == '\n' || (gap[i + 1] == '\r' && i + 2 < gap.Length && gap[i + 2] == '\n'))) return true;
+            return false;
         }
 
         public override void Build()

@@ -12,24 +12,21 @@ namespace Polimi.ShaderEvo.Core.Graph
     {
         private static readonly UTF8Encoding StrictUtf8 = new UTF8Encoding(false, true);
 
-        /// <summary>Decodes a file's bytes; <paramref name="byteOrderMark"/> tells whether it started with one.</summary>
-        public static string Decode(byte[] bytes, string path, out bool byteOrderMark)
+        /// <summary>
+        /// Checks a file's bytes before they are decoded and returns where the text starts (after a
+        /// byte order mark, which <paramref name="byteOrderMark"/> reports). UTF-16 and binary data
+        /// are rejected here; invalid UTF-8 is found while decoding.
+        /// </summary>
+        public static int ContentStart(byte[] bytes, string path, out bool byteOrderMark)
         {
             byteOrderMark = bytes.Length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF;
             if (!byteOrderMark && bytes.Length >= 2 && ((bytes[0] == 0xFF && bytes[1] == 0xFE) || (bytes[0] == 0xFE && bytes[1] == 0xFF)))
                 throw new ShaderGraphFormatException(path, "the file is UTF-16 text: expected UTF-8, as Unity writes Shader Graph files", 1, 1);
             int start = byteOrderMark ? 3 : 0;
-            int nul = Array.IndexOf(bytes, (byte)0, start);
+            int nul = bytes.AsSpan(start).IndexOf((byte)0);
             if (nul >= 0)
-                throw new ShaderGraphFormatException(path, $"the file holds binary data (a NUL byte at byte offset {nul}): expected UTF-8 JSON text");
-            try
-            {
-                return StrictUtf8.GetString(bytes, start, bytes.Length - start);
-            }
-            catch (DecoderFallbackException e)
-            {
-                throw new ShaderGraphFormatException(path, $"the file is not valid UTF-8 text (bad byte near byte offset {start + Math.Max(0, e.Index)}): expected UTF-8 JSON text", inner: e);
-            }
+                throw new ShaderGraphFormatException(path, $"the file holds binary data (a NUL byte at byte offset {start + nul}): expected UTF-8 JSON text");
+            return start;
         }
 
         /// <summary>Encodes text as UTF-8, with a byte order mark when asked.</summary>

@@ -300,7 +300,10 @@ namespace Polimi.ShaderEvo.Core.Json
 
         private string Describe(int offset)
         {
-            if (offset >= end) return end >= text.Length ? "the end of the file" : "the end of this object's text";
+            if (offset >= end)
+                return end < text.Length ? "the end of this object's text"
+                    : source.EndsFile ? "the end of the file"
+                    : "a blank line, where Unity ends an object";
             char c = text[offset];
             if (c < ' ' || c == 0x7f) return $"the control character U+{(int)c:X4}";
             return $"'{c}'";
@@ -308,6 +311,8 @@ namespace Polimi.ShaderEvo.Core.Json
 
         private ShaderGraphFormatException ErrorAt(int offset, string problem)
         {
+            // Past the end of a piece cut at a blank line: point at the blank line itself.
+            if (offset >= text.Length && !source.EndsFile && text.Length > 0) offset = text.Length - 1;
             var (line, column) = source.FileLineColumn(offset);
             return new ShaderGraphFormatException(source.Origin, problem + source.Describe(offset), line, column);
         }

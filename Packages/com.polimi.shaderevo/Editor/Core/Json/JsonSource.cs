@@ -13,15 +13,28 @@ namespace Polimi.ShaderEvo.Core.Json
         private int[]? lineStarts;
 
         /// <summary>A top-level text read from <paramref name="origin"/> (a file path).</summary>
-        public JsonSource(string text, string origin)
+        public JsonSource(string text, string origin) : this(text, origin, () => 1, true) { }
+
+        /// <summary>
+        /// A piece of a file: <paramref name="firstLine"/> gives the line it starts on (asked only
+        /// for error messages); <paramref name="endsFile"/> tells whether the file ends where the
+        /// piece does (else a blank line does).
+        /// </summary>
+        public JsonSource(string text, string origin, Func<int> firstLine, bool endsFile)
         {
             Text = text;
             Origin = origin;
+            this.firstLine = new Lazy<int>(firstLine);
+            EndsFile = endsFile;
         }
+
+        private readonly Lazy<int> firstLine;
 
         private JsonSource(string text, JsonSource outer, int outerOffset)
         {
             Text = text;
+            firstLine = new Lazy<int>(() => 1);
+            EndsFile = true;
             Origin = outer.Origin;
             Outer = outer;
             OuterOffset = outerOffset;
@@ -29,6 +42,12 @@ namespace Polimi.ShaderEvo.Core.Json
 
         /// <summary>The whole text.</summary>
         public string Text { get; }
+
+        /// <summary>The line of the file the text starts on (1 for a whole file).</summary>
+        public int FirstLine => firstLine.Value;
+
+        /// <summary>False when the text is a piece of a file that a blank line ends (multi-JSON objects).</summary>
+        public bool EndsFile { get; }
 
         /// <summary>The file the text comes from.</summary>
         public string Origin { get; }
@@ -48,7 +67,7 @@ namespace Polimi.ShaderEvo.Core.Json
             lineStarts ??= FindLineStarts(Text);
             int index = Array.BinarySearch(lineStarts, offset);
             if (index < 0) index = ~index - 1;
-            return (index + 1, offset - lineStarts[index] + 1);
+            return (index + FirstLine, offset - lineStarts[index] + 1);
         }
 
         /// <summary>

@@ -162,6 +162,34 @@ namespace Polimi.ShaderEvo.Core.Tests.Graph
         }
 
         [Test]
+        public void BlankLineInsideAnObject()
+        {
+            // Unity cuts objects at blank lines, so one inside an object breaks the file for Unity too.
+            var e = Fails(SmallGraph.Replace("    \"m_Name\": \"Add\",\n", "\n    \"m_Name\": \"Add\",\n"));
+            Assert.That(e.Problem, Is.EqualTo("expected a member name in quotes, found a blank line, where Unity ends an object"));
+            Assert.That(e.Line, Is.EqualTo(18));
+        }
+
+        [Test]
+        public void ObjectsWithoutABlankLineBetween()
+        {
+            var e = Fails(SmallGraph.Replace("}\n\n{\n    \"m_SGVersion\": 0", "}\n{\n    \"m_SGVersion\": 0"));
+            NamesFileAndPlace(e, 13, 1);
+            Assert.That(e.Problem, Does.StartWith("expected a blank line between two objects"));
+        }
+
+        [Test]
+        public void WindowsLineEndingsAndExtraBlankLinesRoundTrip()
+        {
+            string crlf = SmallGraph.Replace("\n", "\r\n");
+            var document = GraphDocument.Parse(crlf, File);
+            Assert.That(document.Nodes.Count, Is.EqualTo(1));
+            Assert.That(document.ToText(), Is.EqualTo(crlf));
+            string spaced = SmallGraph.Replace("}\n\n{", "}\n\n\n\n{");
+            Assert.That(GraphDocument.Parse(spaced, File).ToText(), Is.EqualTo(spaced));
+        }
+
+        [Test]
         public void DeeplyNestedJson()
         {
             string deep = "{\n    \"m_SGVersion\": 3,\n    \"m_Type\": \"UnityEditor.ShaderGraph.GraphData\",\n    \"m_Path\": " + new string('[', 100000);
