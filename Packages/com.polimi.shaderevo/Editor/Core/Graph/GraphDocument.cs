@@ -153,6 +153,9 @@ namespace Polimi.ShaderEvo.Core.Graph
             }
         }
 
+        /// <summary>Every object of the document that has an id (nodes, slots, inputs, targets, unowned objects, ...).</summary>
+        public IEnumerable<GraphObject> AllObjects => objects.Values;
+
         /// <summary>The object with id <paramref name="id"/> (node, slot, input, group, target, ...), or null.</summary>
         public GraphObject? FindObject(string id) => objects.TryGetValue(id, out var found) ? found : null;
 

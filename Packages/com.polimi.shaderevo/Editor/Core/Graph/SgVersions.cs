@@ -5,7 +5,9 @@ namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>
     /// The latest serialization version (<c>m_SGVersion</c>) of each Shader Graph type that has one,
-    /// as Shader Graph 14 (Unity 2022.3) writes new objects. Writing an older version would make
+    /// as Shader Graph 14 (Unity 2022.3) writes new objects: a new object gets its type's
+    /// <c>latestVersion</c> in the <c>JsonObject</c> constructor (read in Shader Graph 14.0.10, URP
+    /// 14.0.11 and HDRP 13/17, which agree; every type not listed is 0). Writing an older version would make
     /// Unity run that type's upgrade on load, which changes meaning (noise hashes, swizzle masks,
     /// render faces), so new objects always carry these.
     /// </summary>
@@ -37,6 +39,9 @@ namespace Polimi.ShaderEvo.Core.Graph
             ["UnityEditor.ShaderGraph.NoiseNode"] = 1,
             ["UnityEditor.ShaderGraph.GradientNoiseNode"] = 1,
             ["UnityEditor.ShaderGraph.VoronoiNode"] = 1,
+            ["UnityEditor.ShaderGraph.NoiseSineWaveNode"] = 1,
+            ["UnityEditor.ShaderGraph.ProceduralVirtualTextureNode"] = 1,
+            ["UnityEditor.Rendering.HighDefinition.DiffusionProfileShaderProperty"] = 1,
             ["UnityEditor.Rendering.Universal.ShaderGraph.UniversalTarget"] = 1,
             ["UnityEditor.Rendering.Universal.ShaderGraph.UniversalLitSubTarget"] = 2,
             ["UnityEditor.Rendering.Universal.ShaderGraph.UniversalUnlitSubTarget"] = 2,

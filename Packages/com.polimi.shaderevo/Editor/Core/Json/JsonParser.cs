@@ -202,10 +202,9 @@ namespace Polimi.ShaderEvo.Core.Json
         private int ScanString()
         {
             int start = position;
-            int i = IndexOfQuoteOrBackslash(position + 1);
-            if (i < 0) throw ErrorAt(start, "expected a closing '\"' for this string, found the end of the text");
-            // After the first escape, a plain loop: strings holding nested JSON escape every few characters.
-            for (; i < end; i++)
+            // A plain loop: most strings are short keys and ids, and strings holding nested JSON
+            // escape every few characters, so a vectorized search would restart too often to pay.
+            for (int i = position + 1; i < end; i++)
             {
                 char c = text[i];
                 if (c == '"')
@@ -236,8 +235,6 @@ namespace Polimi.ShaderEvo.Core.Json
             }
             throw ErrorAt(start, "expected a closing '\"' for this string, found the end of the text");
         }
-
-        private int IndexOfQuoteOrBackslash(int from) => from >= end ? -1 : text.IndexOfAny(QuoteOrBackslash, from, end - from);
 
         private JsonNumber ParseNumber()
         {
@@ -316,7 +313,5 @@ namespace Polimi.ShaderEvo.Core.Json
             var (line, column) = source.FileLineColumn(offset);
             return new ShaderGraphFormatException(source.Origin, problem + source.Describe(offset), line, column);
         }
-
-        private static readonly char[] QuoteOrBackslash = { '"', '\\' };
     }
 }

@@ -44,10 +44,16 @@ namespace Polimi.ShaderEvo.Core.Json
 
         private static int Hash(string text, int start, int length)
         {
+            // Length and the last characters tell Shader Graph's keys apart well enough ("m_" starts
+            // most of them); the table compares whole names anyway.
             unchecked
             {
-                uint h = 2166136261;
-                for (int i = start; i < start + length; i++) h = (h ^ text[i]) * 16777619;
+                if (length == 0) return 0;
+                uint h = (uint)length * 2654435761u;
+                h = (h ^ text[start + length - 1]) * 16777619;
+                if (length > 1) h = (h ^ text[start + length - 2]) * 16777619;
+                if (length > 2) h = (h ^ text[start + length / 2]) * 16777619;
+                if (length > 3) h = (h ^ text[start + 2]) * 16777619;
                 return (int)(h ^ (h >> 15));
             }
         }
