@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Json;
 
 namespace Polimi.ShaderEvo.Core.Graph
 {
@@ -29,5 +30,38 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         /// <summary>Puts the edges (JSON and model list) in the order Unity saves them in.</summary>
         public abstract void SortEdges(List<GraphEdge> edges);
+
+        /// <summary>Warns about edges whose node or slot is missing (Unity drops them on load).</summary>
+        protected void CheckEdges()
+        {
+            var document = Document;
+            foreach (var edge in document.edges)
+            {
+                foreach (var end in new[] { edge.Output, edge.Input })
+                {
+                    var node = document.FindNode(end.NodeId);
+                    if (node == null) document.Warn(end.NodeId, $"the edge {edge} refers to node {end.NodeId}, which is not in the graph; Unity drops the edge on load");
+                    else if (node.FindSlot(end.SlotId) == null) document.Warn(end.NodeId, $"the edge {edge} refers to slot {end.SlotId}, which node {node.ShortTypeName} {node.Id} does not have; Unity drops the edge on load");
+                }
+            }
+        }
+
+        /// <summary>The file's line ending, as its first line has it.</summary>
+        protected static string NewlineOf(string text)
+        {
+            int lineEnd = text.IndexOf('\n');
+            return lineEnd > 0 && text[lineEnd - 1] == '\r' ? "\r\n" : "\n";
+        }
+
+        /// <summary>Removes <paramref name="item"/> (by reference) from <paramref name="list"/>.</summary>
+        protected static void RemoveItem(JsonArray list, JsonNode item)
+        {
+            for (int i = 0; i < list.Count; i++)
+            {
+                if (!ReferenceEquals(list[i], item)) continue;
+                list.RemoveAt(i);
+                return;
+            }
+        }
     }
 }

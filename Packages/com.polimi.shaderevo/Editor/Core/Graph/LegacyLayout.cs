@@ -41,9 +41,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 rest.Append(text, from, text.Length - from);
             }
             suffix = rest.ToString();
-            string firstText = pieces[0].Text;
-            int firstLineEnd = firstText.IndexOf('\n');
-            newline = firstLineEnd > 0 && firstText[firstLineEnd - 1] == '\r' ? "\r\n" : "\n";
+            newline = NewlineOf(pieces[0].Text);
         }
 
         public override void Build()
@@ -106,15 +104,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         private void CheckReferences()
         {
             var document = Document;
-            foreach (var edge in document.edges)
-            {
-                foreach (var end in new[] { edge.Output, edge.Input })
-                {
-                    var node = document.FindNode(end.NodeId);
-                    if (node == null) document.Warn(end.NodeId, $"the edge {edge} refers to node {end.NodeId}, which is not in the graph; Unity drops the edge on load");
-                    else if (node.FindSlot(end.SlotId) == null) document.Warn(end.NodeId, $"the edge {edge} refers to slot {end.SlotId}, which node {node.ShortTypeName} {node.Id} does not have; Unity drops the edge on load");
-                }
-            }
+            CheckEdges();
             foreach (var node in document.nodes)
             {
                 var property = node.PropertyId;
@@ -203,15 +193,5 @@ namespace Polimi.ShaderEvo.Core.Graph
         private static JsonObject End(SlotReference end) => new JsonObject()
             .Set("m_SlotId", JsonNumber.FromInteger(end.SlotId))
             .Set("m_NodeGUIDSerialized", new JsonString(end.NodeId));
-
-        private static void RemoveItem(JsonArray list, JsonNode item)
-        {
-            for (int i = 0; i < list.Count; i++)
-            {
-                if (!ReferenceEquals(list[i], item)) continue;
-                list.RemoveAt(i);
-                return;
-            }
-        }
     }
 }

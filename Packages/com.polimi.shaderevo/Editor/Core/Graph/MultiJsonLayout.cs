@@ -27,9 +27,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             : base(document)
         {
             this.prefix = prefix;
-            string firstText = pieces[0].Text;
-            int firstLineEnd = firstText.IndexOf('\n');
-            newline = firstLineEnd > 0 && firstText[firstLineEnd - 1] == '\r' ? "\r\n" : "\n";
+            newline = NewlineOf(pieces[0].Text);
             separator = newline + newline;
             chunks.Add(new Chunk(root));
             var gap = new StringBuilder();
@@ -156,15 +154,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         private void CheckReferences()
         {
             var document = Document;
-            foreach (var edge in document.edges)
-            {
-                foreach (var end in new[] { edge.Output, edge.Input })
-                {
-                    var node = document.FindNode(end.NodeId);
-                    if (node == null) document.Warn(end.NodeId, $"the edge {edge} refers to node {end.NodeId}, which is not in the graph; Unity drops the edge on load");
-                    else if (node.FindSlot(end.SlotId) == null) document.Warn(end.NodeId, $"the edge {edge} refers to slot {end.SlotId}, which node {node.ShortTypeName} {node.Id} does not have; Unity drops the edge on load");
-                }
-            }
+            CheckEdges();
             foreach (var node in document.nodes)
             {
                 var group = node.GroupId;
@@ -436,16 +426,6 @@ namespace Polimi.ShaderEvo.Core.Graph
         {
             for (int i = list.Count - 1; i >= 0; i--)
                 if (list[i] is JsonObject reference && (reference["m_Id"] as JsonString)?.Value == id) list.RemoveAt(i);
-        }
-
-        private static void RemoveItem(JsonArray list, JsonNode item)
-        {
-            for (int i = 0; i < list.Count; i++)
-            {
-                if (!ReferenceEquals(list[i], item)) continue;
-                list.RemoveAt(i);
-                return;
-            }
         }
 
         private static bool IsWhitespace(char c) => c == ' ' || c == '\n' || c == '\r' || c == '\t';
