@@ -11,6 +11,7 @@ namespace Polimi.ShaderEvo.Cli
             var root = new RootCommand("ShaderEvo: read, check and evolve Unity Shader Graph files.");
             root.Subcommands.Add(RoundTripCommand.Create());
             root.Subcommands.Add(InfoCommand.Create());
+            root.Subcommands.Add(CheckCommand.Create());
             return root.Parse(args).Invoke();
         }
     }

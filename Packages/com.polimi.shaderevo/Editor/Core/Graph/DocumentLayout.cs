@@ -40,8 +40,8 @@ namespace Polimi.ShaderEvo.Core.Graph
                 foreach (var end in new[] { edge.Output, edge.Input })
                 {
                     var node = document.FindNode(end.NodeId);
-                    if (node == null) document.Warn(end.NodeId, $"the edge {edge} refers to node {end.NodeId}, which is not in the graph; Unity drops the edge on load");
-                    else if (node.FindSlot(end.SlotId) == null) document.Warn(end.NodeId, $"the edge {edge} refers to slot {end.SlotId}, which node {node.ShortTypeName} {node.Id} does not have; Unity drops the edge on load");
+                    if (node == null) document.Fail(end.NodeId, $"the edge {edge} refers to node {end.NodeId}, which is not in the graph; Unity drops the edge on load");
+                    else if (node.FindSlot(end.SlotId) == null) document.Fail(end.NodeId, $"the edge {edge} refers to slot {end.SlotId}, which node {node.ShortTypeName} {node.Id} does not have; Unity drops the edge on load");
                 }
             }
         }

@@ -99,7 +99,11 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>Objects in the file that no list of the graph owns; Unity keeps them, and so does the writer.</summary>
         public IReadOnlyList<GraphObject> UnownedObjects => unownedObjects;
 
-        /// <summary>Problems found while reading that Unity tolerates or repairs (dangling references, duplicate ids, orphan edges).</summary>
+        /// <summary>
+        /// Problems found while reading. Unity loads such files but silently repairs them (drops orphan
+        /// edges, missing objects, one of two objects sharing an id), changing the shader: those are
+        /// errors. A node in a missing group and a category listing a missing input are warnings.
+        /// </summary>
         public IReadOnlyList<GraphDiagnostic> Diagnostics => diagnostics;
 
         /// <summary>Where new ids come from; set a seeded source for reproducible edits.</summary>
@@ -336,6 +340,8 @@ namespace Polimi.ShaderEvo.Core.Graph
         }
 
         internal void Warn(string? objectId, string message) => diagnostics.Add(new GraphDiagnostic(DiagnosticSeverity.Warning, objectId, message));
+
+        internal void Fail(string? objectId, string message) => diagnostics.Add(new GraphDiagnostic(DiagnosticSeverity.Error, objectId, message));
 
         private MultiJsonLayout RequireMulti(string what) =>
             layout as MultiJsonLayout ?? throw new InvalidOperationException(

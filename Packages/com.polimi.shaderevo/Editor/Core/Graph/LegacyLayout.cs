@@ -96,7 +96,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 ? document.nodes.Find(n => n.Kind == NodeKind.Master)
                 : document.FindNode(master!);
             if (!string.IsNullOrEmpty(master) && document.MasterNode == null)
-                document.Warn(null, $"\"m_ActiveOutputNodeGuidSerialized\" points at {master}, which is not a node of the graph");
+                document.Fail(null, $"\"m_ActiveOutputNodeGuidSerialized\" points at {master}, which is not a node of the graph");
             document.OutputNode = document.nodes.Find(n => n.Kind == NodeKind.SubGraphOutput);
             CheckReferences();
         }
@@ -108,7 +108,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             foreach (var node in document.nodes)
             {
                 var property = node.PropertyId;
-                if (property != null && document.FindInput(property) == null) document.Warn(node.Id, $"the property node reads property {property}, which is not on the blackboard");
+                if (property != null && document.FindInput(property) == null) document.Fail(node.Id, $"the property node reads property {property}, which is not on the blackboard");
             }
         }
 

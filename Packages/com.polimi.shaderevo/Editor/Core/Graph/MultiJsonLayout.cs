@@ -139,7 +139,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             if (outputId != null)
             {
                 document.OutputNode = document.FindNode(outputId);
-                if (document.OutputNode == null) document.Warn(rootId, $"\"m_OutputNode\" points at {outputId}, which is not a node of the graph");
+                if (document.OutputNode == null) document.Fail(rootId, $"\"m_OutputNode\" points at {outputId}, which is not a node of the graph");
             }
 
             for (int i = 1; i < chunks.Count; i++)
@@ -160,9 +160,9 @@ namespace Polimi.ShaderEvo.Core.Graph
                 var group = node.GroupId;
                 if (group != null && !(document.FindObject(group) is GraphGroup)) document.Warn(node.Id, $"the node's group {group} is not in the graph; Unity ungroups it");
                 var property = node.PropertyId;
-                if (property != null && document.FindInput(property) == null) document.Warn(node.Id, $"the property node reads property {property}, which is not on the blackboard");
+                if (property != null && document.FindInput(property) == null) document.Fail(node.Id, $"the property node reads property {property}, which is not on the blackboard");
                 var keyword = node.KeywordId;
-                if (keyword != null && document.FindInput(keyword) == null) document.Warn(node.Id, $"the keyword node uses keyword {keyword}, which is not on the blackboard");
+                if (keyword != null && document.FindInput(keyword) == null) document.Fail(node.Id, $"the keyword node uses keyword {keyword}, which is not on the blackboard");
             }
             foreach (var category in document.categories)
                 foreach (var child in category.ChildIds)
@@ -194,7 +194,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         private Chunk? Resolve(string id, string what, string ownerId)
         {
             if (byId.TryGetValue(id, out var chunk)) return chunk;
-            Document.Warn(ownerId, $"the {what} {id} is listed but not in the file; Unity logs it as missing and leaves it out");
+            Document.Fail(ownerId, $"the {what} {id} is listed but not in the file; Unity logs it as missing and leaves it out");
             return null;
         }
 
@@ -223,7 +223,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 var id = JsonRead.ReferenceId(item, "m_Blocks", rootId);
                 if (id == null) continue;
                 var block = Document.FindNode(id);
-                if (block == null) Document.Warn(rootId, $"{key} lists block {id}, which is not a node of the graph; Unity drops it");
+                if (block == null) Document.Fail(rootId, $"{key} lists block {id}, which is not a node of the graph; Unity drops it");
                 else context.AddBlock(block);
             }
             return context;

@@ -1,0 +1,112 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Catalog
+{
+    /// <summary>
+    /// The stock node types ShaderEvo knows, loaded from data (<c>Catalog/nodes.json</c>): adding a
+    /// node type is adding an entry. Each entry is checked against real files by the tests.
+    /// </summary>
+    public sealed class NodeCatalog
+    {
+        private const string ResourceName = "Polimi.ShaderEvo.Core.Catalog.nodes.json";
+        private static readonly Lazy<NodeCatalog> Embedded = new Lazy<NodeCatalog>(LoadEmbedded);
+        private readonly Dictionary<string, NodeDefinition> byType = new Dictionary<string, NodeDefinition>(StringComparer.Ordinal);
+        private readonly List<NodeDefinition> nodes = new List<NodeDefinition>();
+
+        private NodeCatalog(string shaderGraphVersion) => ShaderGraphVersion = shaderGraphVersion;
+
+        /// <summary>
+        /// The catalog shipped with the package. Outside Unity it is an embedded resource; Unity does
+        /// not embed resources, so the editor layer loads the package's file with <see cref="Load"/>.
+        /// </summary>
+        public static NodeCatalog Default => Embedded.Value;
+
+        /// <summary>The Shader Graph version the entries describe.</summary>
+        public string ShaderGraphVersion { get; }
+
+        /// <summary>Every node type, in catalog order.</summary>
+        public IReadOnlyList<NodeDefinition> Nodes => nodes;
+
+        /// <summary>The definition of <paramref name="typeName"/> (full C# name), or null for a type not in the catalog.</summary>
+        public NodeDefinition? Find(string typeName) => byType.TryGetValue(typeName, out var found) ? found : null;
+
+        /// <summary>Reads a catalog file.</summary>
+        public static NodeCatalog Load(string path) => Parse(File.ReadAllText(path), path);
+
+        /// <summary>Reads catalog JSON; <paramref name="origin"/> names it in errors.</summary>
+        public static NodeCatalog Parse(string json, string origin)
+        {
+            var source = new JsonSource(json, origin);
+            var root = JsonParser.ParseValue(source, 0, json.Length, "the node catalog") as JsonObject
+                       ?? throw new ShaderGraphFormatException(origin, "expected the catalog to be a JSON object", 1, 1);
+            var catalog = new NodeCatalog(JsonRead.String(root, "shaderGraphVersion", null) ?? "");
+            var list = JsonRead.Array(root, "nodes", null) ?? throw root.Error("expected the catalog to have a \"nodes\" array");
+            foreach (var item in list.Items)
+            {
+                var entry = item as JsonObject ?? throw item.Error("expected a catalog entry to be an object");
+                var node = ReadNode(entry);
+                if (catalog.byType.ContainsKey(node.TypeName)) throw entry.Error($"expected each type once, found {node.TypeName} again");
+                catalog.byType[node.TypeName] = node;
+                catalog.nodes.Add(node);
+            }
+            return catalog;
+        }
+
+        private static NodeDefinition ReadNode(JsonObject entry)
+        {
+            string type = Required(entry, "type");
+            var slots = new List<SlotDefinition>();
+            foreach (var item in JsonRead.Array(entry, "slots", type)?.Items ?? Array.Empty<JsonNode>())
+            {
+                var slot = item as JsonObject ?? throw item.Error($"expected the slots of {type} to be objects");
+                string direction = Required(slot, "direction");
+                if (direction != "input" && direction != "output") throw slot.Error($"expected \"direction\" of a {type} slot to be \"input\" or \"output\", found \"{direction}\"");
+                slots.Add(new SlotDefinition(
+                    Required(slot, "type"),
+                    JsonRead.Int32(slot, "id", type) ?? throw slot.Error($"expected a slot of {type} to have an \"id\""),
+                    Required(slot, "name"),
+                    JsonRead.String(slot, "shaderName", type) ?? Required(slot, "name"),
+                    direction == "input" ? SlotDirection.Input : SlotDirection.Output,
+                    (StageCapability)(JsonRead.Int32(slot, "stage", type) ?? 3),
+                    JsonRead.Boolean(slot, "hidden", type) ?? false,
+                    JsonRead.Object(slot, "fields", type) ?? new JsonObject()));
+            }
+            var settings = new List<SettingDefinition>();
+            foreach (var item in JsonRead.Array(entry, "settings", type)?.Items ?? Array.Empty<JsonNode>())
+            {
+                var setting = item as JsonObject ?? throw item.Error($"expected the settings of {type} to be objects");
+                string name = Required(setting, "name");
+                var values = JsonRead.Array(setting, "values", type) ?? throw setting.Error($"expected setting {name} of {type} to list its \"values\"");
+                var labels = new List<string>();
+                foreach (var label in JsonRead.Array(setting, "labels", type)?.Items ?? Array.Empty<JsonNode>())
+                    labels.Add((label as JsonString)?.Value ?? throw label.Error("expected labels to be strings"));
+                var defaultValue = setting["default"] ?? throw setting.Error($"expected setting {name} of {type} to have a \"default\"");
+                settings.Add(new SettingDefinition(name, defaultValue, new List<JsonNode>(values.Items), labels));
+            }
+            var synonyms = new List<string>();
+            foreach (var synonym in JsonRead.Array(entry, "synonyms", type)?.Items ?? Array.Empty<JsonNode>())
+                synonyms.Add((synonym as JsonString)?.Value ?? throw synonym.Error("expected synonyms to be strings"));
+            return new NodeDefinition(type, Required(entry, "title"), JsonRead.String(entry, "category", type) ?? "",
+                JsonRead.Int32(entry, "version", type) ?? 0, synonyms,
+                JsonRead.Boolean(entry, "previewExpanded", type) ?? true,
+                JsonRead.Int32(entry, "precision", type) ?? 0,
+                JsonRead.Int32(entry, "previewMode", type) ?? 0,
+                slots, settings, JsonRead.Object(entry, "fields", type) ?? new JsonObject());
+        }
+
+        private static string Required(JsonObject owner, string key) =>
+            JsonRead.String(owner, key, null) ?? throw owner.Error($"expected the catalog entry to have a string \"{key}\"");
+
+        private static NodeCatalog LoadEmbedded()
+        {
+            using var stream = typeof(NodeCatalog).Assembly.GetManifestResourceStream(ResourceName)
+                ?? throw new InvalidOperationException("The node catalog is not embedded in this build; load Editor/Core/Catalog/nodes.json from the package with NodeCatalog.Load.");
+            using var reader = new StreamReader(stream);
+            return Parse(reader.ReadToEnd(), ResourceName);
+        }
+    }
+}

@@ -1,0 +1,68 @@
+using System;
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Catalog
+{
+    /// <summary>Creates nodes from catalog entries, with exactly the members, order, versions and slots Unity writes.</summary>
+    public static class NodeFactory
+    {
+        /// <summary>What <paramref name="definition"/> describes, as a spec for <see cref="GraphDocument.AddNode"/>.</summary>
+        public static NodeSpec Spec(NodeDefinition definition, float x, float y)
+        {
+            if (definition == null) throw new ArgumentNullException(nameof(definition));
+            var spec = new NodeSpec(definition.TypeName, definition.Title)
+            {
+                SgVersion = definition.Version,
+                X = x,
+                Y = y,
+                Precision = definition.Precision,
+                PreviewExpanded = definition.PreviewExpanded,
+                PreviewMode = definition.PreviewMode,
+            };
+            spec.Synonyms.AddRange(definition.Synonyms);
+            foreach (var slot in definition.Slots)
+            {
+                var slotSpec = new SlotSpec(slot.TypeName, slot.Id, slot.Name, slot.Direction, slot.ShaderName, slot.Stage) { Hidden = slot.Hidden };
+                foreach (var field in slot.Fields.Members) slotSpec.Fields.Add(new KeyValuePair<string, JsonNode>(field.Key, Fresh(field.Value)));
+                spec.Slots.Add(slotSpec);
+            }
+            foreach (var field in definition.Fields.Members) spec.Settings.Add(new KeyValuePair<string, JsonNode>(field.Key, Fresh(field.Value)));
+            return spec;
+        }
+
+        /// <summary>Adds a node of <paramref name="definition"/> at (<paramref name="x"/>, <paramref name="y"/>) to <paramref name="document"/>.</summary>
+        public static GraphNode Create(GraphDocument document, NodeDefinition definition, float x, float y) =>
+            document.AddNode(Spec(definition, x, y));
+
+        /// <summary>
+        /// A detached copy printed as Unity prints values: catalog numbers are written for people
+        /// (0.5, 2.0), so floats are re-printed through the float formatter.
+        /// </summary>
+        private static JsonNode Fresh(JsonNode value)
+        {
+            switch (value)
+            {
+                case JsonObject obj:
+                    var copy = new JsonObject();
+                    foreach (var member in obj.Members) copy.Set(member.Key, Fresh(member.Value));
+                    return copy;
+                case JsonArray array:
+                    var items = new JsonArray();
+                    foreach (var item in array.Items) items.Add(Fresh(item));
+                    return items;
+                case JsonNumber number when !number.IsInteger:
+                    return JsonNumber.FromFloat(number.ToSingle());
+                case JsonNumber number:
+                    return JsonNumber.FromInteger(number.TryToInt64(out long whole) ? whole : 0);
+                case JsonString text:
+                    return new JsonString(text.Value);
+                case JsonLiteral literal:
+                    return literal.Kind == JsonKind.Null ? JsonLiteral.Null() : JsonLiteral.FromBoolean(literal.Kind == JsonKind.True);
+                default:
+                    throw new InvalidOperationException("unknown JSON node");
+            }
+        }
+    }
+}
