@@ -12,6 +12,7 @@ namespace Polimi.ShaderEvo.Cli
             root.Subcommands.Add(RoundTripCommand.Create());
             root.Subcommands.Add(InfoCommand.Create());
             root.Subcommands.Add(CheckCommand.Create());
+            root.Subcommands.Add(UpgradeCommand.Create());
             return root.Parse(args).Invoke();
         }
     }

@@ -20,10 +20,13 @@ namespace Polimi.ShaderEvo.Core.Catalog
         private NodeCatalog(string shaderGraphVersion) => ShaderGraphVersion = shaderGraphVersion;
 
         /// <summary>
-        /// The catalog shipped with the package. Outside Unity it is an embedded resource; Unity does
-        /// not embed resources, so the editor layer loads the package's file with <see cref="Load"/>.
+        /// The catalog shipped with the package: an embedded resource in the .NET build, the package's
+        /// <c>nodes.json</c> inside Unity.
         /// </summary>
         public static NodeCatalog Default => Embedded.Value;
+
+        /// <summary>A catalog without entries, for checks that need no node knowledge.</summary>
+        internal static readonly NodeCatalog Empty = new NodeCatalog("");
 
         /// <summary>The Shader Graph version the entries describe.</summary>
         public string ShaderGraphVersion { get; }
@@ -59,21 +62,13 @@ namespace Polimi.ShaderEvo.Core.Catalog
         private static NodeDefinition ReadNode(JsonObject entry)
         {
             string type = Required(entry, "type");
-            var slots = new List<SlotDefinition>();
-            foreach (var item in JsonRead.Array(entry, "slots", type)?.Items ?? Array.Empty<JsonNode>())
+            var slots = ReadSlots(JsonRead.Array(entry, "slots", type), type);
+            var variants = new List<SlotVariant>();
+            foreach (var item in JsonRead.Array(entry, "slotVariants", type)?.Items ?? Array.Empty<JsonNode>())
             {
-                var slot = item as JsonObject ?? throw item.Error($"expected the slots of {type} to be objects");
-                string direction = Required(slot, "direction");
-                if (direction != "input" && direction != "output") throw slot.Error($"expected \"direction\" of a {type} slot to be \"input\" or \"output\", found \"{direction}\"");
-                slots.Add(new SlotDefinition(
-                    Required(slot, "type"),
-                    JsonRead.Int32(slot, "id", type) ?? throw slot.Error($"expected a slot of {type} to have an \"id\""),
-                    Required(slot, "name"),
-                    JsonRead.String(slot, "shaderName", type) ?? Required(slot, "name"),
-                    direction == "input" ? SlotDirection.Input : SlotDirection.Output,
-                    (StageCapability)(JsonRead.Int32(slot, "stage", type) ?? 3),
-                    JsonRead.Boolean(slot, "hidden", type) ?? false,
-                    JsonRead.Object(slot, "fields", type) ?? new JsonObject()));
+                var variant = item as JsonObject ?? throw item.Error($"expected the slot variants of {type} to be objects");
+                var when = JsonRead.Object(variant, "when", type) ?? throw variant.Error($"expected a slot variant of {type} to say \"when\" it applies");
+                variants.Add(new SlotVariant(new List<KeyValuePair<string, JsonNode>>(when.Members), ReadSlots(JsonRead.Array(variant, "slots", type), type)));
             }
             var settings = new List<SettingDefinition>();
             foreach (var item in JsonRead.Array(entry, "settings", type)?.Items ?? Array.Empty<JsonNode>())
@@ -95,7 +90,32 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 JsonRead.Boolean(entry, "previewExpanded", type) ?? true,
                 JsonRead.Int32(entry, "precision", type) ?? 0,
                 JsonRead.Int32(entry, "previewMode", type) ?? 0,
-                slots, settings, JsonRead.Object(entry, "fields", type) ?? new JsonObject());
+                slots, variants, settings, JsonRead.Object(entry, "fields", type) ?? new JsonObject());
+        }
+
+        private static List<SlotDefinition> ReadSlots(JsonArray? list, string type)
+        {
+            var slots = new List<SlotDefinition>();
+            foreach (var item in list?.Items ?? Array.Empty<JsonNode>())
+            {
+                var slot = item as JsonObject ?? throw item.Error($"expected the slots of {type} to be objects");
+                string direction = Required(slot, "direction");
+                if (direction != "input" && direction != "output") throw slot.Error($"expected \"direction\" of a {type} slot to be \"input\" or \"output\", found \"{direction}\"");
+                var alternatives = new List<string>();
+                foreach (var alternative in JsonRead.Array(slot, "alternativeTypes", type)?.Items ?? Array.Empty<JsonNode>())
+                    alternatives.Add((alternative as JsonString)?.Value ?? throw alternative.Error("expected alternative slot types to be strings"));
+                slots.Add(new SlotDefinition(
+                    Required(slot, "type"),
+                    alternatives,
+                    JsonRead.Int32(slot, "id", type) ?? throw slot.Error($"expected a slot of {type} to have an \"id\""),
+                    Required(slot, "name"),
+                    JsonRead.String(slot, "shaderName", type) ?? Required(slot, "name"),
+                    direction == "input" ? SlotDirection.Input : SlotDirection.Output,
+                    (StageCapability)(JsonRead.Int32(slot, "stage", type) ?? 3),
+                    JsonRead.Boolean(slot, "hidden", type) ?? false,
+                    JsonRead.Object(slot, "fields", type) ?? new JsonObject()));
+            }
+            return slots;
         }
 
         private static string Required(JsonObject owner, string key) =>
@@ -103,10 +123,20 @@ namespace Polimi.ShaderEvo.Core.Catalog
 
         private static NodeCatalog LoadEmbedded()
         {
-            using var stream = typeof(NodeCatalog).Assembly.GetManifestResourceStream(ResourceName)
-                ?? throw new InvalidOperationException("The node catalog is not embedded in this build; load Editor/Core/Catalog/nodes.json from the package with NodeCatalog.Load.");
-            using var reader = new StreamReader(stream);
-            return Parse(reader.ReadToEnd(), ResourceName);
+            using var stream = typeof(NodeCatalog).Assembly.GetManifestResourceStream(ResourceName);
+            if (stream != null)
+            {
+                using var reader = new StreamReader(stream);
+                return Parse(reader.ReadToEnd(), ResourceName);
+            }
+            // Inside Unity, which does not embed resources: the editor resolves "Packages/<name>/..."
+            // to the package's folder wherever it is installed (embedded, local or git package cache).
+            string path = Path.GetFullPath(PackagePath);
+            if (!File.Exists(path))
+                throw new InvalidOperationException($"The node catalog is neither embedded in this build nor found at {PackagePath} ({path}).");
+            return Load(path);
         }
+
+        private const string PackagePath = "Packages/com.polimi.shaderevo/Editor/Core/Catalog/nodes.json";
     }
 }

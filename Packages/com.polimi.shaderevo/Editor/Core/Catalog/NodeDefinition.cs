@@ -8,8 +8,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
     {
         internal NodeDefinition(string typeName, string title, string category, int version, IReadOnlyList<string> synonyms,
             bool previewExpanded, int precision, int previewMode, IReadOnlyList<SlotDefinition> slots,
-            IReadOnlyList<SettingDefinition> settings, JsonObject fields)
+            IReadOnlyList<SlotVariant> slotVariants, IReadOnlyList<SettingDefinition> settings, JsonObject fields)
         {
+            SlotVariants = slotVariants;
             TypeName = typeName;
             Title = title;
             Category = category;
@@ -52,6 +53,25 @@ namespace Polimi.ShaderEvo.Core.Catalog
 
         /// <summary>Slots in the order Unity writes them.</summary>
         public IReadOnlyList<SlotDefinition> Slots { get; }
+
+        /// <summary>Other slot layouts, chosen by settings; the first that matches a node applies.</summary>
+        public IReadOnlyList<SlotVariant> SlotVariants { get; }
+
+        /// <summary>The slots a node with JSON <paramref name="node"/> should have, given its settings.</summary>
+        public IReadOnlyList<SlotDefinition> SlotsFor(JsonObject node)
+        {
+            foreach (var variant in SlotVariants)
+                if (variant.Matches(node)) return variant.Slots;
+            return Slots;
+        }
+
+        /// <summary>The member of <paramref name="json"/> at <paramref name="path"/> (a name, or a dotted path such as <c>m_Conversion.from</c>), or null.</summary>
+        public static JsonNode? At(JsonObject json, string path)
+        {
+            JsonNode? node = json;
+            foreach (var part in path.Split('.')) node = (node as JsonObject)?[part];
+            return node;
+        }
 
         /// <summary>User-changeable settings.</summary>
         public IReadOnlyList<SettingDefinition> Settings { get; }

@@ -22,14 +22,36 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 PreviewMode = definition.PreviewMode,
             };
             spec.Synonyms.AddRange(definition.Synonyms);
-            foreach (var slot in definition.Slots)
-            {
-                var slotSpec = new SlotSpec(slot.TypeName, slot.Id, slot.Name, slot.Direction, slot.ShaderName, slot.Stage) { Hidden = slot.Hidden };
-                foreach (var field in slot.Fields.Members) slotSpec.Fields.Add(new KeyValuePair<string, JsonNode>(field.Key, Fresh(field.Value)));
-                spec.Slots.Add(slotSpec);
-            }
+            spec.Slots.AddRange(SlotSpecs(definition.Slots));
             foreach (var field in definition.Fields.Members) spec.Settings.Add(new KeyValuePair<string, JsonNode>(field.Key, Fresh(field.Value)));
             return spec;
+        }
+
+        /// <summary>Specs of fresh slots as the catalog describes them.</summary>
+        public static List<SlotSpec> SlotSpecs(IReadOnlyList<SlotDefinition> slots)
+        {
+            var specs = new List<SlotSpec>();
+            foreach (var slot in slots)
+            {
+                var spec = new SlotSpec(slot.TypeName, slot.Id, slot.Name, slot.Direction, slot.ShaderName, slot.Stage) { Hidden = slot.Hidden };
+                foreach (var field in slot.Fields.Members) spec.Fields.Add(new KeyValuePair<string, JsonNode>(field.Key, Fresh(field.Value)));
+                specs.Add(spec);
+            }
+            return specs;
+        }
+
+        /// <summary>
+        /// Rebuilds the slots of every catalog-type node of <paramref name="document"/> from the
+        /// catalog, as Unity does from the nodes' code when it loads a graph: after this, slots have
+        /// the ids, classes, names and defaults of the current Shader Graph.
+        /// </summary>
+        public static void RebuildSlots(GraphDocument document, NodeCatalog catalog)
+        {
+            foreach (var node in new List<GraphNode>(document.Nodes))
+            {
+                var definition = catalog.Find(node.TypeName);
+                if (definition != null) document.SetSlots(node, SlotSpecs(definition.SlotsFor(node.Json)));
+            }
         }
 
         /// <summary>Adds a node of <paramref name="definition"/> at (<paramref name="x"/>, <paramref name="y"/>) to <paramref name="document"/>.</summary>

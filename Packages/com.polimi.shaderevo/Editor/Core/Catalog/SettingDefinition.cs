@@ -14,7 +14,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
             Labels = labels;
         }
 
-        /// <summary>The JSON member name (e.g. <c>m_BlendMode</c>).</summary>
+        /// <summary>The JSON member (e.g. <c>m_BlendMode</c>), or a dotted path into a nested one (<c>m_Conversion.from</c>).</summary>
         public string Name { get; }
 
         /// <summary>A fresh node's value.</summary>

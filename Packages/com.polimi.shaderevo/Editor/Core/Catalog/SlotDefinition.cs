@@ -1,3 +1,4 @@
+using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
 
@@ -6,8 +7,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
     /// <summary>A slot of a catalog node type, as a fresh node of that type has it.</summary>
     public sealed class SlotDefinition
     {
-        internal SlotDefinition(string typeName, int id, string name, string shaderName, SlotDirection direction, StageCapability stage, bool hidden, JsonObject fields)
+        internal SlotDefinition(string typeName, IReadOnlyList<string> alternativeTypeNames, int id, string name, string shaderName, SlotDirection direction, StageCapability stage, bool hidden, JsonObject fields)
         {
+            AlternativeTypeNames = alternativeTypeNames;
             TypeName = typeName;
             Id = id;
             Name = name;
@@ -20,6 +22,21 @@ namespace Polimi.ShaderEvo.Core.Catalog
 
         /// <summary>The slot class's full name.</summary>
         public string TypeName { get; }
+
+        /// <summary>
+        /// Other classes the slot takes depending on a setting (Swizzle's output follows its mask
+        /// length); empty for slots of one class.
+        /// </summary>
+        public IReadOnlyList<string> AlternativeTypeNames { get; }
+
+        /// <summary>Whether <paramref name="typeName"/> is a class this slot can have.</summary>
+        public bool Allows(string typeName)
+        {
+            if (typeName == TypeName) return true;
+            foreach (var alternative in AlternativeTypeNames)
+                if (alternative == typeName) return true;
+            return false;
+        }
 
         /// <summary>The slot id within the node.</summary>
         public int Id { get; }

@@ -264,6 +264,32 @@ namespace Polimi.ShaderEvo.Core.Graph
             return node;
         }
 
+        /// <summary>
+        /// Rebuilds a node's slots to match <paramref name="slots"/>, the way Unity rebuilds them from
+        /// the node's code on load (multi-JSON only): matching slots keep their object and value,
+        /// retyped ones get a new object, missing ones are added, and slots not listed are removed
+        /// together with their edges.
+        /// </summary>
+        public void SetSlots(GraphNode node, IReadOnlyList<SlotSpec> slots)
+        {
+            RequireOwn(node);
+            var layout = RequireMulti("rebuild slots");
+            foreach (var slot in node.Slots)
+            {
+                bool kept = false;
+                foreach (var spec in slots) kept |= spec.SlotId == slot.SlotId;
+                if (kept) continue;
+                foreach (var edge in edges.FindAll(e => e.Input.Equals(slot.Reference) || e.Output.Equals(slot.Reference))) Disconnect(edge);
+            }
+            var before = new List<GraphSlot>(node.Slots);
+            var after = layout.SetSlots(node, slots);
+            foreach (var slot in before)
+                if (!after.Contains(slot)) objects.Remove(slot.Id);
+            foreach (var slot in after)
+                if (!before.Contains(slot)) Register(slot);
+            node.ReplaceSlotViews(after);
+        }
+
         /// <summary>Removes a node, its slots, every edge touching it, and its place in a context's stack.</summary>
         public void RemoveNode(GraphNode node)
         {

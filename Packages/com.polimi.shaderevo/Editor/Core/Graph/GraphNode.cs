@@ -129,7 +129,11 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         internal void AddSlot(GraphSlot slot) => slots.Add(slot);
 
-        internal void RemoveSlotView(GraphSlot slot) => slots.Remove(slot);
+        internal void ReplaceSlotViews(List<GraphSlot> replacement)
+        {
+            slots.Clear();
+            slots.AddRange(replacement);
+        }
 
         private JsonObject? PositionObject()
         {

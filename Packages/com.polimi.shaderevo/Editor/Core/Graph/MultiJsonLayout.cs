@@ -260,16 +260,8 @@ namespace Polimi.ShaderEvo.Core.Graph
             foreach (var slot in spec.Slots)
             {
                 string slotId = document.Ids.NewObjectId();
-                var json = Header(slot.TypeName, slotId, 0);
-                json.Set("m_Id", JsonNumber.FromInteger(slot.SlotId));
-                json.Set("m_DisplayName", new JsonString(slot.DisplayName));
-                json.Set("m_SlotType", JsonNumber.FromInteger((int)slot.Direction));
-                json.Set("m_Hidden", JsonLiteral.FromBoolean(slot.Hidden));
-                json.Set("m_ShaderOutputName", new JsonString(slot.ShaderOutputName));
-                json.Set("m_StageCapability", JsonNumber.FromInteger((int)slot.Stage));
-                foreach (var field in slot.Fields) json.Set(field.Key, field.Value);
                 slotRefs.Add(Reference(slotId));
-                slotJsons.Add((json, slotId, slot));
+                slotJsons.Add((SlotJson(slot, slotId), slotId, slot));
             }
             var node = Header(spec.TypeName, id, spec.SgVersion ?? SgVersions.Latest(spec.TypeName));
             node.Set("m_Group", Reference(""));
@@ -308,6 +300,73 @@ namespace Polimi.ShaderEvo.Core.Graph
                 context.AddBlock(model);
             }
             return model;
+        }
+
+        /// <summary>
+        /// Gives <paramref name="node"/> exactly the slots <paramref name="specs"/> describe, as Unity does
+        /// when it rebuilds a node's slots from code on load: a slot with the same id and class keeps
+        /// its object and value, with its name and default refreshed; one of another class is
+        /// replaced by a new object that takes over the value when its shape fits; missing slots are
+        /// added and the rest removed. Returns the node's slots in order.
+        /// </summary>
+        public List<GraphSlot> SetSlots(GraphNode node, IReadOnlyList<SlotSpec> specs)
+        {
+            var document = Document;
+            var old = new List<GraphSlot>(node.Slots);
+            var result = new List<GraphSlot>();
+            var references = new JsonArray();
+            foreach (var spec in specs)
+            {
+                var existing = old.Find(s => s.SlotId == spec.SlotId);
+                if (existing != null) old.Remove(existing);
+                if (existing != null && existing.TypeName == spec.TypeName)
+                {
+                    if (existing.DisplayName != spec.DisplayName) existing.Json.Set("m_DisplayName", new JsonString(spec.DisplayName));
+                    foreach (var field in spec.Fields)
+                        if (field.Key == "m_DefaultValue" && existing.Json["m_DefaultValue"]?.ToString() != field.Value.ToString())
+                            existing.Json.Set("m_DefaultValue", field.Value);
+                    references.Add(Reference(existing.Id));
+                    result.Add(existing);
+                    continue;
+                }
+                string slotId = document.Ids.NewObjectId();
+                var json = SlotJson(spec, slotId);
+                if (existing?.Value != null && json["m_Value"] is JsonNode fresh && SameShape(existing.Value, fresh))
+                    json.Set("m_Value", existing.Value.Clone());
+                if (existing != null) chunks.RemoveAll(c => c.Id == existing.Id);
+                AddChunk(json, slotId, spec.TypeName);
+                references.Add(Reference(slotId));
+                result.Add(new GraphSlot(document, node, json, slotId, spec.TypeName));
+            }
+            foreach (var removed in old) chunks.RemoveAll(c => c.Id == removed.Id);
+            if (old.Count > 0) reordered = true;
+            if ((node.Json["m_Slots"] as JsonArray)?.ToString() != references.ToString()) node.Json.Set("m_Slots", references);
+            return result;
+        }
+
+        private static bool SameShape(JsonNode a, JsonNode b)
+        {
+            if (a.Kind != b.Kind && !(IsBoolean(a) && IsBoolean(b))) return false;
+            if (!(a is JsonObject x) || !(b is JsonObject y)) return true;
+            if (x.Count != y.Count) return false;
+            for (int i = 0; i < x.Count; i++)
+                if (x.Members[i].Key != y.Members[i].Key) return false;
+            return true;
+        }
+
+        private static bool IsBoolean(JsonNode node) => node.Kind == JsonKind.True || node.Kind == JsonKind.False;
+
+        private static JsonObject SlotJson(SlotSpec slot, string slotId)
+        {
+            var json = Header(slot.TypeName, slotId, 0);
+            json.Set("m_Id", JsonNumber.FromInteger(slot.SlotId));
+            json.Set("m_DisplayName", new JsonString(slot.DisplayName));
+            json.Set("m_SlotType", JsonNumber.FromInteger((int)slot.Direction));
+            json.Set("m_Hidden", JsonLiteral.FromBoolean(slot.Hidden));
+            json.Set("m_ShaderOutputName", new JsonString(slot.ShaderOutputName));
+            json.Set("m_StageCapability", JsonNumber.FromInteger((int)slot.Stage));
+            foreach (var field in slot.Fields) json.Set(field.Key, field.Value);
+            return json;
         }
 
         public ShaderInput AddProperty(PropertySpec spec, string referenceName)

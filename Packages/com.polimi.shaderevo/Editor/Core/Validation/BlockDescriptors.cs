@@ -27,9 +27,9 @@ namespace Polimi.ShaderEvo.Core.Validation
         {
             ["UniversalLitSubTarget"] = Concat(LitSurface, "SurfaceDescription.CoatMask", "SurfaceDescription.CoatSmoothness"),
             ["UniversalUnlitSubTarget"] = UnlitSurface,
-            ["UniversalSpriteLitSubTarget"] = Concat(UnlitSurface, "SurfaceDescription.SpriteMask", "SurfaceDescription.NormalTS"),
-            ["UniversalSpriteUnlitSubTarget"] = UnlitSurface,
-            ["UniversalSpriteCustomLitSubTarget"] = Concat(UnlitSurface, "SurfaceDescription.SpriteMask", "SurfaceDescription.NormalTS"),
+            ["UniversalSpriteLitSubTarget"] = Concat(UnlitSurface, "SurfaceDescription.SpriteColor", "SurfaceDescription.SpriteMask", "SurfaceDescription.NormalTS"),
+            ["UniversalSpriteUnlitSubTarget"] = Concat(UnlitSurface, "SurfaceDescription.SpriteColor"),
+            ["UniversalSpriteCustomLitSubTarget"] = Concat(UnlitSurface, "SurfaceDescription.SpriteColor", "SurfaceDescription.SpriteMask", "SurfaceDescription.NormalTS"),
             ["UniversalFullscreenSubTarget"] = UnlitSurface,
             ["BuiltInLitSubTarget"] = LitSurface,
             ["BuiltInUnlitSubTarget"] = UnlitSurface,

@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Graph;
 
 namespace Polimi.ShaderEvo.Core.Validation
@@ -22,7 +23,8 @@ namespace Polimi.ShaderEvo.Core.Validation
                 if (definition == null) continue;
                 bool current = document.Format == DocumentFormat.MultiJson && node.Json["m_DismissedVersion"] != null;
                 var severity = current ? DiagnosticSeverity.Error : DiagnosticSeverity.Warning;
-                foreach (var expected in definition.Slots)
+                var slots = definition.SlotsFor(node.Json);
+                foreach (var expected in slots)
                 {
                     var slot = node.FindSlot(expected.Id);
                     if (slot == null)
@@ -32,17 +34,24 @@ namespace Polimi.ShaderEvo.Core.Validation
                     }
                     if (slot.Direction != expected.Direction)
                         problems.Add(new GraphDiagnostic(DiagnosticSeverity.Error, node.Id, $"slot {slot.SlotId} of the {definition.Title} node is an {Word(slot.Direction)}, expected an {Word(expected.Direction)}"));
-                    else if (Short(slot.TypeName) != Short(expected.TypeName))
+                    else if (!expected.Allows(slot.TypeName))
                         problems.Add(new GraphDiagnostic(severity, node.Id, $"slot {expected.Name} ({expected.Id}) of the {definition.Title} node is a {Short(slot.TypeName)}, expected a {Short(expected.TypeName)}"));
                 }
                 foreach (var slot in node.Slots)
                 {
-                    if (definition.FindSlot(slot.SlotId) != null) continue;
+                    if (Find(slots, slot.SlotId) != null) continue;
                     bool used = document.EdgeInto(slot.Reference) != null || document.EdgesFrom(slot.Reference).Count > 0;
                     problems.Add(new GraphDiagnostic(used ? DiagnosticSeverity.Error : severity, node.Id,
                         $"the {definition.Title} node has a slot {slot.DisplayName} ({slot.SlotId}) its code does not create" + (used ? "; Unity deletes it and its edges" : "")));
                 }
             }
+        }
+
+        private static SlotDefinition? Find(IReadOnlyList<SlotDefinition> slots, int id)
+        {
+            foreach (var slot in slots)
+                if (slot.Id == id) return slot;
+            return null;
         }
 
         private static string Word(SlotDirection direction) => direction == SlotDirection.Input ? "input" : "output";

@@ -20,6 +20,10 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
         private static readonly Lazy<List<(string File, GraphDocument Document)>> Documents = new Lazy<List<(string, GraphDocument)>>(() =>
             Corpus.RelativeFiles().Select(f => (f, GraphDocument.Load(Corpus.PathOf(f)))).Where(d => d.Item2.Format == DocumentFormat.MultiJson).ToList());
 
+        /// <summary>Files saved by Unity 2022.3 (Shader Graph 14), the shape new nodes must have (Unity 6 adds members).</summary>
+        private static readonly Lazy<HashSet<string>> Unity2022 = new Lazy<HashSet<string>>(() =>
+            new HashSet<string>(Corpus.Manifest().Where(r => r.Value["project_unity_version"].StartsWith("2022.3") && !r.Value["source"].Contains("Tuanjie")).Select(r => r.Key)));
+
         private static bool IsShaderGraph14(GraphNode node) => node.Json["m_DismissedVersion"] != null;
 
         [Test]
@@ -53,19 +57,20 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
                     var definition = Catalog.Find(node.TypeName);
                     if (definition == null) continue;
                     checkedNodes++;
+                    var slots = definition.SlotsFor(node.Json);
                     foreach (var slot in node.Slots)
                     {
-                        var expected = definition.FindSlot(slot.SlotId);
+                        var expected = slots.FirstOrDefault(s => s.Id == slot.SlotId);
                         if (expected == null)
                         {
                             if (IsShaderGraph14(node)) problems.Add($"{file}: {node} has slot {slot.SlotId} the catalog lacks");
                             continue;
                         }
                         if (expected.Direction != slot.Direction) problems.Add($"{file}: {node} slot {slot.SlotId} direction");
-                        if (expected.TypeName != slot.TypeName) problems.Add($"{file}: {node} slot {slot.SlotId} is {slot.TypeName}, catalog {expected.TypeName}");
+                        if (!expected.Allows(slot.TypeName)) problems.Add($"{file}: {node} slot {slot.SlotId} is {slot.TypeName}, catalog {expected.TypeName}");
                     }
                     if (IsShaderGraph14(node))
-                        foreach (var expected in definition.Slots)
+                        foreach (var expected in slots)
                             if (node.FindSlot(expected.Id) == null) problems.Add($"{file}: {node} lacks slot {expected.Id}");
                 }
             }
@@ -81,7 +86,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             var problems = new List<string>();
             foreach (var definition in Catalog.Nodes)
             {
-                var unity = Documents.Value.SelectMany(d => d.Document.Nodes)
+                var unity = Documents.Value.Where(d => Unity2022.Value.Contains(d.File)).SelectMany(d => d.Document.Nodes)
                     .FirstOrDefault(n => n.TypeName == definition.TypeName && IsShaderGraph14(n) && n.SgVersion == definition.Version);
                 if (unity == null) continue;
                 var made = NodeFactory.Create(host, definition, 0, 0);
@@ -128,7 +133,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
                 foreach (var setting in definition.Settings)
                 {
                     Assert.That(setting.Values.Select(v => v.ToString()), Does.Contain(setting.Default.ToString()), $"{definition} {setting.Name}");
-                    Assert.That(definition.Fields[setting.Name], Is.Not.Null, $"{definition} {setting.Name} is one of its fields");
+                    Assert.That(NodeDefinition.At(definition.Fields, setting.Name), Is.Not.Null, $"{definition} {setting.Name} is one of its fields");
                     Assert.That(setting.Labels.Count == 0 || setting.Labels.Count == setting.Values.Count, Is.True, $"{definition} {setting.Name} labels");
                 }
         }

@@ -20,7 +20,10 @@ namespace Polimi.ShaderEvo.Core.Tests.Validation
         private const string Hologram = "github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph";
         private static readonly GraphValidator Validator = new GraphValidator(NodeCatalog.Default);
 
-        private static GraphDocument Load() => GraphDocument.Load(Corpus.PathOf(Hologram));
+        // Saved by Unity 2022.3 (Shader Graph 14), where slots that differ from the node's code are errors.
+        private const string IntersectionGlow = "github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph";
+
+        private static GraphDocument Load(string seed = Hologram) => GraphDocument.Load(Corpus.PathOf(seed));
 
         private static GraphDocument Reread(GraphDocument document) => GraphDocument.Parse(document.ToText(), document.FilePath);
 
@@ -121,7 +124,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Validation
         [Test]
         public void MissingSlot()
         {
-            var document = Load();
+            var document = Load(IntersectionGlow);
             var add = First(document, "AddNode");
             var slotRefs = (JsonArray)add.Json["m_Slots"]!;
             slotRefs.RemoveAt(1);
@@ -132,7 +135,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Validation
         [Test]
         public void ExtraSlot()
         {
-            var document = Load();
+            var document = Load(IntersectionGlow);
             var one = First(document, "OneMinusNode");
             var extra = one.Slots[0].Json.Clone() as JsonObject;
             extra!.Set("m_ObjectId", new JsonString("fedcba9876543210fedcba9876543210")).Set("m_Id", JsonNumber.FromInteger(7));
@@ -145,11 +148,22 @@ namespace Polimi.ShaderEvo.Core.Tests.Validation
         [Test]
         public void WrongSlotType()
         {
-            var document = Load();
+            var document = Load(IntersectionGlow);
             var add = First(document, "AddNode");
             add.FindSlot(0)!.Json.Set("m_Type", new JsonString("UnityEditor.ShaderGraph.Vector1MaterialSlot"));
             var error = SingleError(Reread(document), "is a Vector1MaterialSlot, expected a DynamicVectorMaterialSlot");
             Assert.That(error.ObjectId, Is.EqualTo(add.Id));
+        }
+
+        [Test]
+        public void SlotDifferencesInOlderFilesAreWarnings()
+        {
+            // Hologram was saved before Shader Graph 14: Unity rebuilds such slots on load.
+            var document = Load();
+            var add = First(document, "AddNode");
+            add.FindSlot(0)!.Json.Set("m_Type", new JsonString("UnityEditor.ShaderGraph.Vector1MaterialSlot"));
+            var problems = Validator.Validate(Reread(document)).Where(d => d.Message.Contains("expected a DynamicVectorMaterialSlot")).ToList();
+            Assert.That(problems.Select(p => p.Severity), Is.EqualTo(new[] { DiagnosticSeverity.Warning }));
         }
 
         [Test]

@@ -1,0 +1,1196 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Text;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Upgrade
+{
+    /// <summary>
+    /// Turns a legacy (Shader Graph 8 and older, single-JSON) document into a multi-JSON document
+    /// the way Unity's importer does when it first opens such a file, written in the Shader Graph 14
+    /// (Unity 2022.3) layout:
+    /// <list type="bullet">
+    /// <item>nodes, slots and properties get Unity's deterministic name-based ids
+    /// (<see cref="NameBasedGuid"/>): node = (legacy node GUID, <c>"node"</c>), slot = (legacy node
+    /// GUID, the slot's <c>JSONnodeData</c>), property = (asset GUID, the property's <c>JSONnodeData</c>);
+    /// so they equal the ids Unity gives the same objects;</item>
+    /// <item>objects Unity gives random ids (the graph, keywords, groups, sticky notes, the category,
+    /// targets, sub-targets, block nodes and their slots) get ids drawn deterministically from the
+    /// graph namespace instead: <c>NameBasedGuid(namespace, name)</c> with the names <c>"GraphData"</c>,
+    /// <c>"CategoryData"</c>, <c>"keyword&lt;i&gt;"</c>, <c>"group&lt;i&gt;"</c>, <c>"stickynote&lt;i&gt;"</c>,
+    /// <c>"target"</c>, <c>"subtarget"</c>, <c>"block/&lt;descriptor&gt;"</c>, <c>"blockslot/&lt;descriptor&gt;"</c>,
+    /// so the same input always gives the same file;</item>
+    /// <item>the master node becomes a target, a sub-target and block nodes in the vertex and
+    /// fragment contexts (Unity's block maps; edges into the master move to the blocks' slot 0,
+    /// master slot values are copied as Unity's <c>CopyValuesFrom</c> does); a sub-graph gets no
+    /// target and its <c>m_OutputNode</c> is the sub-graph output node;</item>
+    /// <item>properties get the current header and their automatic version upgrades
+    /// (<c>m_GPUInstanced</c> becomes the HLSL declaration override, Matrix properties are declared
+    /// global, sampler states lose their forced reference name, colors go from version 0 to 2 as in
+    /// Unity), keywords go to version 1, and <c>m_ConcretePrecision</c> becomes <c>m_GraphPrecision</c>.</item>
+    /// </list>
+    /// Nodes keep their own settings as the legacy JSON has them and are written as version 0, which
+    /// is what Unity has in memory before each node type's own upgrade runs; Unity finishes those
+    /// per-type upgrades (Swizzle masks, noise hashes, ...) when it loads the result.
+    /// </summary>
+    public static class LegacyUpgrader
+    {
+        /// <summary>
+        /// Upgrades <paramref name="legacy"/> (which must be unchanged since it was read) to a new
+        /// multi-JSON document with the same <see cref="GraphDocument.FilePath"/>.
+        /// <paramref name="assetGuid"/> is the asset GUID from the file's <c>.meta</c> (see
+        /// <see cref="ReadAssetGuid"/>); without one, property ids are derived from the file's text,
+        /// as Unity does. A master node that only HDRP can upgrade is refused with a
+        /// <see cref="ShaderGraphFormatException"/>.
+        /// </summary>
+        public static GraphDocument Upgrade(GraphDocument legacy, string? assetGuid, UpgradeTarget target = UpgradeTarget.Universal)
+        {
+            if (legacy == null) throw new ArgumentNullException(nameof(legacy));
+            if (legacy.Format != DocumentFormat.Legacy)
+                throw new ArgumentException($"{legacy.FilePath} is already a multi-JSON (Shader Graph 10+) document; only legacy documents are upgraded.", nameof(legacy));
+            string text = new Conversion(legacy, assetGuid, target).Run();
+            var upgraded = GraphDocument.Parse(text, legacy.FilePath);
+            // Unity then rebuilds every node's slots from code when it loads the result; doing the
+            // same here makes the file match the current Shader Graph. New slot ids are drawn from
+            // the graph's namespace, so an upgrade is reproducible.
+            var seed = GraphNamespace(assetGuid, legacy.ToText()).ToByteArray();
+            upgraded.Ids = new SeededIdSource(BitConverter.ToInt32(seed, 0) ^ BitConverter.ToInt32(seed, 4));
+            NodeFactory.RebuildSlots(upgraded, NodeCatalog.Default);
+            return GraphDocument.Parse(upgraded.ToText(), legacy.FilePath);
+        }
+
+        /// <summary>
+        /// Reads <paramref name="path"/> and upgrades it, taking the asset GUID from
+        /// <c>&lt;path&gt;.meta</c> when that file exists.
+        /// </summary>
+        public static GraphDocument UpgradeFile(string path, UpgradeTarget target = UpgradeTarget.Universal)
+        {
+            if (path == null) throw new ArgumentNullException(nameof(path));
+            var legacy = GraphDocument.Load(path);
+            string meta = path + ".meta";
+            return Upgrade(legacy, File.Exists(meta) ? ReadAssetGuid(meta) : null, target);
+        }
+
+        /// <summary>The asset GUID of a Unity <c>.meta</c> file (its <c>guid:</c> line), or null when it has none.</summary>
+        public static string? ReadAssetGuid(string metaPath)
+        {
+            if (metaPath == null) throw new ArgumentNullException(nameof(metaPath));
+            foreach (string line in File.ReadAllLines(metaPath))
+            {
+                string trimmed = line.Trim();
+                if (!trimmed.StartsWith("guid:", StringComparison.Ordinal)) continue;
+                string value = trimmed.Substring("guid:".Length).Trim();
+                return value.Length == 0 ? null : value;
+            }
+            return null;
+        }
+
+        /// <summary>
+        /// The namespace Unity derives property ids from: the asset GUID when it parses as a GUID,
+        /// else the name-based id of the graph's JSON (as Unity's reader cuts it from
+        /// <paramref name="fileText"/>) in the empty namespace.
+        /// </summary>
+        public static Guid GraphNamespace(string? assetGuid, string fileText)
+        {
+            if (fileText == null) throw new ArgumentNullException(nameof(fileText));
+            return Guid.TryParse(assetGuid ?? "", out var parsed) ? parsed : NameBasedGuid.Create(Guid.Empty, RootChunk(fileText));
+        }
+
+        /// <summary>
+        /// The first object of a file as Unity's multi-JSON reader cuts it (from the first <c>{</c> to
+        /// the first blank line, else to the last <c>}</c>): the JSON a legacy graph is hashed as.
+        /// </summary>
+        internal static string RootChunk(string text)
+        {
+            int begin = text.IndexOf('{');
+            if (begin < 0) return "";
+            int end = text.IndexOf("\n\n", begin, StringComparison.Ordinal);
+            if (end < 0)
+            {
+                end = text.IndexOf("\n\r\n", begin, StringComparison.Ordinal);
+                if (end < 0) end = text.LastIndexOf('}') + 1;
+            }
+            return text.Substring(begin, end - begin);
+        }
+
+        /// <summary>
+        /// Unity's <c>GuidEncoder.Encode</c>: the hex of the (Mono, non-randomized) string hash of the
+        /// GUID's base64 form, used in old default reference names such as <c>Vector1_B5CAF387</c>.
+        /// </summary>
+        internal static string EncodeGuid(Guid guid)
+        {
+            string text = Convert.ToBase64String(guid.ToByteArray());
+            int hash1 = 5381;
+            int hash2 = hash1;
+            unchecked
+            {
+                for (int i = 0; i < text.Length; i += 2)
+                {
+                    hash1 = ((hash1 << 5) + hash1) ^ text[i];
+                    if (i + 1 >= text.Length) break;
+                    hash2 = ((hash2 << 5) + hash2) ^ text[i + 1];
+                }
+                return (hash1 + hash2 * 1566083941).ToString("X", CultureInfo.InvariantCulture);
+            }
+        }
+
+        // ---- names and tables ----
+
+        private const string GraphDataType = "UnityEditor.ShaderGraph.GraphData";
+        private const string BlockNodeType = "UnityEditor.ShaderGraph.BlockNode";
+        private const string CategoryType = "UnityEditor.ShaderGraph.CategoryData";
+        private const string GroupType = "UnityEditor.ShaderGraph.GroupData";
+        private const string StickyNoteType = "UnityEditor.ShaderGraph.StickyNoteData";
+        private const string KeywordType = "UnityEditor.ShaderGraph.ShaderKeyword";
+        private const string UniversalTargetType = "UnityEditor.Rendering.Universal.ShaderGraph.UniversalTarget";
+        private const string UniversalNamespace = "UnityEditor.Rendering.Universal.ShaderGraph.";
+        private const string BuiltInTargetType = "UnityEditor.Rendering.BuiltIn.ShaderGraph.BuiltInTarget";
+        private const string BuiltInNamespace = "UnityEditor.Rendering.BuiltIn.ShaderGraph.";
+        private const string VfxTargetType = "UnityEditor.ShaderGraph.VFXTarget";
+
+        /// <summary>Unity's <c>[FormerName]</c> aliases that apply to legacy files.</summary>
+        private static readonly Dictionary<string, string> FormerNames = new Dictionary<string, string>(StringComparer.Ordinal)
+        {
+            ["UnityEditor.ShaderGraph.BooleanShaderProperty"] = "UnityEditor.ShaderGraph.Internal.BooleanShaderProperty",
+            ["UnityEditor.ShaderGraph.ColorShaderProperty"] = "UnityEditor.ShaderGraph.Internal.ColorShaderProperty",
+            ["UnityEditor.ShaderGraph.CubemapShaderProperty"] = "UnityEditor.ShaderGraph.Internal.CubemapShaderProperty",
+            ["UnityEditor.ShaderGraph.Texture2DArrayShaderProperty"] = "UnityEditor.ShaderGraph.Internal.Texture2DArrayShaderProperty",
+            ["UnityEditor.ShaderGraph.TextureShaderProperty"] = "UnityEditor.ShaderGraph.Internal.Texture2DShaderProperty",
+            ["UnityEditor.ShaderGraph.Texture3DShaderProperty"] = "UnityEditor.ShaderGraph.Internal.Texture3DShaderProperty",
+            ["UnityEditor.ShaderGraph.FloatShaderProperty"] = "UnityEditor.ShaderGraph.Internal.Vector1ShaderProperty",
+            ["UnityEditor.ShaderGraph.Vector1ShaderProperty"] = "UnityEditor.ShaderGraph.Internal.Vector1ShaderProperty",
+            ["UnityEditor.ShaderGraph.Vector2ShaderProperty"] = "UnityEditor.ShaderGraph.Internal.Vector2ShaderProperty",
+            ["UnityEditor.ShaderGraph.Vector3ShaderProperty"] = "UnityEditor.ShaderGraph.Internal.Vector3ShaderProperty",
+            ["UnityEditor.ShaderGraph.Vector4ShaderProperty"] = "UnityEditor.ShaderGraph.Internal.Vector4ShaderProperty",
+            ["UnityEditor.ShaderGraph.BlendNormalRNM"] = "UnityEditor.ShaderGraph.NormalBlendNode",
+            ["UnityEditor.ShaderGraph.NormalCreateNode"] = "UnityEditor.ShaderGraph.NormalFromTextureNode",
+            ["UnityEngine.MaterialGraph.NormalNode"] = "UnityEditor.ShaderGraph.NormalVectorNode",
+            ["UnityEngine.MaterialGraph.WorldPosNode"] = "UnityEditor.ShaderGraph.PositionNode",
+            ["UnityEngine.MaterialGraph.ViewDirectionNode"] = "UnityEditor.ShaderGraph.ViewDirectionNode",
+            ["UnityEditor.ShaderGraph.BakedGAbstractMaterialNode"] = "UnityEditor.ShaderGraph.BakedGINode",
+            ["UnityEditor.ShaderGraph.LightProbeNode"] = "UnityEditor.ShaderGraph.BakedGINode",
+            ["UnityEditor.ShaderGraph.CubemapNode"] = "UnityEditor.ShaderGraph.SampleCubemapNode",
+            ["UnityEditor.ShaderGraph.Texture2DNode"] = "UnityEditor.ShaderGraph.SampleTexture2DNode",
+            ["UnityEditor.ShaderGraph.VoronoAbstractMaterialNode"] = "UnityEditor.ShaderGraph.VoronoiNode",
+            ["UnityEditor.Experimental.Rendering.HDPipeline.ParallaxOcclusionMappingNode"] = "UnityEditor.ShaderGraph.ParallaxOcclusionMappingNode",
+            ["UnityEditor.Rendering.HighDefinition.ParallaxOcclusionMappingNode"] = "UnityEditor.ShaderGraph.ParallaxOcclusionMappingNode",
+        };
+
+        /// <summary>The current type name of a legacy type name (former names, then the 2018 namespace renames).</summary>
+        internal static string CurrentTypeName(string legacyType)
+        {
+            if (FormerNames.TryGetValue(legacyType, out var renamed)) return renamed;
+            string type = legacyType.Replace("UnityEngine.MaterialGraph", "UnityEditor.ShaderGraph").Replace("UnityEngine.Graphing", "UnityEditor.Graphing");
+            return FormerNames.TryGetValue(type, out renamed) ? renamed : type;
+        }
+
+        private static string ShortName(string type) => type.Substring(type.LastIndexOf('.') + 1);
+
+        /// <summary>Node types whose constructor sets <c>m_PreviewMode</c> to Preview3D (2).</summary>
+        private static readonly HashSet<string> Preview3DNodes = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "UnityEditor.ShaderGraph.PositionNode", "UnityEditor.ShaderGraph.NormalVectorNode", "UnityEditor.ShaderGraph.TangentVectorNode",
+            "UnityEditor.ShaderGraph.BitangentVectorNode", "UnityEditor.ShaderGraph.ViewDirectionNode", "UnityEditor.ShaderGraph.FresnelNode",
+            "UnityEditor.ShaderGraph.TriplanarNode", "UnityEditor.ShaderGraph.VertexColorNode", "UnityEditor.ShaderGraph.SampleCubemapNode",
+            "UnityEditor.ShaderGraph.SampleRawCubemapNode",
+        };
+
+        /// <summary>Members of a legacy node that the current format stores elsewhere or not at all.</summary>
+        private static readonly HashSet<string> LegacyNodeMembers = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "m_GuidSerialized", "m_GroupGuidSerialized", "m_Name", "m_NodeVersion", "m_DrawState", "m_SerializableSlots",
+            "m_Precision", "m_PreviewExpanded", "m_CustomColors", "m_PropertyGuidSerialized", "m_KeywordGuidSerialized",
+            "m_SGVersion", "m_Type", "m_ObjectId", "m_Group", "m_Slots", "synonyms", "m_DismissedVersion", "m_PreviewMode",
+        };
+
+        /// <summary>Members every slot has (written first, in this order) or that the current format dropped.</summary>
+        private static readonly HashSet<string> LegacySlotMembers = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "m_Id", "m_DisplayName", "m_SlotType", "m_Priority", "m_Hidden", "m_ShaderOutputName", "m_StageCapability", "m_ShaderStage",
+            "m_SGVersion", "m_Type", "m_ObjectId",
+        };
+
+        /// <summary>Members of a legacy shader input written by the common header, or dropped.</summary>
+        private static readonly HashSet<string> LegacyInputMembers = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "m_Guid", "m_Name", "m_DefaultRefNameVersion", "m_RefNameGeneratedByDisplayName", "m_DefaultReferenceName",
+            "m_OverrideReferenceName", "m_GeneratePropertyBlock", "m_UseCustomSlotLabel", "m_CustomSlotLabel", "m_DismissedVersion",
+            "m_Precision", "overrideHLSLDeclaration", "hlslDeclarationOverride", "m_Hidden", "m_Value", "m_GPUInstanced",
+            "m_SGVersion", "m_Type", "m_ObjectId",
+        };
+
+        private delegate JsonNode? Default();
+
+        private static Default Zero => () => JsonNumber.FromFloat(0f);
+
+        private static Default Vector(int size) => () => VectorValue(size, 0f);
+
+        private static Default Integer(long value) => () => JsonNumber.FromInteger(value);
+
+        private static Default Boolean(bool value) => () => JsonLiteral.FromBoolean(value);
+
+        private static Default EmptyArray => () => new JsonArray();
+
+        private static Default Identity => () => MatrixValue(true);
+
+        private static Default ZeroMatrix => () => MatrixValue(false);
+
+        /// <summary>No default: the member is written only when the legacy slot has it.</summary>
+        private static readonly Default Absent = () => null;
+
+        private static KeyValuePair<string, Default> F(string name, Default value) => new KeyValuePair<string, Default>(name, value);
+
+        private static KeyValuePair<string, Default>[] Concat(KeyValuePair<string, Default>[] first, params KeyValuePair<string, Default>[] rest)
+        {
+            var all = new KeyValuePair<string, Default>[first.Length + rest.Length];
+            first.CopyTo(all, 0);
+            rest.CopyTo(all, first.Length);
+            return all;
+        }
+
+        private static readonly KeyValuePair<string, Default>[] Vector1Fields = { F("m_Value", Zero), F("m_DefaultValue", Zero), F("m_Labels", EmptyArray) };
+        private static readonly KeyValuePair<string, Default>[] Vector2Fields = { F("m_Value", Vector(2)), F("m_DefaultValue", Vector(2)), F("m_Labels", EmptyArray) };
+        private static readonly KeyValuePair<string, Default>[] Vector3Fields = { F("m_Value", Vector(3)), F("m_DefaultValue", Vector(3)), F("m_Labels", EmptyArray) };
+        private static readonly KeyValuePair<string, Default>[] Vector4Fields = { F("m_Value", Vector(4)), F("m_DefaultValue", Vector(4)), F("m_Labels", EmptyArray) };
+        private static readonly KeyValuePair<string, Default>[] SpaceFields = Concat(Vector3Fields, F("m_Space", Integer(2)));
+        private static readonly KeyValuePair<string, Default>[] BareFields = { F("m_BareResource", Boolean(false)) };
+
+        /// <summary>The serialized members of the current slot types after the common ones, in order, with the C# defaults.</summary>
+        private static readonly Dictionary<string, KeyValuePair<string, Default>[]> SlotFields = new Dictionary<string, KeyValuePair<string, Default>[]>(StringComparer.Ordinal)
+        {
+            ["Vector1MaterialSlot"] = Vector1Fields,
+            ["Vector2MaterialSlot"] = Vector2Fields,
+            ["Vector3MaterialSlot"] = Vector3Fields,
+            ["Vector4MaterialSlot"] = Vector4Fields,
+            ["ColorRGBMaterialSlot"] = Concat(Vector3Fields, F("m_ColorMode", Integer(0)), F("m_DefaultColor", () => ColorValue(0.5f, 0.5f, 0.5f, 1f))),
+            ["ColorRGBAMaterialSlot"] = Vector4Fields,
+            ["VertexColorMaterialSlot"] = Vector4Fields,
+            ["ScreenPositionMaterialSlot"] = Concat(Vector4Fields, F("m_ScreenSpaceType", Integer(0))),
+            ["UVMaterialSlot"] = Concat(Vector2Fields, F("m_Channel", Integer(0))),
+            ["PositionMaterialSlot"] = SpaceFields,
+            ["NormalMaterialSlot"] = SpaceFields,
+            ["TangentMaterialSlot"] = SpaceFields,
+            ["BitangentMaterialSlot"] = SpaceFields,
+            ["ViewDirectionMaterialSlot"] = SpaceFields,
+            ["DynamicVectorMaterialSlot"] = new[] { F("m_Value", Vector(4)), F("m_DefaultValue", Vector(4)) },
+            ["DynamicValueMaterialSlot"] = new[] { F("m_Value", ZeroMatrix), F("m_DefaultValue", Identity) },
+            ["DynamicMatrixMaterialSlot"] = new[] { F("m_Value", Identity), F("m_DefaultValue", Identity) },
+            ["Matrix2MaterialSlot"] = new[] { F("m_Value", Identity), F("m_DefaultValue", Identity) },
+            ["Matrix3MaterialSlot"] = new[] { F("m_Value", Identity), F("m_DefaultValue", Identity) },
+            ["Matrix4MaterialSlot"] = new[] { F("m_Value", Identity), F("m_DefaultValue", Identity) },
+            ["BooleanMaterialSlot"] = new[] { F("m_Value", Boolean(false)), F("m_DefaultValue", Boolean(false)) },
+            ["Texture2DMaterialSlot"] = BareFields,
+            ["Texture2DArrayMaterialSlot"] = BareFields,
+            ["Texture3DMaterialSlot"] = BareFields,
+            ["CubemapMaterialSlot"] = BareFields,
+            ["SamplerStateMaterialSlot"] = BareFields,
+            ["Texture2DInputMaterialSlot"] = Concat(BareFields, F("m_Texture", Absent), F("m_DefaultType", Integer(0))),
+            ["Texture2DArrayInputMaterialSlot"] = Concat(BareFields, F("m_TextureArray", Absent)),
+            ["Texture3DInputMaterialSlot"] = Concat(BareFields, F("m_Texture", Absent)),
+            ["CubemapInputMaterialSlot"] = Concat(BareFields, F("m_Cubemap", Absent)),
+            ["GradientInputMaterialSlot"] = new[] { F("m_Value", Absent), F("m_DefaultValue", Absent) },
+            ["GradientMaterialSlot"] = new KeyValuePair<string, Default>[0],
+            ["PropertyConnectionStateMaterialSlot"] = new KeyValuePair<string, Default>[0],
+        };
+
+        /// <summary>The members of the current property types after <c>m_Value</c>, in order, with the C# defaults.</summary>
+        private static readonly Dictionary<string, KeyValuePair<string, Default>[]> PropertyFields = new Dictionary<string, KeyValuePair<string, Default>[]>(StringComparer.Ordinal)
+        {
+            ["Vector1ShaderProperty"] = new[] { F("m_FloatType", Integer(0)), F("m_RangeValues", () => new JsonObject().Set("x", JsonNumber.FromFloat(0f)).Set("y", JsonNumber.FromFloat(1f))) },
+            ["Vector2ShaderProperty"] = new KeyValuePair<string, Default>[0],
+            ["Vector3ShaderProperty"] = new KeyValuePair<string, Default>[0],
+            ["Vector4ShaderProperty"] = new KeyValuePair<string, Default>[0],
+            ["ColorShaderProperty"] = new[] { F("isMainColor", Boolean(false)), F("m_ColorMode", Integer(0)) },
+            ["BooleanShaderProperty"] = new KeyValuePair<string, Default>[0],
+            ["Texture2DShaderProperty"] = new[] { F("isMainTexture", Boolean(false)), F("useTilingAndOffset", Boolean(false)), F("m_Modifiable", Boolean(true)), F("m_DefaultType", Integer(0)) },
+            ["Texture2DArrayShaderProperty"] = new[] { F("m_Modifiable", Boolean(true)) },
+            ["Texture3DShaderProperty"] = new[] { F("m_Modifiable", Boolean(true)) },
+            ["CubemapShaderProperty"] = new[] { F("m_Modifiable", Boolean(true)) },
+            ["GradientShaderProperty"] = new KeyValuePair<string, Default>[0],
+            ["Matrix2ShaderProperty"] = new KeyValuePair<string, Default>[0],
+            ["Matrix3ShaderProperty"] = new KeyValuePair<string, Default>[0],
+            ["Matrix4ShaderProperty"] = new KeyValuePair<string, Default>[0],
+            ["SamplerStateShaderProperty"] = new KeyValuePair<string, Default>[0],
+        };
+
+        /// <summary>The <c>ConcreteSlotValueType</c> name in a property's old default reference name.</summary>
+        private static readonly Dictionary<string, string> ConcreteValueTypes = new Dictionary<string, string>(StringComparer.Ordinal)
+        {
+            ["Vector1ShaderProperty"] = "Vector1", ["Vector2ShaderProperty"] = "Vector2", ["Vector3ShaderProperty"] = "Vector3",
+            ["Vector4ShaderProperty"] = "Vector4", ["ColorShaderProperty"] = "Color", ["BooleanShaderProperty"] = "Boolean",
+            ["Texture2DShaderProperty"] = "Texture2D", ["Texture2DArrayShaderProperty"] = "Texture2DArray",
+            ["Texture3DShaderProperty"] = "Texture3D", ["CubemapShaderProperty"] = "Cubemap", ["GradientShaderProperty"] = "Gradient",
+            ["Matrix2ShaderProperty"] = "Matrix2", ["Matrix3ShaderProperty"] = "Matrix3", ["Matrix4ShaderProperty"] = "Matrix4",
+            ["SamplerStateShaderProperty"] = "SamplerState", ["VirtualTextureShaderProperty"] = "VirtualTexture",
+        };
+
+        // ---- master nodes and blocks ----
+
+        private enum MasterKind { Pbr, Unlit, SpriteLit, SpriteUnlit, Vfx, Hdrp }
+
+        /// <summary>The legacy master node kind Unity's targets know (<c>IMasterNode1</c>), or null.</summary>
+        private static MasterKind? MasterKindOf(string currentType)
+        {
+            switch (currentType)
+            {
+                case "UnityEditor.ShaderGraph.PBRMasterNode": return MasterKind.Pbr;
+                case "UnityEditor.ShaderGraph.UnlitMasterNode": return MasterKind.Unlit;
+                case "UnityEditor.Experimental.Rendering.Universal.SpriteLitMasterNode": return MasterKind.SpriteLit;
+                case "UnityEditor.Experimental.Rendering.Universal.SpriteUnlitMasterNode": return MasterKind.SpriteUnlit;
+                case "UnityEditor.ShaderGraph.VfxMasterNode": return MasterKind.Vfx;
+            }
+            if (currentType.EndsWith("MasterNode", StringComparison.Ordinal)
+                && (currentType.StartsWith("UnityEditor.Rendering.HighDefinition.", StringComparison.Ordinal)
+                    || currentType.StartsWith("UnityEditor.Experimental.Rendering.HDPipeline.", StringComparison.Ordinal)))
+                return MasterKind.Hdrp;
+            return null;
+        }
+
+        private enum BlockKind { Float, Space, ColorRgb, ColorRgba }
+
+        /// <summary>A block field descriptor: what block node and slot Unity makes for it.</summary>
+        private sealed class Block
+        {
+            public Block(string name, string displayName, bool vertex, BlockKind kind, string slotType, float r, float g = 0, float b = 0, float a = 1, int space = 0, bool hdr = false)
+            {
+                Name = name;
+                DisplayName = displayName;
+                Vertex = vertex;
+                Kind = kind;
+                SlotType = "UnityEditor.ShaderGraph." + slotType;
+                R = r;
+                G = g;
+                B = b;
+                A = a;
+                Space = space;
+                Hdr = hdr;
+            }
+
+            /// <summary><c>tag.name</c>, e.g. <c>SurfaceDescription.BaseColor</c>.</summary>
+            public string Name { get; }
+
+            public string ShaderOutputName => Name.Substring(Name.IndexOf('.') + 1);
+
+            public string DisplayName { get; }
+
+            public bool Vertex { get; }
+
+            public BlockKind Kind { get; }
+
+            public string SlotType { get; }
+
+            public float R { get; }
+
+            public float G { get; }
+
+            public float B { get; }
+
+            public float A { get; }
+
+            public int Space { get; }
+
+            public bool Hdr { get; }
+
+            /// <summary>Fragment normals keep their descriptor's space (Unity corrects a stale master space).</summary>
+            public bool FixedSpace => !Vertex && Kind == BlockKind.Space;
+        }
+
+        private static readonly Block Position = new Block("VertexDescription.Position", "Position", true, BlockKind.Space, "PositionMaterialSlot", 0, space: 0);
+        private static readonly Block VertexNormal = new Block("VertexDescription.Normal", "Normal", true, BlockKind.Space, "NormalMaterialSlot", 0, space: 0);
+        private static readonly Block Tangent = new Block("VertexDescription.Tangent", "Tangent", true, BlockKind.Space, "TangentMaterialSlot", 0, space: 0);
+        private static readonly Block BaseColor = new Block("SurfaceDescription.BaseColor", "Base Color", false, BlockKind.ColorRgb, "ColorRGBMaterialSlot", 0.5f, 0.5f, 0.5f);
+        private static readonly Block NormalTS = new Block("SurfaceDescription.NormalTS", "Normal (Tangent Space)", false, BlockKind.Space, "NormalMaterialSlot", 0, space: 3);
+        private static readonly Block NormalOS = new Block("SurfaceDescription.NormalOS", "Normal (Object Space)", false, BlockKind.Space, "NormalMaterialSlot", 0, space: 0);
+        private static readonly Block NormalWS = new Block("SurfaceDescription.NormalWS", "Normal (World Space)", false, BlockKind.Space, "NormalMaterialSlot", 0, space: 2);
+        private static readonly Block Metallic = new Block("SurfaceDescription.Metallic", "Metallic", false, BlockKind.Float, "Vector1MaterialSlot", 0f);
+        private static readonly Block Specular = new Block("SurfaceDescription.Specular", "Specular Color", false, BlockKind.ColorRgb, "ColorRGBMaterialSlot", 0.5f, 0.5f, 0.5f);
+        private static readonly Block Smoothness = new Block("SurfaceDescription.Smoothness", "Smoothness", false, BlockKind.Float, "Vector1MaterialSlot", 0.5f);
+        private static readonly Block Occlusion = new Block("SurfaceDescription.Occlusion", "Ambient Occlusion", false, BlockKind.Float, "Vector1MaterialSlot", 1f);
+        private static readonly Block Emission = new Block("SurfaceDescription.Emission", "Emission", false, BlockKind.ColorRgb, "ColorRGBMaterialSlot", 0f, 0f, 0f, hdr: true);
+        private static readonly Block Alpha = new Block("SurfaceDescription.Alpha", "Alpha", false, BlockKind.Float, "Vector1MaterialSlot", 1f);
+        private static readonly Block AlphaClipThreshold = new Block("SurfaceDescription.AlphaClipThreshold", "Alpha Clip Threshold", false, BlockKind.Float, "Vector1MaterialSlot", 0.5f);
+        private static readonly Block SpriteColor = new Block("SurfaceDescription.SpriteColor", "SpriteColor", false, BlockKind.ColorRgba, "ColorRGBAMaterialSlot", 1f, 1f, 1f);
+        private static readonly Block SpriteMask = new Block("SurfaceDescription.SpriteMask", "Sprite Mask", false, BlockKind.ColorRgba, "ColorRGBAMaterialSlot", 1f, 1f, 1f);
+
+        private static readonly HashSet<string> Vector1SlotTypes = new HashSet<string>(StringComparer.Ordinal) { "Vector1MaterialSlot" };
+
+        private static readonly HashSet<string> SpaceSlotTypes = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "PositionMaterialSlot", "NormalMaterialSlot", "TangentMaterialSlot", "BitangentMaterialSlot", "ViewDirectionMaterialSlot",
+        };
+
+        private static readonly HashSet<string> Vector3SlotTypes = new HashSet<string>(SpaceSlotTypes, StringComparer.Ordinal) { "Vector3MaterialSlot", "ColorRGBMaterialSlot" };
+
+        private static readonly HashSet<string> Vector4SlotTypes = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "Vector4MaterialSlot", "ColorRGBAMaterialSlot", "ScreenPositionMaterialSlot", "VertexColorMaterialSlot",
+        };
+
+        // ---- JSON helpers ----
+
+        private static JsonObject Header(string type, string id, int version) => new JsonObject()
+            .Set("m_SGVersion", JsonNumber.FromInteger(version))
+            .Set("m_Type", new JsonString(type))
+            .Set("m_ObjectId", new JsonString(id));
+
+        private static JsonObject Reference(string id) => new JsonObject().Set("m_Id", new JsonString(id));
+
+        private static JsonObject VectorValue(int size, float value)
+        {
+            var vector = new JsonObject();
+            string[] names = { "x", "y", "z", "w" };
+            for (int i = 0; i < size; i++) vector.Set(names[i], JsonNumber.FromFloat(value));
+            return vector;
+        }
+
+        private static JsonObject ColorValue(float r, float g, float b, float a) => new JsonObject()
+            .Set("r", JsonNumber.FromFloat(r)).Set("g", JsonNumber.FromFloat(g)).Set("b", JsonNumber.FromFloat(b)).Set("a", JsonNumber.FromFloat(a));
+
+        private static JsonObject MatrixValue(bool identity)
+        {
+            var matrix = new JsonObject();
+            for (int row = 0; row < 4; row++)
+                for (int column = 0; column < 4; column++)
+                    matrix.Set($"e{row}{column}", JsonNumber.FromFloat(identity && row == column ? 1f : 0f));
+            return matrix;
+        }
+
+        private static JsonObject DefaultRect() => new JsonObject()
+            .Set("serializedVersion", new JsonString("2"))
+            .Set("x", JsonNumber.FromFloat(0f)).Set("y", JsonNumber.FromFloat(0f))
+            .Set("width", JsonNumber.FromFloat(0f)).Set("height", JsonNumber.FromFloat(0f));
+
+        private static JsonNode Copy(JsonObject owner, string key, Func<JsonNode> fallback) => owner[key]?.Clone() ?? fallback();
+
+        private static JsonNode CopyString(JsonObject owner, string key, string fallback) =>
+            owner[key] is JsonString value ? value.Clone() : new JsonString(fallback);
+
+        private static JsonNode CopyNumber(JsonObject owner, string key, long fallback) =>
+            owner[key] is JsonNumber value ? value.Clone() : JsonNumber.FromInteger(fallback);
+
+        private static JsonNode CopyBoolean(JsonObject owner, string key, bool fallback)
+        {
+            var value = owner[key];
+            return value != null && (value.Kind == JsonKind.True || value.Kind == JsonKind.False) ? value.Clone() : JsonLiteral.FromBoolean(fallback);
+        }
+
+        private static string StringOf(JsonObject owner, string key) => (owner[key] as JsonString)?.Value ?? "";
+
+        private static long IntegerOf(JsonObject owner, string key, long fallback) =>
+            owner[key] is JsonNumber number && number.TryToInt64(out long value) ? value : fallback;
+
+        private static bool BooleanOf(JsonObject owner, string key, bool fallback)
+        {
+            var value = owner[key];
+            return value == null ? fallback : value.Kind == JsonKind.True ? true : value.Kind == JsonKind.False ? false : fallback;
+        }
+
+        /// <summary>The legacy <c>JSONnodeData</c> string of a serialized element, exactly as Unity hashes it.</summary>
+        private static string ElementData(GraphObject obj)
+        {
+            if (obj.Element?["JSONnodeData"] is JsonString data) return data.Value;
+            return JsonPrinter.Print(obj.Json, 0, "\n");
+        }
+
+        // ---- the conversion ----
+
+        private sealed class Conversion
+        {
+            private readonly GraphDocument legacy;
+            private readonly UpgradeTarget target;
+            private readonly Guid graphNamespace;
+            private readonly List<KeyValuePair<string, JsonObject>> objects = new List<KeyValuePair<string, JsonObject>>();
+            private readonly HashSet<string> usedIds = new HashSet<string>(StringComparer.Ordinal);
+            private readonly Dictionary<string, string> nodeIds = new Dictionary<string, string>(StringComparer.Ordinal);
+            private readonly Dictionary<string, HashSet<int>> nodeSlots = new Dictionary<string, HashSet<int>>(StringComparer.Ordinal);
+            private readonly Dictionary<string, string> propertyIds = new Dictionary<string, string>(StringComparer.Ordinal);
+            private readonly Dictionary<string, string> keywordIds = new Dictionary<string, string>(StringComparer.Ordinal);
+            private readonly Dictionary<string, string> groupIds = new Dictionary<string, string>(StringComparer.Ordinal);
+            private readonly JsonArray properties = new JsonArray();
+            private readonly JsonArray keywords = new JsonArray();
+            private readonly JsonArray nodes = new JsonArray();
+            private readonly JsonArray groups = new JsonArray();
+            private readonly JsonArray stickyNotes = new JsonArray();
+            private readonly JsonArray vertexBlocks = new JsonArray();
+            private readonly JsonArray fragmentBlocks = new JsonArray();
+            private readonly JsonArray activeTargets = new JsonArray();
+            private readonly List<string> categoryChildren = new List<string>();
+            private readonly List<(string OutNode, int OutSlot, string InNode, int InSlot)> edges = new List<(string, int, string, int)>();
+
+            public Conversion(GraphDocument legacy, string? assetGuid, UpgradeTarget target)
+            {
+                this.legacy = legacy;
+                this.target = target;
+                // The file's text is only needed (and only printed) when there is no usable asset GUID.
+                graphNamespace = Guid.TryParse(assetGuid ?? "", out var parsed) ? parsed : GraphNamespace(null, legacy.ToText());
+            }
+
+            private string DerivedId(string name) => NameBasedGuid.CreateId(graphNamespace, name);
+
+            private void Add(string id, JsonObject json)
+            {
+                usedIds.Add(id);
+                objects.Add(new KeyValuePair<string, JsonObject>(id, json));
+            }
+
+            public string Run()
+            {
+                var root = legacy.Root.Json;
+                bool isSubGraph = false;
+                foreach (var node in legacy.Nodes)
+                    if (ShortName(CurrentTypeName(node.TypeName)) == "SubGraphOutputNode") isSubGraph = true;
+
+                // Unity's m_OutputNode: the sub-graph output, else the active master, else the first master.
+                GraphNode? output = null;
+                if (isSubGraph)
+                {
+                    output = FirstNode(n => ShortName(CurrentTypeName(n.TypeName)) == "SubGraphOutputNode");
+                }
+                else
+                {
+                    string active = StringOf(root, "m_ActiveOutputNodeGuidSerialized");
+                    if (active.Length > 0) output = FirstNode(n => n.Id == active);
+                    if (output == null) output = FirstNode(n => MasterKindOf(CurrentTypeName(n.TypeName)) != null);
+                }
+                MasterKind? master = output == null || isSubGraph ? null : MasterKindOf(CurrentTypeName(output.TypeName));
+                if (master == MasterKind.Hdrp)
+                    throw new ShaderGraphFormatException(legacy.FilePath,
+                        $"upgrading HDRP master nodes is not supported: the graph's master node is a {ShortName(output!.TypeName)} ({output.TypeName}), which only the High Definition Render Pipeline package can turn into an HDRP target; open the graph in Unity with HDRP installed to upgrade it",
+                        objectId: output.Id);
+                if (target == UpgradeTarget.BuiltIn && (master == MasterKind.SpriteLit || master == MasterKind.SpriteUnlit))
+                    throw new ShaderGraphFormatException(legacy.FilePath,
+                        $"upgrading sprite master nodes to the Built-in target is not supported: the graph's master node is a {ShortName(output!.TypeName)}, and the Built-in target has no sprite sub-target; upgrade it to the Universal target instead",
+                        objectId: output.Id);
+
+                ConvertGroups();
+                ConvertStickyNotes();
+                ConvertProperties();
+                ConvertKeywords();
+                foreach (var node in legacy.Nodes)
+                    if (MasterKindOf(CurrentTypeName(node.TypeName)) == null) ConvertNode(node);
+                ConvertEdges(master != null ? output : null);
+                if (master != null) ConvertMaster(output!, master.Value);
+
+                string categoryId = DerivedId("CategoryData");
+                var children = new JsonArray();
+                foreach (var child in categoryChildren) children.Add(Reference(child));
+                Add(categoryId, Header(CategoryType, categoryId, SgVersions.Latest(CategoryType))
+                    .Set("m_Name", new JsonString(""))
+                    .Set("m_ChildObjectList", children));
+
+                edges.Sort(CompareEdges);
+                var edgeList = new JsonArray();
+                (string, int, string, int)? previous = null;
+                foreach (var edge in edges)
+                {
+                    if (previous != null && previous.Value.Equals(edge)) continue;
+                    previous = edge;
+                    edgeList.Add(new JsonObject()
+                        .Set("m_OutputSlot", new JsonObject().Set("m_Node", Reference(edge.OutNode)).Set("m_SlotId", JsonNumber.FromInteger(edge.OutSlot)))
+                        .Set("m_InputSlot", new JsonObject().Set("m_Node", Reference(edge.InNode)).Set("m_SlotId", JsonNumber.FromInteger(edge.InSlot))));
+                }
+
+                // The contexts sit where the output node was (Unity: the master node, or the sub-graph output).
+                float xValue = 0f, yValue = 0f;
+                var outputRect = output == null ? null : (output.Json["m_DrawState"] as JsonObject)?["m_Position"] as JsonObject;
+                if (outputRect?["x"] is JsonNumber ox) xValue = ox.ToSingle();
+                if (outputRect?["y"] is JsonNumber oy) yValue = oy.ToSingle();
+                var previewData = root["m_PreviewData"] as JsonObject;
+                var mesh = previewData?["serializedMesh"] as JsonObject ?? new JsonObject();
+                long concretePrecision = IntegerOf(root, "m_ConcretePrecision", 0);
+
+                string graphId = DerivedId("GraphData");
+                var graph = Header(GraphDataType, graphId, SgVersions.Latest(GraphDataType))
+                    .Set("m_Properties", properties)
+                    .Set("m_Keywords", keywords)
+                    .Set("m_Dropdowns", new JsonArray())
+                    .Set("m_CategoryData", new JsonArray())
+                    .Set("m_Nodes", nodes)
+                    .Set("m_GroupDatas", groups)
+                    .Set("m_StickyNoteDatas", stickyNotes)
+                    .Set("m_Edges", edgeList)
+                    .Set("m_VertexContext", new JsonObject()
+                        .Set("m_Position", new JsonObject().Set("x", JsonNumber.FromFloat(xValue)).Set("y", JsonNumber.FromFloat(yValue)))
+                        .Set("m_Blocks", vertexBlocks))
+                    .Set("m_FragmentContext", new JsonObject()
+                        .Set("m_Position", new JsonObject().Set("x", JsonNumber.FromFloat(xValue)).Set("y", JsonNumber.FromFloat(yValue + 200f)))
+                        .Set("m_Blocks", fragmentBlocks))
+                    .Set("m_PreviewData", new JsonObject()
+                        .Set("serializedMesh", new JsonObject()
+                            .Set("m_SerializedMesh", CopyString(mesh, "m_SerializedMesh", ""))
+                            .Set("m_Guid", CopyString(mesh, "m_Guid", "")))
+                        .Set("preventRotation", JsonLiteral.FromBoolean(false)))
+                    .Set("m_Path", CopyString(root, "m_Path", ""))
+                    .Set("m_GraphPrecision", JsonNumber.FromInteger(concretePrecision == 1 ? 2 : 0))
+                    .Set("m_PreviewMode", JsonNumber.FromInteger(2))
+                    .Set("m_OutputNode", Reference(isSubGraph && output != null && nodeIds.TryGetValue(output.Id, out var outputId) ? outputId : ""))
+                    .Set("m_SubDatas", new JsonArray())
+                    .Set("m_ActiveTargets", activeTargets);
+                ((JsonArray)graph["m_CategoryData"]!).Add(Reference(categoryId));
+
+                objects.Sort((a, b) => string.CompareOrdinal(a.Key, b.Key));
+                var text = new StringBuilder();
+                JsonPrinter.Append(text, graph, 0, "\n");
+                text.Append("\n\n");
+                foreach (var obj in objects)
+                {
+                    JsonPrinter.Append(text, obj.Value, 0, "\n");
+                    text.Append("\n\n");
+                }
+                return text.ToString();
+            }
+
+            private GraphNode? FirstNode(Predicate<GraphNode> match)
+            {
+                foreach (var node in legacy.Nodes)
+                    if (match(node)) return node;
+                return null;
+            }
+
+            private static int CompareEdges((string OutNode, int OutSlot, string InNode, int InSlot) a, (string OutNode, int OutSlot, string InNode, int InSlot) b)
+            {
+                int c = string.CompareOrdinal(a.OutNode, b.OutNode);
+                if (c == 0) c = a.OutSlot.CompareTo(b.OutSlot);
+                if (c == 0) c = string.CompareOrdinal(a.InNode, b.InNode);
+                if (c == 0) c = a.InSlot.CompareTo(b.InSlot);
+                return c;
+            }
+
+            // ---- groups and sticky notes ----
+
+            private void ConvertGroups()
+            {
+                int index = 0;
+                foreach (var group in legacy.Groups)
+                {
+                    string id = DerivedId("group" + index.ToString(CultureInfo.InvariantCulture));
+                    index++;
+                    var json = group.Json;
+                    string guid = StringOf(json, "m_GuidSerialized");
+                    if (guid.Length > 0 && !groupIds.ContainsKey(guid)) groupIds[guid] = id;
+                    Add(id, Header(GroupType, id, SgVersions.Latest(GroupType))
+                        .Set("m_Title", CopyString(json, "m_Title", ""))
+                        .Set("m_Position", json["m_Position"] is JsonObject position ? position.Clone() : VectorValue(2, 0f)));
+                    groups.Add(Reference(id));
+                }
+            }
+
+            private string GroupReference(JsonObject json)
+            {
+                string guid = StringOf(json, "m_GroupGuidSerialized");
+                return guid.Length > 0 && groupIds.TryGetValue(guid, out var id) ? id : "";
+            }
+
+            private void ConvertStickyNotes()
+            {
+                int index = 0;
+                foreach (var note in legacy.StickyNotes)
+                {
+                    string id = DerivedId("stickynote" + index.ToString(CultureInfo.InvariantCulture));
+                    index++;
+                    var json = note.Json;
+                    Add(id, Header(StickyNoteType, id, SgVersions.Latest(StickyNoteType))
+                        .Set("m_Title", CopyString(json, "m_Title", ""))
+                        .Set("m_Content", CopyString(json, "m_Content", ""))
+                        .Set("m_TextSize", CopyNumber(json, "m_TextSize", 0))
+                        .Set("m_Theme", CopyNumber(json, "m_Theme", 0))
+                        .Set("m_Position", json["m_Position"] is JsonObject position ? position.Clone() : DefaultRect())
+                        .Set("m_Group", Reference(GroupReference(json))));
+                    stickyNotes.Add(Reference(id));
+                }
+            }
+
+            // ---- blackboard ----
+
+            private void ConvertProperties()
+            {
+                foreach (var property in legacy.Properties)
+                {
+                    string data = ElementData(property);
+                    string id = NameBasedGuid.CreateId(graphNamespace, data);
+                    if (usedIds.Contains(id)) continue;
+                    string type = CurrentTypeName(property.TypeName);
+                    string shortType = ShortName(type);
+                    var json = property.Json;
+                    string guid = property.Guid ?? "";
+
+                    int version = SgVersions.Latest(type);
+                    bool overrideDeclaration = false;
+                    long declaration = 0;
+                    bool gpuInstanced = BooleanOf(json, "m_GPUInstanced", false);
+                    bool exposed = BooleanOf(json, "m_GeneratePropertyBlock", true);
+                    switch (shortType)
+                    {
+                        case "Vector1ShaderProperty":
+                        case "Vector2ShaderProperty":
+                        case "Vector3ShaderProperty":
+                        case "Vector4ShaderProperty":
+                        case "ColorShaderProperty":
+                            // LegacyShaderPropertyData.UpgradeToHLSLDeclarationOverride
+                            if (gpuInstanced)
+                            {
+                                overrideDeclaration = true;
+                                declaration = exposed ? 3 : 1;
+                            }
+                            // A version-0 color keeps its (old) color-space behaviour: Unity upgrades it to 2, not 3.
+                            if (shortType == "ColorShaderProperty") version = 2;
+                            break;
+                        case "Matrix2ShaderProperty":
+                        case "Matrix3ShaderProperty":
+                        case "Matrix4ShaderProperty":
+                            // All old matrices were declared global.
+                            overrideDeclaration = true;
+                            declaration = 1;
+                            break;
+                    }
+
+                    string overrideName = StringOf(json, "m_OverrideReferenceName");
+                    if (shortType == "SamplerStateShaderProperty") overrideName = ""; // version 0 to 1 clears the forced name
+                    string defaultName;
+                    if (json["m_DefaultReferenceName"] is JsonString given) defaultName = given.Value;
+                    else if (Guid.TryParse(guid, out var parsedGuid))
+                        defaultName = (shortType == "ColorShaderProperty" ? "Color" : ConcreteName(shortType)) + "_" + EncodeGuid(parsedGuid);
+                    else defaultName = "";
+                    if (defaultName.Length == 0) defaultName = (shortType == "ColorShaderProperty" ? "Color" : ConcreteName(shortType)) + "_" + id;
+
+                    var result = Header(type, id, version);
+                    AppendInputHeader(result, json, guid, defaultName, overrideName, exposed);
+                    result.Set("m_Precision", CopyNumber(json, "m_Precision", 0));
+                    result.Set("overrideHLSLDeclaration", JsonLiteral.FromBoolean(overrideDeclaration));
+                    result.Set("hlslDeclarationOverride", JsonNumber.FromInteger(declaration));
+                    result.Set("m_Hidden", CopyBoolean(json, "m_Hidden", false));
+                    var value = json["m_Value"]?.Clone();
+                    if (value != null) result.Set("m_Value", NormalizePropertyValue(shortType, value));
+                    AppendFields(result, json, PropertyFields.TryGetValue(shortType, out var fields) ? fields : null, LegacyInputMembers);
+
+                    Add(id, result);
+                    properties.Add(Reference(id));
+                    categoryChildren.Add(id);
+                    if (guid.Length > 0 && !propertyIds.ContainsKey(guid)) propertyIds[guid] = id;
+                }
+            }
+
+            private static string ConcreteName(string shortType) =>
+                ConcreteValueTypes.TryGetValue(shortType, out var name) ? name : shortType.Replace("ShaderProperty", "");
+
+            private static JsonNode NormalizePropertyValue(string shortType, JsonNode value)
+            {
+                if (!(value is JsonObject obj)) return value;
+                switch (shortType)
+                {
+                    case "Vector2ShaderProperty":
+                    case "Vector3ShaderProperty":
+                    case "Vector4ShaderProperty":
+                        // VectorShaderProperty holds a Vector4.
+                        foreach (string axis in new[] { "x", "y", "z", "w" })
+                            if (obj[axis] == null) obj.Set(axis, JsonNumber.FromFloat(0f));
+                        break;
+                    case "Texture2DShaderProperty":
+                    case "Texture3DShaderProperty":
+                    case "Texture2DArrayShaderProperty":
+                    case "CubemapShaderProperty":
+                        if (obj["m_Guid"] == null) obj.Set("m_Guid", new JsonString(""));
+                        break;
+                }
+                return obj;
+            }
+
+            private static void AppendInputHeader(JsonObject result, JsonObject json, string guid, string defaultName, string overrideName, bool exposed)
+            {
+                result.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(guid)));
+                result.Set("m_Name", CopyString(json, "m_Name", ""));
+                result.Set("m_DefaultRefNameVersion", JsonNumber.FromInteger(0));
+                result.Set("m_RefNameGeneratedByDisplayName", new JsonString(""));
+                result.Set("m_DefaultReferenceName", new JsonString(defaultName));
+                result.Set("m_OverrideReferenceName", new JsonString(overrideName));
+                result.Set("m_GeneratePropertyBlock", JsonLiteral.FromBoolean(exposed));
+                result.Set("m_UseCustomSlotLabel", JsonLiteral.FromBoolean(false));
+                result.Set("m_CustomSlotLabel", new JsonString(""));
+                result.Set("m_DismissedVersion", JsonNumber.FromInteger(0));
+            }
+
+            /// <summary>
+            /// Appends a type's own members: those of <paramref name="schema"/> in its order (the legacy
+            /// value, else the C# default), then any other legacy member not in <paramref name="skip"/>.
+            /// </summary>
+            private static void AppendFields(JsonObject result, JsonObject legacyJson, KeyValuePair<string, Default>[]? schema, HashSet<string> skip)
+            {
+                if (schema != null)
+                {
+                    foreach (var field in schema)
+                    {
+                        if (result[field.Key] != null) continue;
+                        var value = legacyJson[field.Key]?.Clone() ?? field.Value();
+                        if (value != null) result.Set(field.Key, value);
+                    }
+                }
+                foreach (var member in legacyJson.Members)
+                {
+                    if (skip.Contains(member.Key) || result[member.Key] != null) continue;
+                    result.Set(member.Key, member.Value.Clone());
+                }
+            }
+
+            private void ConvertKeywords()
+            {
+                int index = 0;
+                foreach (var keyword in legacy.Keywords)
+                {
+                    string id = DerivedId("keyword" + index.ToString(CultureInfo.InvariantCulture));
+                    index++;
+                    var json = keyword.Json;
+                    string guid = keyword.Guid ?? "";
+                    long keywordType = IntegerOf(json, "m_KeywordType", 0);
+                    long definition = IntegerOf(json, "m_KeywordDefinition", 0);
+                    bool editable = BooleanOf(json, "m_IsEditable", true);
+                    string overrideName = StringOf(json, "m_OverrideReferenceName");
+                    string defaultName = StringOf(json, "m_DefaultReferenceName");
+                    if (defaultName.Length == 0)
+                        defaultName = ((keywordType == 1 ? "Enum" : "Boolean") + "_" + id + (keywordType == 1 ? "" : "_ON")).ToUpperInvariant();
+                    string referenceName = overrideName.Length > 0 ? overrideName : defaultName;
+                    // Version 0 to 1: exposable keywords keep their old exposure (booleans only when they end in _ON).
+                    bool exposed = BooleanOf(json, "m_GeneratePropertyBlock", true);
+                    if (editable && definition != 2) exposed = keywordType == 1 || referenceName.EndsWith("_ON", StringComparison.Ordinal);
+
+                    var result = Header(KeywordType, id, SgVersions.Latest(KeywordType));
+                    AppendInputHeader(result, json, guid, defaultName, overrideName, exposed);
+                    result.Set("m_KeywordType", JsonNumber.FromInteger(keywordType));
+                    result.Set("m_KeywordDefinition", JsonNumber.FromInteger(definition));
+                    result.Set("m_KeywordScope", CopyNumber(json, "m_KeywordScope", 0));
+                    result.Set("m_KeywordStages", CopyNumber(json, "m_KeywordStages", 63));
+                    result.Set("m_Entries", json["m_Entries"] is JsonArray entries ? entries.Clone() : new JsonArray());
+                    result.Set("m_Value", CopyNumber(json, "m_Value", 0));
+                    result.Set("m_IsEditable", JsonLiteral.FromBoolean(editable));
+
+                    Add(id, result);
+                    keywords.Add(Reference(id));
+                    categoryChildren.Add(id);
+                    if (guid.Length > 0 && !keywordIds.ContainsKey(guid)) keywordIds[guid] = id;
+                }
+            }
+
+            // ---- nodes and slots ----
+
+            private void ConvertNode(GraphNode node)
+            {
+                string guid = node.Id;
+                string id = NameBasedGuid.CreateId(guid, "node");
+                if (usedIds.Contains(id)) return;
+                usedIds.Add(id);
+                nodeIds[guid] = id;
+                string type = CurrentTypeName(node.TypeName);
+                var json = node.Json;
+
+                var slotRefs = new JsonArray();
+                var slotNumbers = new HashSet<int>();
+                foreach (var slot in node.Slots)
+                {
+                    string slotId = NameBasedGuid.CreateId(guid, ElementData(slot));
+                    if (usedIds.Contains(slotId) || slotNumbers.Contains(slot.SlotId)) continue;
+                    Add(slotId, ConvertSlot(slot, slotId));
+                    slotRefs.Add(Reference(slotId));
+                    slotNumbers.Add(slot.SlotId);
+                }
+                nodeSlots[id] = slotNumbers;
+
+                var result = Header(type, id, 0);
+                result.Set("m_Group", Reference(GroupReference(json)));
+                result.Set("m_Name", CopyString(json, "m_Name", ""));
+                result.Set("m_DrawState", json["m_DrawState"] is JsonObject drawState ? drawState.Clone()
+                    : new JsonObject().Set("m_Expanded", JsonLiteral.FromBoolean(true)).Set("m_Position", DefaultRect()));
+                result.Set("m_Slots", slotRefs);
+                result.Set("synonyms", new JsonArray());
+                result.Set("m_Precision", CopyNumber(json, "m_Precision", 0));
+                result.Set("m_PreviewExpanded", CopyBoolean(json, "m_PreviewExpanded", true));
+                result.Set("m_DismissedVersion", JsonNumber.FromInteger(0));
+                result.Set("m_PreviewMode", JsonNumber.FromInteger(Preview3DNodes.Contains(type) ? 2 : 0));
+                result.Set("m_CustomColors", json["m_CustomColors"] is JsonObject colors ? colors.Clone()
+                    : new JsonObject().Set("m_SerializableColors", new JsonArray()));
+
+                string shortType = ShortName(type);
+                foreach (var member in json.Members)
+                {
+                    if (member.Key == "m_PropertyGuidSerialized" && shortType == "PropertyNode")
+                        result.Set("m_Property", Reference(propertyIds.TryGetValue(StringOf(json, member.Key), out var propertyId) ? propertyId : ""));
+                    else if (member.Key == "m_KeywordGuidSerialized" && shortType == "KeywordNode")
+                        result.Set("m_Keyword", Reference(keywordIds.TryGetValue(StringOf(json, member.Key), out var keywordId) ? keywordId : ""));
+                    else if (!LegacyNodeMembers.Contains(member.Key) && result[member.Key] == null)
+                        result.Set(member.Key, member.Value.Clone());
+                }
+                if (shortType == "PropertyNode" && result["m_Property"] == null) result.Set("m_Property", Reference(""));
+                if (shortType == "KeywordNode" && result["m_Keyword"] == null) result.Set("m_Keyword", Reference(""));
+
+                Add(id, result);
+                nodes.Add(Reference(id));
+            }
+
+            private static JsonObject ConvertSlot(GraphSlot slot, string slotId)
+            {
+                var json = slot.Json;
+                string type = CurrentTypeName(slot.TypeName);
+                var result = Header(type, slotId, 0);
+                result.Set("m_Id", CopyNumber(json, "m_Id", slot.SlotId));
+                result.Set("m_DisplayName", CopyString(json, "m_DisplayName", ""));
+                result.Set("m_SlotType", CopyNumber(json, "m_SlotType", 0));
+                result.Set("m_Hidden", CopyBoolean(json, "m_Hidden", false));
+                result.Set("m_ShaderOutputName", CopyString(json, "m_ShaderOutputName", ""));
+                // 2018 files call the stage "m_ShaderStage".
+                result.Set("m_StageCapability", json["m_StageCapability"] is JsonNumber stage ? stage.Clone() : CopyNumber(json, "m_ShaderStage", 0));
+                AppendFields(result, json, SlotFields.TryGetValue(ShortName(type), out var fields) ? fields : null, LegacySlotMembers);
+                return result;
+            }
+
+            // ---- edges ----
+
+            private void ConvertEdges(GraphNode? master)
+            {
+                foreach (var edge in legacy.Edges)
+                {
+                    if (master != null && edge.Input.NodeId == master.Id) continue; // moved to the blocks
+                    AddEdge(edge.Output.NodeId, edge.Output.SlotId, edge.Input.NodeId, edge.Input.SlotId);
+                }
+            }
+
+            /// <summary>Adds an edge between legacy nodes, unless an end is gone (Unity drops such edges on load).</summary>
+            private void AddEdge(string outputGuid, int outputSlot, string inputNodeId, int inputSlot, bool inputIsNew = false)
+            {
+                if (!nodeIds.TryGetValue(outputGuid, out var outputId) || !nodeSlots[outputId].Contains(outputSlot)) return;
+                string inputId = inputNodeId;
+                if (!inputIsNew)
+                {
+                    if (!nodeIds.TryGetValue(inputNodeId, out var mapped) || !nodeSlots[mapped].Contains(inputSlot)) return;
+                    inputId = mapped;
+                }
+                edges.Add((outputId, outputSlot, inputId, inputSlot));
+            }
+
+            // ---- master node to target and blocks ----
+
+            private void ConvertMaster(GraphNode master, MasterKind kind)
+            {
+                var json = master.Json;
+                string targetId = DerivedId("target");
+                string subTargetId = DerivedId("subtarget");
+                var blockMap = new List<KeyValuePair<Block, int>>();
+                void Map(Block block, int slot) => blockMap.Add(new KeyValuePair<Block, int>(block, slot));
+
+                if (kind == MasterKind.Vfx)
+                {
+                    bool lit = BooleanOf(json, "m_Lit", false);
+                    bool alphaTest = BooleanOf(json, "m_AlphaTest", false);
+                    if (lit)
+                    {
+                        Map(BaseColor, 1);
+                        Map(Metallic, 2);
+                        Map(Smoothness, 3);
+                        Map(NormalTS, 8);
+                        Map(Emission, 5);
+                    }
+                    else Map(BaseColor, 6);
+                    Map(Alpha, 4);
+                    if (alphaTest) Map(AlphaClipThreshold, 7);
+                    Add(targetId, Header(VfxTargetType, targetId, SgVersions.Latest(VfxTargetType))
+                        .Set("m_Lit", JsonLiteral.FromBoolean(lit))
+                        .Set("m_AlphaTest", JsonLiteral.FromBoolean(alphaTest)));
+                    activeTargets.Add(Reference(targetId));
+                    AddBlocks(master, blockMap);
+                    return;
+                }
+
+                Map(Position, 9);
+                Map(VertexNormal, 10);
+                Map(Tangent, 11);
+                string subTargetType;
+                var subTarget = new List<KeyValuePair<string, JsonNode>>();
+                switch (kind)
+                {
+                    case MasterKind.Pbr:
+                    {
+                        long model = IntegerOf(json, "m_Model", 0);
+                        long normalSpace = IntegerOf(json, "m_NormalDropOffSpace", 0);
+                        Map(BaseColor, 0);
+                        Map(normalSpace == 1 ? NormalOS : normalSpace == 2 ? NormalWS : NormalTS, 1);
+                        Map(Emission, 4);
+                        Map(Smoothness, 5);
+                        Map(Occlusion, 6);
+                        Map(Alpha, 7);
+                        Map(AlphaClipThreshold, 8);
+                        if (model == 0) Map(Specular, 3);
+                        else if (model == 1) Map(Metallic, 2);
+                        subTarget.Add(new KeyValuePair<string, JsonNode>("m_WorkflowMode", JsonNumber.FromInteger(model)));
+                        subTarget.Add(new KeyValuePair<string, JsonNode>("m_NormalDropOffSpace", JsonNumber.FromInteger(normalSpace)));
+                        if (target == UpgradeTarget.Universal)
+                        {
+                            subTarget.Add(new KeyValuePair<string, JsonNode>("m_ClearCoat", JsonLiteral.FromBoolean(false)));
+                            subTarget.Add(new KeyValuePair<string, JsonNode>("m_BlendModePreserveSpecular", JsonLiteral.FromBoolean(true)));
+                        }
+                        subTargetType = target == UpgradeTarget.Universal ? UniversalNamespace + "UniversalLitSubTarget" : BuiltInNamespace + "BuiltInLitSubTarget";
+                        break;
+                    }
+                    case MasterKind.Unlit:
+                        Map(BaseColor, 0);
+                        Map(Alpha, 7);
+                        Map(AlphaClipThreshold, 8);
+                        subTargetType = target == UpgradeTarget.Universal ? UniversalNamespace + "UniversalUnlitSubTarget" : BuiltInNamespace + "BuiltInUnlitSubTarget";
+                        break;
+                    case MasterKind.SpriteLit:
+                        Map(SpriteColor, 0);
+                        Map(SpriteMask, 1);
+                        Map(NormalTS, 2);
+                        subTargetType = UniversalNamespace + "UniversalSpriteLitSubTarget";
+                        break;
+                    default:
+                        Map(SpriteColor, 0);
+                        subTargetType = UniversalNamespace + "UniversalSpriteUnlitSubTarget";
+                        break;
+                }
+
+                bool sprite = kind == MasterKind.SpriteLit || kind == MasterKind.SpriteUnlit;
+                long surfaceType = sprite ? 0 : IntegerOf(json, "m_SurfaceType", 0);
+                long alphaMode = sprite ? 0 : IntegerOf(json, "m_AlphaMode", 0);
+                long renderFace = !sprite && BooleanOf(json, "m_TwoSided", false) ? 0 : 2;
+                bool alphaClip = !sprite && AlphaClipUsed(master);
+                string editorGui = BooleanOf(json, "m_OverrideEnabled", false) ? StringOf(json, "m_ShaderGUIOverride") : "";
+
+                JsonObject targetJson;
+                if (target == UpgradeTarget.Universal)
+                {
+                    targetJson = Header(UniversalTargetType, targetId, SgVersions.Latest(UniversalTargetType))
+                        .Set("m_Datas", new JsonArray())
+                        .Set("m_ActiveSubTarget", Reference(subTargetId))
+                        .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
+                        .Set("m_SurfaceType", JsonNumber.FromInteger(surfaceType))
+                        .Set("m_ZTestMode", JsonNumber.FromInteger(4))
+                        .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
+                        .Set("m_AlphaMode", JsonNumber.FromInteger(alphaMode))
+                        .Set("m_RenderFace", JsonNumber.FromInteger(renderFace))
+                        .Set("m_AlphaClip", JsonLiteral.FromBoolean(alphaClip))
+                        .Set("m_CastShadows", JsonLiteral.FromBoolean(true))
+                        .Set("m_ReceiveShadows", JsonLiteral.FromBoolean(true))
+                        .Set("m_SupportsLODCrossFade", JsonLiteral.FromBoolean(false))
+                        .Set("m_CustomEditorGUI", new JsonString(editorGui))
+                        .Set("m_SupportVFX", JsonLiteral.FromBoolean(false));
+                }
+                else
+                {
+                    targetJson = Header(BuiltInTargetType, targetId, SgVersions.Latest(BuiltInTargetType))
+                        .Set("m_Datas", new JsonArray())
+                        .Set("m_ActiveSubTarget", Reference(subTargetId))
+                        .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
+                        .Set("m_SurfaceType", JsonNumber.FromInteger(surfaceType))
+                        .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
+                        .Set("m_ZTestMode", JsonNumber.FromInteger(4))
+                        .Set("m_AlphaMode", JsonNumber.FromInteger(alphaMode))
+                        .Set("m_RenderFace", JsonNumber.FromInteger(renderFace))
+                        .Set("m_AlphaClip", JsonLiteral.FromBoolean(alphaClip))
+                        .Set("m_CustomEditorGUI", new JsonString(editorGui));
+                }
+                Add(targetId, targetJson);
+                var subTargetJson = Header(subTargetType, subTargetId, SgVersions.Latest(subTargetType));
+                foreach (var field in subTarget) subTargetJson.Set(field.Key, field.Value);
+                Add(subTargetId, subTargetJson);
+                activeTargets.Add(Reference(targetId));
+                AddBlocks(master, blockMap);
+            }
+
+            /// <summary>Unity turns alpha clipping on when master slot 8 (a float) is connected or above 0.</summary>
+            private bool AlphaClipUsed(GraphNode master)
+            {
+                var slot = master.FindSlot(8);
+                if (slot == null || ShortName(CurrentTypeName(slot.TypeName)) != "Vector1MaterialSlot") return false;
+                foreach (var edge in legacy.Edges)
+                    if (edge.Input.NodeId == master.Id && edge.Input.SlotId == 8 && nodeIds.ContainsKey(edge.Output.NodeId)) return true;
+                return slot.Json["m_Value"] is JsonNumber value && value.ToDouble() > 0;
+            }
+
+            private void AddBlocks(GraphNode master, List<KeyValuePair<Block, int>> blockMap)
+            {
+                foreach (var entry in blockMap)
+                {
+                    var block = entry.Key;
+                    string blockId = DerivedId("block/" + block.Name);
+                    string slotId = DerivedId("blockslot/" + block.Name);
+                    var masterSlot = master.FindSlot(entry.Value);
+                    Add(slotId, BlockSlot(block, slotId, masterSlot));
+                    var slots = new JsonArray();
+                    slots.Add(Reference(slotId));
+                    Add(blockId, Header(BlockNodeType, blockId, SgVersions.Latest(BlockNodeType))
+                        .Set("m_Group", Reference(""))
+                        .Set("m_Name", new JsonString(block.Name))
+                        .Set("m_DrawState", new JsonObject().Set("m_Expanded", JsonLiteral.FromBoolean(true)).Set("m_Position", DefaultRect()))
+                        .Set("m_Slots", slots)
+                        .Set("synonyms", new JsonArray())
+                        .Set("m_Precision", JsonNumber.FromInteger(0))
+                        .Set("m_PreviewExpanded", JsonLiteral.FromBoolean(true))
+                        .Set("m_DismissedVersion", JsonNumber.FromInteger(0))
+                        .Set("m_PreviewMode", JsonNumber.FromInteger(0))
+                        .Set("m_CustomColors", new JsonObject().Set("m_SerializableColors", new JsonArray()))
+                        .Set("m_SerializedDescriptor", new JsonString(block.Name)));
+                    nodes.Add(Reference(blockId));
+                    (block.Vertex ? vertexBlocks : fragmentBlocks).Add(Reference(blockId));
+                    nodeSlots[blockId] = new HashSet<int> { 0 };
+                    if (masterSlot == null) continue;
+                    // Edges into the master slot now feed the block.
+                    foreach (var edge in legacy.Edges)
+                        if (edge.Input.NodeId == master.Id && edge.Input.SlotId == entry.Value)
+                            AddEdge(edge.Output.NodeId, edge.Output.SlotId, blockId, 0, inputIsNew: true);
+                }
+            }
+
+            /// <summary>The block's slot, with the master slot's value copied over as Unity's <c>CopyValuesFrom</c> does.</summary>
+            private static JsonObject BlockSlot(Block block, string slotId, GraphSlot? masterSlot)
+            {
+                string masterType = masterSlot == null ? "" : ShortName(CurrentTypeName(masterSlot.TypeName));
+                var master = masterSlot?.Json;
+                var result = Header(block.SlotType, slotId, 0)
+                    .Set("m_Id", JsonNumber.FromInteger(0))
+                    .Set("m_DisplayName", new JsonString(block.DisplayName))
+                    .Set("m_SlotType", JsonNumber.FromInteger(0))
+                    .Set("m_Hidden", JsonLiteral.FromBoolean(false))
+                    .Set("m_ShaderOutputName", new JsonString(block.ShaderOutputName))
+                    .Set("m_StageCapability", JsonNumber.FromInteger(block.Vertex ? 1 : 2));
+                JsonNode? copied = null;
+                switch (block.Kind)
+                {
+                    case BlockKind.Float:
+                        if (master != null && Vector1SlotTypes.Contains(masterType) && master["m_Value"] is JsonNumber number) copied = number.Clone();
+                        result.Set("m_Value", copied ?? JsonNumber.FromFloat(block.R));
+                        result.Set("m_DefaultValue", JsonNumber.FromFloat(block.R));
+                        result.Set("m_Labels", new JsonArray());
+                        break;
+                    case BlockKind.Space:
+                        result.Set("m_Value", VectorValue(3, 0f));
+                        result.Set("m_DefaultValue", VectorValue(3, 0f));
+                        result.Set("m_Labels", new JsonArray());
+                        JsonNode space = JsonNumber.FromInteger(block.Space);
+                        if (!block.FixedSpace && master != null && SpaceSlotTypes.Contains(masterType))
+                            space = master["m_Space"] is JsonNumber masterSpace ? masterSpace.Clone() : JsonNumber.FromInteger(2);
+                        result.Set("m_Space", space);
+                        break;
+                    case BlockKind.ColorRgb:
+                        if (master != null && Vector3SlotTypes.Contains(masterType) && master["m_Value"] is JsonObject vector3) copied = vector3.Clone();
+                        result.Set("m_Value", copied ?? new JsonObject()
+                            .Set("x", JsonNumber.FromFloat(block.R)).Set("y", JsonNumber.FromFloat(block.G)).Set("z", JsonNumber.FromFloat(block.B)));
+                        result.Set("m_DefaultValue", VectorValue(3, 0f));
+                        result.Set("m_Labels", new JsonArray());
+                        result.Set("m_ColorMode", JsonNumber.FromInteger(block.Hdr ? 1 : 0));
+                        result.Set("m_DefaultColor", ColorValue(block.R, block.G, block.B, block.A));
+                        break;
+                    default:
+                        if (master != null && Vector4SlotTypes.Contains(masterType) && master["m_Value"] is JsonObject vector4) copied = vector4.Clone();
+                        result.Set("m_Value", copied ?? new JsonObject()
+                            .Set("x", JsonNumber.FromFloat(block.R)).Set("y", JsonNumber.FromFloat(block.G))
+                            .Set("z", JsonNumber.FromFloat(block.B)).Set("w", JsonNumber.FromFloat(block.A)));
+                        result.Set("m_DefaultValue", VectorValue(4, 0f));
+                        result.Set("m_Labels", new JsonArray());
+                        break;
+                }
+                return result;
+            }
+        }
+    }
+}
