@@ -3,6 +3,8 @@ using System.Collections.Generic;
 using System.IO;
 using System.Linq;
 using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Validation;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Tests.Support;
@@ -376,6 +378,9 @@ namespace Polimi.ShaderEvo.Core.Tests.Upgrade
             }
             var upgraded = LegacyUpgrader.Upgrade(legacy, null);
             AssertClean(upgraded);
+            var errors = new GraphValidator(NodeCatalog.Default).Validate(upgraded).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
+            Assert.That(errors, Is.Empty, "the upgraded graph is valid, its slots rebuilt as Unity rebuilds them: " + string.Join(" | ", errors));
+            Assert.That(LegacyUpgrader.Upgrade(legacy, null).ToText(), Is.EqualTo(upgraded.ToText()), "an upgrade is reproducible");
             Assert.That(upgraded.IsSubGraph, Is.EqualTo(legacy.IsSubGraph), "sub-graph");
             int masters = legacy.Nodes.Count(n => n.Kind == NodeKind.Master && !n.TypeName.StartsWith("Mixture.", StringComparison.Ordinal));
             int blocks = upgraded.Nodes.Count(n => n.Kind == NodeKind.Block);

@@ -1,0 +1,77 @@
+using System;
+using System.IO;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Tests.Support;
+
+namespace Polimi.ShaderEvo.Cli.Tests
+{
+    /// <summary><c>shaderevo upgrade</c>, as a user runs it.</summary>
+    [TestFixture]
+    public sealed class UpgradeCommandTests
+    {
+        private string folder = "";
+
+        private static string Pair(string file) =>
+            Path.Combine(Corpus.Require(), "corpus", "upgrade-pairs", "github-Cyanilux-URP_ShaderGraphCustomLighting", "legacy-31cd47b", file);
+
+        [SetUp]
+        public void MakeFolder()
+        {
+            folder = Path.Combine(Path.GetTempPath(), "shaderevo-upgrade-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(folder);
+        }
+
+        [TearDown]
+        public void RemoveFolder() => Directory.Delete(folder, true);
+
+        [Test]
+        public void WritesAValidMultiJsonGraphAndLeavesTheInputAlone()
+        {
+            string input = Pair("Examples_Toon.shadergraph");
+            byte[] before = File.ReadAllBytes(input);
+            string output = Path.Combine(folder, "Toon.shadergraph");
+            var (exit, text, error) = CliRunner.Run("upgrade", input, "-o", output);
+            Assert.That(exit, Is.EqualTo(0), error);
+            Assert.That(text, Does.StartWith("upgraded "));
+            Assert.That(File.ReadAllBytes(input), Is.EqualTo(before), "the input is only read");
+            var upgraded = GraphDocument.Load(output);
+            Assert.That(upgraded.Format, Is.EqualTo(DocumentFormat.MultiJson));
+            var (checkExit, checkOutput, _) = CliRunner.Run("check", output);
+            Assert.That(CliRunner.LastLine(checkOutput), Is.EqualTo("check: 1 files, 1 valid, 0 invalid, 0 unreadable"));
+            Assert.That(checkExit, Is.EqualTo(0));
+
+            string again = Path.Combine(folder, "Toon2.shadergraph");
+            CliRunner.Run("upgrade", input, "-o", again);
+            Assert.That(File.ReadAllBytes(again), Is.EqualTo(File.ReadAllBytes(output)), "same input, same bytes");
+        }
+
+        [Test]
+        public void RefusesToOverwrite()
+        {
+            string output = Path.Combine(folder, "Existing.shadergraph");
+            File.WriteAllText(output, "keep me");
+            var (exit, _, error) = CliRunner.Run("upgrade", Pair("SubGraphs_Ambient.shadersubgraph"), "-o", output);
+            Assert.That(exit, Is.EqualTo(1));
+            Assert.That(error.Trim(), Is.EqualTo($"error: {output}: already exists; choose a new path"));
+            Assert.That(File.ReadAllText(output), Is.EqualTo("keep me"));
+        }
+
+        [Test]
+        public void ReportsHdrpMasterNodesAndBadFiles()
+        {
+            string bad = Path.Combine(folder, "Bad.shadergraph");
+            File.WriteAllText(bad, "{");
+            var (exit, _, error) = CliRunner.Run("upgrade", bad, "-o", Path.Combine(folder, "Out.shadergraph"));
+            Assert.That(exit, Is.EqualTo(1));
+            Assert.That(error, Does.StartWith($"error: {bad}:1:"));
+            Assert.That(File.Exists(Path.Combine(folder, "Out.shadergraph")), Is.False, "nothing is written on error");
+
+            string hdrp = Path.Combine(Corpus.FilesDirectory, "github-Unity-Technologies-EntityComponentSystemSamples", "HDRPLitGraph.shadergraph");
+            var (hdrpExit, _, hdrpError) = CliRunner.Run("upgrade", hdrp, "-o", Path.Combine(folder, "Out.shadergraph"));
+            Assert.That(hdrpExit, Is.EqualTo(1));
+            Assert.That(hdrpError, Does.Contain("upgrading HDRP master nodes is not supported"));
+            Assert.That(File.Exists(Path.Combine(folder, "Out.shadergraph")), Is.False);
+        }
+    }
+}
