@@ -192,6 +192,38 @@ namespace Polimi.ShaderEvo.Core.Tests.Graph
         }
 
         [Test]
+        public void SettingSlotsKeepsMatchingSlotsAndTheirEdges()
+        {
+            var document = Load(Hologram);
+            document.Ids = new SeededIdSource(5);
+            var node = document.Nodes.First(n => n.ShortTypeName == "AddNode");
+            var kept = node.FindSlot(0)!;
+            var fedBefore = document.EdgeInto(kept.Reference)?.Output;
+            var outputEdges = document.EdgesFrom(node.FindSlot(2)!.Reference).Count;
+            var specs = AddSpec(0, 0).Slots;
+            // Slot 1 becomes a float, slot 2 stays, slot 0 stays; a new slot 3 appears.
+            var retyped = new SlotSpec("UnityEditor.ShaderGraph.Vector1MaterialSlot", 1, "B", SlotDirection.Input, "B", StageCapability.All);
+            retyped.Fields.Add(new KeyValuePair<string, JsonNode>("m_Value", JsonNumber.FromFloat(0)));
+            var added = new SlotSpec("UnityEditor.ShaderGraph.Vector1MaterialSlot", 3, "C", SlotDirection.Input, "C", StageCapability.All);
+            document.SetSlots(node, new List<SlotSpec> { specs[0], retyped, specs[2], added });
+
+            var reread = Reread(document);
+            var again = reread.FindNode(node.Id)!;
+            Assert.That(again.Slots.Select(s => (s.SlotId, s.ShortTypeName)), Is.EqualTo(new[] {
+                (0, "DynamicVectorMaterialSlot"), (1, "Vector1MaterialSlot"), (2, "DynamicVectorMaterialSlot"), (3, "Vector1MaterialSlot") }));
+            Assert.That(again.FindSlot(0)!.Id, Is.EqualTo(kept.Id), "a slot of the same id and class keeps its object");
+            Assert.That(reread.EdgeInto(again.FindSlot(0)!.Reference)?.Output, Is.EqualTo(fedBefore), "and its edge");
+            Assert.That(reread.EdgesFrom(again.FindSlot(2)!.Reference).Count, Is.EqualTo(outputEdges));
+            Assert.That(reread.Diagnostics, Is.Empty);
+            Assert.That(reread.UnownedObjects, Is.Empty, "the replaced slot object is gone");
+
+            document.SetSlots(node, new List<SlotSpec> { specs[0], specs[2] });
+            var shrunk = Reread(document);
+            Assert.That(shrunk.FindNode(node.Id)!.Slots.Select(s => s.SlotId), Is.EqualTo(new[] { 0, 2 }));
+            Assert.That(shrunk.Diagnostics, Is.Empty, "edges of removed slots are removed with them");
+        }
+
+        [Test]
         public void SameSeedSameBytes()
         {
             string Edit()
