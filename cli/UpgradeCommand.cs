@@ -42,8 +42,7 @@ namespace Polimi.ShaderEvo.Cli
                     Console.WriteLine($"{path} is already in the multi-JSON format; copied to {output} unchanged");
                     return 0;
                 }
-                string meta = path + ".meta";
-                var upgraded = LegacyUpgrader.Upgrade(document, File.Exists(meta) ? LegacyUpgrader.ReadAssetGuid(meta) : null, target);
+                var upgraded = LegacyUpgrader.UpgradeFile(path, target);
                 upgraded.Save(output);
                 Console.WriteLine($"upgraded {path} -> {output} ({upgraded.Nodes.Count} nodes, {upgraded.Edges.Count} edges)");
                 return 0;
@@ -53,9 +52,9 @@ namespace Polimi.ShaderEvo.Cli
                 Console.Error.WriteLine("error: " + e.Message);
                 return 1;
             }
-            catch (IOException e)
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
             {
-                Console.Error.WriteLine($"error: {output}: cannot be written: {e.Message}");
+                Console.Error.WriteLine($"error: {e.Message}");
                 return 1;
             }
         }

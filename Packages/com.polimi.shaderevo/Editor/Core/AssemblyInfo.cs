@@ -1,3 +1,4 @@
+#nullable enable
 using System.Runtime.CompilerServices;
 
 // The tests check internal tables (e.g. the members every node has) against real files; the

@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Catalog
 {
     /// <summary>The value type a slot class declares (Unity's <c>SlotValueType</c>).</summary>

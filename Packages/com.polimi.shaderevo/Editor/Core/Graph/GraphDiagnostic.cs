@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>A problem found in a graph: how serious, which object, and what, in words a person understands.</summary>

@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using System.IO;
@@ -109,8 +110,9 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>Where new ids come from; set a seeded source for reproducible edits.</summary>
         public IIdSource Ids
         {
-            // Created on first use: most documents are only read.
-            get => ids ??= new SeededIdSource(new Random());
+            // Created on first use (most documents are only read), seeded from the document's own
+            // identity so that edits reproduce even when no source is injected.
+            get => ids ??= new SeededIdSource(StableHash(Root.Id + "\n" + FilePath));
             set => ids = value ?? throw new ArgumentNullException(nameof(value));
         }
 
@@ -207,19 +209,26 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         private static GraphDocument Parse(List<JsonSource> pieces, string path, bool bom)
         {
+            var leading = new StringBuilder();
+            while (pieces.Count > 1 && pieces[0].Text.Trim(' ', '\n', '\r', '\t').Length == 0)
+            {
+                // Blank lines before the first object: Unity's reader skips ahead to the first '{'.
+                leading.Append(pieces[0].Text);
+                pieces.RemoveAt(0);
+            }
             var source = pieces[0];
             string text = source.Text;
             var names = new NameTable();
             int position = 0;
             while (position < text.Length && IsWhitespace(text[position])) position++;
-            if (position == text.Length && pieces.Count == 1)
+            if (position == text.Length && pieces.Count == 1 && leading.Length == 0)
                 throw new ShaderGraphFormatException(path, text.Length == 0 ? "the file is empty: expected a Shader Graph document (a JSON object)" : "the file holds only whitespace: expected a Shader Graph document (a JSON object)", 1, 1);
             if (position == text.Length || text[position] != '{')
             {
                 var (line, column) = source.LineColumn(position);
                 throw new ShaderGraphFormatException(path, $"expected a Shader Graph document starting with '{{', found {(position == text.Length ? "a blank line" : "'" + Printable(text[position]) + "'")}", line, column);
             }
-            string prefix = text.Substring(0, position);
+            string prefix = leading + text.Substring(0, position);
             var first = JsonParser.ParseNext(source, ref position, text.Length, "the graph object", names);
             var root = first as JsonObject ?? throw first.Error("expected the graph to be a JSON object");
             bool multi = root["m_Type"] != null || root["m_ObjectId"] != null || root["m_SGVersion"] != null;
@@ -231,6 +240,16 @@ namespace Polimi.ShaderEvo.Core.Graph
                 : new GraphDocument(path, bom, DocumentFormat.MultiJson, d => new MultiJsonLayout(d, pieces, names, prefix, root, position));
             document.layout.Build();
             return document;
+        }
+
+        private static int StableHash(string text)
+        {
+            unchecked
+            {
+                int hash = (int)2166136261;
+                foreach (char c in text) hash = (hash ^ c) * 16777619;
+                return hash;
+            }
         }
 
         private static bool IsWhitespace(char c) => c == ' ' || c == '\n' || c == '\r' || c == '\t';
@@ -299,6 +318,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             VertexContext?.RemoveBlock(node);
             FragmentContext?.RemoveBlock(node);
             if (ReferenceEquals(MasterNode, node)) MasterNode = null;
+            if (ReferenceEquals(OutputNode, node)) OutputNode = null;
             nodes.Remove(node);
             objects.Remove(node.Id);
             foreach (var slot in node.Slots) objects.Remove(slot.Id);
@@ -379,8 +399,8 @@ namespace Polimi.ShaderEvo.Core.Graph
                 throw new InvalidOperationException($"The node {node} is not in this document.");
         }
 
-        /// <summary>Whether <paramref name="to"/> is downstream of (or is) <paramref name="from"/>.</summary>
-        private bool Reaches(string from, string to)
+        /// <summary>Whether node <paramref name="to"/> is downstream of (or is) node <paramref name="from"/>.</summary>
+        internal bool Reaches(string from, string to)
         {
             var seen = new HashSet<string>(StringComparer.Ordinal) { from };
             var pending = new Stack<string>();

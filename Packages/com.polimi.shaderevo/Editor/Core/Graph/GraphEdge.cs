@@ -1,3 +1,4 @@
+#nullable enable
 using Polimi.ShaderEvo.Core.Json;
 
 namespace Polimi.ShaderEvo.Core.Graph

@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Json;
@@ -89,15 +90,27 @@ namespace Polimi.ShaderEvo.Core.Graph
             }
         }
 
-        /// <summary>The value of setting <paramref name="name"/>, or null.</summary>
-        public JsonNode? GetSetting(string name) => Json[name];
+        /// <summary>The value of setting <paramref name="name"/> (a member, or a dotted path such as <c>m_Conversion.from</c>), or null.</summary>
+        public JsonNode? GetSetting(string name)
+        {
+            JsonNode? node = Json;
+            foreach (var part in name.Split('.')) node = (node as JsonObject)?[part];
+            return node;
+        }
 
-        /// <summary>Changes setting <paramref name="name"/>, keeping its place among the members (appended when new).</summary>
+        /// <summary>
+        /// Changes setting <paramref name="name"/> (a member, or a dotted path into one), keeping its place
+        /// among the members (appended when new). The value is copied if it already sits in a tree.
+        /// </summary>
         public void SetSetting(string name, JsonNode value)
         {
             var common = Document.Format == DocumentFormat.MultiJson ? CommonMultiJsonFields : CommonLegacyFields;
-            if (common.Contains(name)) throw new ArgumentException($"\"{name}\" is common to every node, not a setting; use the dedicated API.", nameof(name));
-            Json.Set(name, value);
+            var path = name.Split('.');
+            if (common.Contains(path[0])) throw new ArgumentException($"\"{name}\" is common to every node, not a setting; use the dedicated API.", nameof(name));
+            var owner = Json;
+            for (int i = 0; i < path.Length - 1; i++)
+                owner = owner[path[i]] as JsonObject ?? throw new ArgumentException($"the node has no object member \"{path[i]}\" for setting \"{name}\"", nameof(name));
+            owner.Set(path[path.Length - 1], value.Parent == null ? value : value.Clone());
         }
 
         /// <summary>For a block node, its descriptor (<c>m_SerializedDescriptor</c>, e.g. <c>SurfaceDescription.BaseColor</c>).</summary>

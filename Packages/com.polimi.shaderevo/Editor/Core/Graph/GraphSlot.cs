@@ -1,3 +1,4 @@
+#nullable enable
 using Polimi.ShaderEvo.Core.Json;
 
 namespace Polimi.ShaderEvo.Core.Graph
@@ -53,7 +54,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// Replaces the slot's value. The new value should have the shape of the old one (a number for
         /// Vector1 slots, an object with x, y, z, w for vectors, ...).
         /// </summary>
-        public void SetValue(JsonNode value) => Json.Set("m_Value", value);
+        public void SetValue(JsonNode value) => Json.Set("m_Value", value.Parent == null ? value : value.Clone());
 
         /// <summary>The slot as (node id, slot id), the form edges use.</summary>
         public SlotReference Reference => new SlotReference(Node.Id, SlotId);

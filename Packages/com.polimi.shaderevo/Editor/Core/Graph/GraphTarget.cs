@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Json;
@@ -54,7 +55,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             return ShadingModel.Other;
         }
 
-        private static readonly string[] NeitherLitNorUnlit = { "Decal", "Canvas", "Vfx", "VFX", "Custom" };
+        private static readonly string[] NeitherLitNorUnlit = { "Decal", "Canvas", "Vfx", "VFX", "CustomRenderTexture" };
 
         // Lit sub-targets and master nodes: URP/Built-in Lit, sprite lit, PBR and the HDRP lit models.
         private static readonly string[] LitModels = { "Lit", "PBR", "Fabric", "Hair", "Eye", "Water", "SixWay" };

@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>Where new object ids and GUIDs come from; inject a seeded one for reproducible output.</summary>

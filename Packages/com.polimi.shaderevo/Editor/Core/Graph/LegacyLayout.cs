@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using System.Text;
@@ -177,7 +178,11 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         public override void RemoveEdge(GraphEdge edge) => RemoveItem(List("m_SerializableEdges"), edge.Element!);
 
-        public override void RemoveNode(GraphNode node) => RemoveItem(List("m_SerializableNodes"), node.Element!);
+        public override void RemoveNode(GraphNode node)
+        {
+            RemoveItem(List("m_SerializableNodes"), node.Element!);
+            if ((root["m_ActiveOutputNodeGuidSerialized"] as JsonString)?.Value == node.Id) root.Set("m_ActiveOutputNodeGuidSerialized", new JsonString(""));
+        }
 
         // Legacy Shader Graph kept edges in the order they were made.
         public override void SortEdges(List<GraphEdge> edges) { }

@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using System.Linq;
@@ -254,6 +255,10 @@ namespace Polimi.ShaderEvo.Core.Graph
         public GraphNode AddNode(NodeSpec spec)
         {
             var document = Document;
+            GraphContext? context = null;
+            if (spec.BlockStage is ShaderStage blockStage)
+                context = (blockStage == ShaderStage.Vertex ? document.VertexContext : document.FragmentContext)
+                    ?? throw new InvalidOperationException($"{document.FilePath} has no {blockStage} context to add the block to.");
             string id = document.Ids.NewObjectId();
             var slotRefs = new JsonArray();
             var slotJsons = new List<(JsonObject Json, string Id, SlotSpec Spec)>();
@@ -282,7 +287,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             node.Set("m_DismissedVersion", JsonNumber.FromInteger(0));
             node.Set("m_PreviewMode", JsonNumber.FromInteger(spec.PreviewMode));
             node.Set("m_CustomColors", new JsonObject().Set("m_SerializableColors", new JsonArray()));
-            foreach (var setting in spec.Settings) node.Set(setting.Key, setting.Value);
+            foreach (var setting in spec.Settings) node.Set(setting.Key, setting.Value.Clone());
 
             var model = new GraphNode(document, node, id, spec.TypeName);
             foreach (var slot in slotJsons)
@@ -292,10 +297,8 @@ namespace Polimi.ShaderEvo.Core.Graph
             }
             AddChunk(node, id, spec.TypeName);
             RootList("m_Nodes").Add(Reference(id));
-            if (spec.BlockStage is ShaderStage stage)
+            if (context != null)
             {
-                var context = (stage == ShaderStage.Vertex ? document.VertexContext : document.FragmentContext)
-                    ?? throw new InvalidOperationException($"{document.FilePath} has no {stage} context to add the block to.");
                 (context.Json["m_Blocks"] as JsonArray ?? SetArray(context.Json, "m_Blocks")).Add(Reference(id));
                 context.AddBlock(model);
             }
@@ -324,7 +327,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                     if (existing.DisplayName != spec.DisplayName) existing.Json.Set("m_DisplayName", new JsonString(spec.DisplayName));
                     foreach (var field in spec.Fields)
                         if (field.Key == "m_DefaultValue" && existing.Json["m_DefaultValue"]?.ToString() != field.Value.ToString())
-                            existing.Json.Set("m_DefaultValue", field.Value);
+                            existing.Json.Set("m_DefaultValue", field.Value.Clone());
                     references.Add(Reference(existing.Id));
                     result.Add(existing);
                     continue;
@@ -365,7 +368,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             json.Set("m_Hidden", JsonLiteral.FromBoolean(slot.Hidden));
             json.Set("m_ShaderOutputName", new JsonString(slot.ShaderOutputName));
             json.Set("m_StageCapability", JsonNumber.FromInteger((int)slot.Stage));
-            foreach (var field in slot.Fields) json.Set(field.Key, field.Value);
+            foreach (var field in slot.Fields) json.Set(field.Key, field.Value.Clone());
             return json;
         }
 
@@ -388,8 +391,8 @@ namespace Polimi.ShaderEvo.Core.Graph
             json.Set("overrideHLSLDeclaration", JsonLiteral.FromBoolean(false));
             json.Set("hlslDeclarationOverride", JsonNumber.FromInteger(spec.HlslDeclarationOverride));
             json.Set("m_Hidden", JsonLiteral.FromBoolean(false));
-            json.Set("m_Value", spec.Value);
-            foreach (var field in spec.Fields) json.Set(field.Key, field.Value);
+            json.Set("m_Value", spec.Value.Clone());
+            foreach (var field in spec.Fields) json.Set(field.Key, field.Value.Clone());
             AddChunk(json, id, spec.TypeName);
             RootList("m_Properties").Add(Reference(id));
 

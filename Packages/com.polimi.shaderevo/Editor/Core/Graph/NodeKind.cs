@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>The roles a node can play in a graph, as far as the document structure is concerned.</summary>

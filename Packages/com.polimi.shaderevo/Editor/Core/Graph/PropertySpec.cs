@@ -1,3 +1,4 @@
+#nullable enable
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Json;
 

@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>The render pipeline a target (or a legacy master node) is for.</summary>

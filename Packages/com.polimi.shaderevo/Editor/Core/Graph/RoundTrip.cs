@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.IO;
 using System.Text;
@@ -43,6 +44,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             int n = Math.Min(a.Length, b.Length);
             for (int i = 0; i < n; i++)
                 if (a[i] != b[i]) return $"line {i + 1}: file has {Quote(a[i])}, written {Quote(b[i])}";
+            if (a.Length == b.Length) return "no line differs";
             return a.Length > b.Length
                 ? $"line {n + 1}: file has {Quote(a[n])}, written text ends"
                 : $"line {n + 1}: file ends, written {Quote(b[n])}";

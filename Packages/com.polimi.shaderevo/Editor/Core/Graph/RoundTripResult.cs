@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>The result of a round trip of one file.</summary>

@@ -1,3 +1,4 @@
+#nullable enable
 using Polimi.ShaderEvo.Core.Json;
 
 namespace Polimi.ShaderEvo.Core.Graph
@@ -44,6 +45,6 @@ namespace Polimi.ShaderEvo.Core.Graph
         public JsonNode? Value => Json["m_Value"];
 
         /// <summary>Replaces the default value; it should have the shape of the old one.</summary>
-        public void SetValue(JsonNode value) => Json.Set("m_Value", value);
+        public void SetValue(JsonNode value) => Json.Set("m_Value", value.Parent == null ? value : value.Clone());
     }
 }

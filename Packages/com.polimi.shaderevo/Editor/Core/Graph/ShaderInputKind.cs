@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>The kinds of blackboard input.</summary>

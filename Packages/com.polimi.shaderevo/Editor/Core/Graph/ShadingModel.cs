@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>Whether a target's material reacts to lights.</summary>

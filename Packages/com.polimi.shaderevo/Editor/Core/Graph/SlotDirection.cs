@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>Which way data flows through a slot (Unity's <c>m_SlotType</c>).</summary>

@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Json
 {
     /// <summary>The kinds of JSON value.</summary>

@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 
 namespace Polimi.ShaderEvo.Core.Json
@@ -33,9 +34,6 @@ namespace Polimi.ShaderEvo.Core.Json
 
         /// <summary>A deep copy that keeps the original text of unchanged parts, detached from any parent.</summary>
         public abstract JsonNode Clone();
-
-        /// <summary>The exact text of an unchanged parsed node, or null.</summary>
-        internal string? RawText => changed || source == null ? null : source.Text.Substring(start, length);
 
         /// <summary>Indentation depth the node had where it was parsed.</summary>
         internal int SourceDepth => depth;

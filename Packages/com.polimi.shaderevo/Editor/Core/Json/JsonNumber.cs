@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Globalization;
 
@@ -31,11 +32,22 @@ namespace Polimi.ShaderEvo.Core.Json
         /// <summary>True when the lexeme has no fraction or exponent (Unity writes every float with one).</summary>
         public bool IsInteger => Lexeme.IndexOfAny(FloatMarks) < 0;
 
-        /// <summary>The value as a double.</summary>
-        public double ToDouble() => double.Parse(Lexeme, NumberStyles.Float, CultureInfo.InvariantCulture);
+        /// <summary>The value as a double; a value beyond double's range is a located <see cref="ShaderGraphFormatException"/>.</summary>
+        public double ToDouble()
+        {
+            // TryParse: Mono's Parse throws on overflow where .NET Core returns infinity.
+            if (!double.TryParse(Lexeme, NumberStyles.Float, CultureInfo.InvariantCulture, out double value) || double.IsInfinity(value))
+                throw Error($"expected a number within the range of a double, found {Lexeme}");
+            return value;
+        }
 
-        /// <summary>The value as a float (what Unity holds in memory).</summary>
-        public float ToSingle() => (float)ToDouble();
+        /// <summary>The value as a float (what Unity holds in memory); a value beyond float's range is a located error.</summary>
+        public float ToSingle()
+        {
+            float value = (float)ToDouble();
+            if (float.IsInfinity(value)) throw Error($"expected a number within the range of a float, found {Lexeme}");
+            return value;
+        }
 
         /// <summary>The value as a 64-bit integer; <see cref="FormatException"/> style failures are reported as false.</summary>
         public bool TryToInt64(out long result) =>

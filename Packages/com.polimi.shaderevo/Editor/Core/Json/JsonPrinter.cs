@@ -1,3 +1,4 @@
+#nullable enable
 using System.Text;
 
 namespace Polimi.ShaderEvo.Core.Json

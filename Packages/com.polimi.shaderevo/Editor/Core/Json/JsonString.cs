@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 
 namespace Polimi.ShaderEvo.Core.Json
@@ -46,9 +47,6 @@ namespace Polimi.ShaderEvo.Core.Json
             tree.Attach(this);
             nested = tree;
         }
-
-        /// <summary>True when the raw text has escapes to decode (so the fast path cannot take a plain slice).</summary>
-        internal bool HasDecodedValue => value != null;
 
         /// <inheritdoc />
         public override JsonNode Clone()

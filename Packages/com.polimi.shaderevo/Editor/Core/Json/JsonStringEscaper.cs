@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Globalization;
 using System.Text;
@@ -58,6 +59,14 @@ namespace Polimi.ShaderEvo.Core.Json
             });
         }
 
+        /// <summary>A surrogate without its pair cannot be written as UTF-8, so it is escaped.</summary>
+        private static bool IsLoneSurrogate(string value, int i)
+        {
+            char c = value[i];
+            if (char.IsHighSurrogate(c)) return i + 1 >= value.Length || !char.IsLowSurrogate(value[i + 1]);
+            return char.IsLowSurrogate(c);
+        }
+
         /// <summary>Appends <paramref name="value"/> as a quoted JSON string literal.</summary>
         public static void AppendQuoted(StringBuilder builder, string value)
         {
@@ -75,8 +84,9 @@ namespace Polimi.ShaderEvo.Core.Json
                     '\t' => "\\t",
                     '\b' => "\\b",
                     '\f' => "\\f",
-                    _ => c < ' ' ? "\\u" + ((int)c).ToString("x4", CultureInfo.InvariantCulture) : null,
+                    _ => c < ' ' || IsLoneSurrogate(value, i) ? "\\u" + ((int)c).ToString("x4", CultureInfo.InvariantCulture) : null,
                 };
+                if (escape == null && char.IsHighSurrogate(c) && i + 1 < value.Length && char.IsLowSurrogate(value[i + 1])) i++;
                 if (escape == null) continue;
                 builder.Append(value, run, i - run).Append(escape);
                 run = i + 1;

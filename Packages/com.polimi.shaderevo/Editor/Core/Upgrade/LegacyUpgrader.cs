@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using System.Globalization;
@@ -52,6 +53,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
             if (legacy == null) throw new ArgumentNullException(nameof(legacy));
             if (legacy.Format != DocumentFormat.Legacy)
                 throw new ArgumentException($"{legacy.FilePath} is already a multi-JSON (Shader Graph 10+) document; only legacy documents are upgraded.", nameof(legacy));
+            if (legacy.Root.Json.IsChanged)
+                throw new ArgumentException($"{legacy.FilePath} was edited since it was read; Unity's ids are derived from the file as saved, so upgrade it before editing.", nameof(legacy));
             string text = new Conversion(legacy, assetGuid, target).Run();
             var upgraded = GraphDocument.Parse(text, legacy.FilePath);
             // Unity then rebuilds every node's slots from code when it loads the result; doing the
@@ -879,7 +882,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
             {
                 string guid = node.Id;
                 string id = NameBasedGuid.CreateId(guid, "node");
-                if (usedIds.Contains(id)) return;
+                if (usedIds.Contains(id))
+                    throw node.Json.Error($"expected each node to have its own GUID: the upgraded id {id} of this node is already taken (by a node with the same or an invalid m_GuidSerialized)", node.Id);
                 usedIds.Add(id);
                 nodeIds[guid] = id;
                 string type = CurrentTypeName(node.TypeName);

@@ -1,3 +1,4 @@
+#nullable enable
 namespace Polimi.ShaderEvo.Core.Upgrade
 {
     /// <summary>The render pipeline target a legacy master node is turned into by <see cref="LegacyUpgrader"/>.</summary>

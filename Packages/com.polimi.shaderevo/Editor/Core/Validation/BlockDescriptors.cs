@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Graph;
@@ -12,8 +13,6 @@ namespace Polimi.ShaderEvo.Core.Validation
     /// </summary>
     public static class BlockDescriptors
     {
-        private static readonly string[] Vertex = { "VertexDescription.Position", "VertexDescription.Normal", "VertexDescription.Tangent" };
-
         private static readonly string[] UnlitSurface = { "SurfaceDescription.BaseColor", "SurfaceDescription.Alpha", "SurfaceDescription.AlphaClipThreshold" };
 
         private static readonly string[] LitSurface =
@@ -70,9 +69,6 @@ namespace Polimi.ShaderEvo.Core.Validation
             }
             return true;
         }
-
-        /// <summary>Every standard vertex block.</summary>
-        public static IReadOnlyList<string> VertexBlocks => Vertex;
 
         private static string[] Concat(string[] first, params string[] more)
         {

@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Catalog;
@@ -30,7 +31,7 @@ namespace Polimi.ShaderEvo.Core.Validation
                 var outputType = TypeResolution.OutputType(context, output);
                 if (!SlotTypes.Accepts(inputType, outputType)) return $"{input} ({inputType}) cannot accept {outputType}";
             }
-            if (Reaches(document, input.Node.Id, output.Node.Id)) return "the edge would close a cycle";
+            if (document.Reaches(input.Node.Id, output.Node.Id)) return "the edge would close a cycle";
             var upstream = Upstream(context, output);
             var downstream = Downstream(context, input);
             if ((upstream & downstream) == StageCapability.None)
@@ -98,21 +99,6 @@ namespace Polimi.ShaderEvo.Core.Validation
                 }
             }
             return result;
-        }
-
-        private static bool Reaches(GraphDocument document, string from, string to)
-        {
-            var seen = new HashSet<string>(StringComparer.Ordinal) { from };
-            var pending = new Stack<string>();
-            pending.Push(from);
-            while (pending.Count > 0)
-            {
-                string current = pending.Pop();
-                if (current == to) return true;
-                foreach (var edge in document.Edges)
-                    if (edge.Output.NodeId == current && seen.Add(edge.Input.NodeId)) pending.Push(edge.Input.NodeId);
-            }
-            return false;
         }
 
         private static string Name(StageCapability stage) => stage == StageCapability.Vertex ? "vertex" : stage == StageCapability.Fragment ? "fragment" : "no";

@@ -1,3 +1,4 @@
+#nullable enable
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Graph;
 
@@ -40,16 +41,15 @@ namespace Polimi.ShaderEvo.Core.Validation
         /// <summary>Reads and validates <paramref name="path"/>.</summary>
         public static FileCheck Run(string path, GraphValidator validator)
         {
-            GraphDocument document;
             try
             {
-                document = GraphDocument.Load(path);
+                // Validation reads members lazily, so a member of the wrong kind can surface here too.
+                return new FileCheck(path, null, validator.Validate(GraphDocument.Load(path)));
             }
             catch (ShaderGraphFormatException e)
             {
                 return new FileCheck(path, e.Message, System.Array.Empty<GraphDiagnostic>());
             }
-            return new FileCheck(path, null, validator.Validate(document));
         }
     }
 }

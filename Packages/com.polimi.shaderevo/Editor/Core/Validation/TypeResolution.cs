@@ -1,3 +1,4 @@
+#nullable enable
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Graph;
@@ -20,17 +21,25 @@ namespace Polimi.ShaderEvo.Core.Validation
             var declared = SlotTypes.ValueTypeOf(output.TypeName);
             if (declared != SlotValueType.Dynamic) return declared;
             if (!visiting.Add(output.Node.Id)) return SlotValueType.DynamicVector; // a cycle; CycleRule reports it
-            bool matrix = false;
-            foreach (var edge in context.EdgesIntoNode(output.Node.Id))
+            try
             {
-                var input = output.Node.FindSlot(edge.Input.SlotId);
-                if (input == null || SlotTypes.ValueTypeOf(input.TypeName) != SlotValueType.Dynamic) continue;
-                var source = context.Document.FindSlot(edge.Output);
-                if (source == null) continue;
-                if (!SlotTypes.IsMatrix(OutputType(context, source, visiting))) return SlotValueType.DynamicVector;
-                matrix = true;
+                bool matrix = false;
+                foreach (var edge in context.EdgesIntoNode(output.Node.Id))
+                {
+                    var input = output.Node.FindSlot(edge.Input.SlotId);
+                    if (input == null || SlotTypes.ValueTypeOf(input.TypeName) != SlotValueType.Dynamic) continue;
+                    var source = context.Document.FindSlot(edge.Output);
+                    if (source == null) continue;
+                    if (!SlotTypes.IsMatrix(OutputType(context, source, visiting))) return SlotValueType.DynamicVector;
+                    matrix = true;
+                }
+                return matrix ? SlotValueType.DynamicMatrix : SlotValueType.DynamicVector;
             }
-            return matrix ? SlotValueType.DynamicMatrix : SlotValueType.DynamicVector;
+            finally
+            {
+                // Only the current path counts as a cycle: a node reached twice along two branches is fine.
+                visiting.Remove(output.Node.Id);
+            }
         }
     }
 }

@@ -1,3 +1,4 @@
+#nullable enable
 using System.IO;
 using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Graph;

@@ -1,3 +1,4 @@
+#nullable enable
 using System.Text;
 using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Graph;

@@ -1,3 +1,4 @@
+#nullable enable
 using System;
 using System.Collections.Generic;
 using System.IO;
@@ -88,10 +89,15 @@ namespace Polimi.ShaderEvo.Core.Tests.Support
         {
             var configured = Environment.GetEnvironmentVariable("SHADEREVO_SHARED");
             if (!string.IsNullOrEmpty(configured)) return Directory.Exists(Path.Combine(configured, "corpus", "files")) ? configured : null;
-            for (var dir = new DirectoryInfo(AppContext.BaseDirectory); dir != null; dir = dir.Parent)
+            // From the test assembly (the .NET build) and from the working directory (a Unity project
+            // checked out beside the shared folder).
+            foreach (var start in new[] { AppContext.BaseDirectory, Directory.GetCurrentDirectory() })
             {
-                var candidate = Path.Combine(dir.FullName, "shared");
-                if (Directory.Exists(Path.Combine(candidate, "corpus", "files"))) return candidate;
+                for (var dir = new DirectoryInfo(start); dir != null; dir = dir.Parent)
+                {
+                    var candidate = Path.Combine(dir.FullName, "shared");
+                    if (Directory.Exists(Path.Combine(candidate, "corpus", "files"))) return candidate;
+                }
             }
             return null;
         }

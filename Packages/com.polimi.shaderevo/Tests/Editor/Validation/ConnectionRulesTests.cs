@@ -1,3 +1,4 @@
+#nullable enable
 using System.Linq;
 using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Graph;
