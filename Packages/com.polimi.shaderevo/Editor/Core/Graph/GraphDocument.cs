@@ -220,7 +220,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             string text = source.Text;
             var names = new NameTable();
             int position = 0;
-            while (position < text.Length && IsWhitespace(text[position])) position++;
+            while (position < text.Length && JsonParser.IsWhitespace(text[position])) position++;
             if (position == text.Length && pieces.Count == 1 && leading.Length == 0)
                 throw new ShaderGraphFormatException(path, text.Length == 0 ? "the file is empty: expected a Shader Graph document (a JSON object)" : "the file holds only whitespace: expected a Shader Graph document (a JSON object)", 1, 1);
             if (position == text.Length || text[position] != '{')
@@ -251,8 +251,6 @@ namespace Polimi.ShaderEvo.Core.Graph
                 return hash;
             }
         }
-
-        private static bool IsWhitespace(char c) => c == ' ' || c == '\n' || c == '\r' || c == '\t';
 
         private static string Printable(char c) => c < ' ' ? $"U+{(int)c:X4}" : c.ToString();
 

@@ -35,7 +35,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 for (int i = from; i < text.Length; i++)
                 {
                     char c = text[i];
-                    if (c == ' ' || c == '\n' || c == '\r' || c == '\t') continue;
+                    if (JsonParser.IsWhitespace(c)) continue;
                     var (line, column) = source.LineColumn(i);
                     throw new ShaderGraphFormatException(source.Origin, $"expected the end of the file after the legacy graph object, found '{c}'", line, column);
                 }

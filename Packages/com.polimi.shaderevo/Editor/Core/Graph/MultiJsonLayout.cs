@@ -39,7 +39,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 var source = pieces[piece];
                 string text = source.Text;
                 int gapStart = position;
-                while (position < text.Length && IsWhitespace(text[position])) position++;
+                while (position < text.Length && JsonParser.IsWhitespace(text[position])) position++;
                 gap.Append(text, gapStart, position - gapStart);
                 if (position < text.Length)
                 {
@@ -489,8 +489,6 @@ namespace Polimi.ShaderEvo.Core.Graph
             for (int i = list.Count - 1; i >= 0; i--)
                 if (list[i] is JsonObject reference && (reference["m_Id"] as JsonString)?.Value == id) list.RemoveAt(i);
         }
-
-        private static bool IsWhitespace(char c) => c == ' ' || c == '\n' || c == '\r' || c == '\t';
 
         private sealed class Chunk
         {

@@ -11,7 +11,8 @@ namespace Polimi.ShaderEvo.Core.Graph
     /// </summary>
     public static class ShaderGraphText
     {
-        private static readonly UTF8Encoding StrictUtf8 = new UTF8Encoding(false, true);
+        /// <summary>UTF-8 without a byte order mark that fails on invalid bytes instead of replacing them.</summary>
+        internal static readonly UTF8Encoding StrictUtf8 = new UTF8Encoding(false, true);
 
         /// <summary>
         /// Checks a file's bytes before they are decoded and returns where the text starts (after a

@@ -14,7 +14,6 @@ namespace Polimi.ShaderEvo.Core.Graph
     /// </summary>
     internal static class TextSegments
     {
-        private static readonly UTF8Encoding StrictUtf8 = new UTF8Encoding(false, true);
         private static readonly byte[] LfLf = { (byte)'\n', (byte)'\n' };
         private static readonly byte[] LfCrLf = { (byte)'\n', (byte)'\r', (byte)'\n' };
 
@@ -31,7 +30,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 string text;
                 try
                 {
-                    text = StrictUtf8.GetString(bytes, from, to - from);
+                    text = ShaderGraphText.StrictUtf8.GetString(bytes, from, to - from);
                 }
                 catch (DecoderFallbackException e)
                 {

@@ -286,13 +286,15 @@ namespace Polimi.ShaderEvo.Core.Json
         {
             while (position < end)
             {
-                char c = text[position];
-                if (c != ' ' && c != '\n' && c != '\r' && c != '\t') return;
+                if (!IsWhitespace(text[position])) return;
                 position++;
             }
         }
 
         private char Peek() => position < end ? text[position] : '\0';
+
+        /// <summary>JSON whitespace: space, line feed, carriage return, tab.</summary>
+        internal static bool IsWhitespace(char c) => c == ' ' || c == '\n' || c == '\r' || c == '\t';
 
         private static bool IsHex(char c) => (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
 

@@ -48,24 +48,8 @@ namespace Polimi.ShaderEvo.Core.Validation
         public static StageCapability Upstream(ValidationContext context, GraphSlot output)
         {
             var result = StageCapability.All;
-            var seen = new HashSet<string>(StringComparer.Ordinal);
-            var pending = new Stack<GraphSlot>();
-            pending.Push(output);
-            while (pending.Count > 0)
-            {
-                var slot = pending.Pop();
+            foreach (var slot in context.SlotsUpstreamOf(output))
                 if (slot.Stage != StageCapability.None) result &= slot.Stage;
-                if (slot.Direction == SlotDirection.Input)
-                {
-                    foreach (var edge in context.EdgesInto(slot.Reference))
-                        if (context.Document.FindSlot(edge.Output) is GraphSlot from) pending.Push(from);
-                }
-                else if (seen.Add(slot.Node.Id))
-                {
-                    foreach (var inputSlot in slot.Node.Slots)
-                        if (inputSlot.Direction == SlotDirection.Input) pending.Push(inputSlot);
-                }
-            }
             return result;
         }
 

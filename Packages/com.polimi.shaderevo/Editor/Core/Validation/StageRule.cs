@@ -26,28 +26,8 @@ namespace Polimi.ShaderEvo.Core.Validation
         /// <summary>The first slot upstream of <paramref name="start"/> that cannot run in <paramref name="need"/>, or null.</summary>
         private static GraphSlot? FindConflict(ValidationContext context, GraphSlot start, StageCapability need)
         {
-            var document = context.Document;
-            var seen = new HashSet<string>();
-            var pending = new Stack<GraphSlot>();
-            pending.Push(start);
-            while (pending.Count > 0)
-            {
-                var slot = pending.Pop();
+            foreach (var slot in context.SlotsUpstreamOf(start))
                 if (slot.Stage != StageCapability.None && (slot.Stage & need) == 0) return slot;
-                if (slot.Direction == SlotDirection.Input)
-                {
-                    foreach (var edge in context.EdgesInto(slot.Reference))
-                    {
-                        var from = document.FindSlot(edge.Output);
-                        if (from != null) pending.Push(from);
-                    }
-                }
-                else if (seen.Add(slot.Node.Id))
-                {
-                    foreach (var input in slot.Node.Slots)
-                        if (input.Direction == SlotDirection.Input) pending.Push(input);
-                }
-            }
             return null;
         }
     }

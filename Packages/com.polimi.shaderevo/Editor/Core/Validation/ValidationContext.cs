@@ -35,6 +35,32 @@ namespace Polimi.ShaderEvo.Core.Validation
         /// <summary>Edges ending at any input of node <paramref name="nodeId"/>.</summary>
         public IReadOnlyList<GraphEdge> EdgesIntoNode(string nodeId) => intoNode.TryGetValue(nodeId, out var list) ? list : (IReadOnlyList<GraphEdge>)System.Array.Empty<GraphEdge>();
 
+        /// <summary>
+        /// <paramref name="start"/> and every slot upstream of it: for an input, the outputs feeding it;
+        /// for an output, its node's inputs; and so on, each node's inputs once.
+        /// </summary>
+        public IEnumerable<GraphSlot> SlotsUpstreamOf(GraphSlot start)
+        {
+            var seen = new HashSet<string>(System.StringComparer.Ordinal);
+            var pending = new Stack<GraphSlot>();
+            pending.Push(start);
+            while (pending.Count > 0)
+            {
+                var slot = pending.Pop();
+                yield return slot;
+                if (slot.Direction == SlotDirection.Input)
+                {
+                    foreach (var edge in EdgesInto(slot.Reference))
+                        if (Document.FindSlot(edge.Output) is GraphSlot from) pending.Push(from);
+                }
+                else if (seen.Add(slot.Node.Id))
+                {
+                    foreach (var input in slot.Node.Slots)
+                        if (input.Direction == SlotDirection.Input) pending.Push(input);
+                }
+            }
+        }
+
         private static void Add<TKey>(Dictionary<TKey, List<GraphEdge>> index, TKey key, GraphEdge edge) where TKey : notnull
         {
             if (!index.TryGetValue(key, out var list)) index[key] = list = new List<GraphEdge>();
