@@ -17,20 +17,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Package
     {
         private static readonly Regex GuidLine = new Regex("^guid: ([0-9a-f]{32})\\s*$", RegexOptions.Multiline);
 
-        private static string PackageRoot()
-        {
-            for (var dir = new DirectoryInfo(AppContext.BaseDirectory); dir != null; dir = dir.Parent)
-            {
-                string candidate = Path.Combine(dir.FullName, "Packages", "com.polimi.shaderevo");
-                if (File.Exists(Path.Combine(candidate, "package.json"))) return candidate;
-            }
-#if UNITY_EDITOR
-            Assert.Ignore("The package sources are not beside the test assembly inside Unity; the .meta check runs in the .NET build.");
-#else
-            Assert.Fail("Packages/com.polimi.shaderevo was not found above the test assembly.");
-#endif
-            return "";
-        }
+        private static string PackageRoot() => Support.Corpus.PackageRoot();
 
         private static bool Skipped(string name) => name.StartsWith(".", StringComparison.Ordinal) || name.EndsWith("~", StringComparison.Ordinal);
 

@@ -85,6 +85,23 @@ namespace Polimi.ShaderEvo.Core.Tests.Support
             return rows;
         }
 
+        /// <summary>The package folder (<c>Packages/com.polimi.shaderevo</c>) above the test assembly or the working directory.</summary>
+        public static string PackageRoot()
+        {
+            foreach (var start in new[] { AppContext.BaseDirectory, Directory.GetCurrentDirectory() })
+                for (var dir = new DirectoryInfo(start); dir != null; dir = dir.Parent)
+                {
+                    string candidate = Path.Combine(dir.FullName, "Packages", "com.polimi.shaderevo");
+                    if (File.Exists(Path.Combine(candidate, "package.json"))) return candidate;
+                }
+#if UNITY_EDITOR
+            Assert.Ignore("The package sources were not found from the test assembly or the working directory.");
+#else
+            Assert.Fail("Packages/com.polimi.shaderevo was not found above the test assembly.");
+#endif
+            return "";
+        }
+
         private static string? FindShared()
         {
             var configured = Environment.GetEnvironmentVariable("SHADEREVO_SHARED");

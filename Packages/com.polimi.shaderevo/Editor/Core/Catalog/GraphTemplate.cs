@@ -1,0 +1,105 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Text;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Catalog
+{
+    /// <summary>
+    /// New, empty URP shader graphs as Shader Graph 14 creates them from Create > Shader Graph > URP >
+    /// Lit (or Unlit): the graph, its default category, the Universal target with its sub-target, and
+    /// the default blocks of the master stack.
+    /// </summary>
+    public static class GraphTemplate
+    {
+        private const string UniversalNamespace = "UnityEditor.Rendering.Universal.ShaderGraph.";
+
+        /// <summary>A new URP graph, lit or unlit, named by <paramref name="path"/>, with ids from <paramref name="ids"/>.</summary>
+        public static GraphDocument NewUniversal(bool lit, string path, IIdSource ids)
+        {
+            if (ids == null) throw new ArgumentNullException(nameof(ids));
+            string rootId = ids.NewObjectId(), categoryId = ids.NewObjectId(), targetId = ids.NewObjectId(), subTargetId = ids.NewObjectId();
+            var objects = new List<JsonObject>
+            {
+                Header("UnityEditor.ShaderGraph.CategoryData", categoryId, 0)
+                    .Set("m_Name", new JsonString(""))
+                    .Set("m_ChildObjectList", new JsonArray()),
+                Header(UniversalNamespace + "UniversalTarget", targetId, SgVersions.Latest(UniversalNamespace + "UniversalTarget"))
+                    .Set("m_Datas", new JsonArray())
+                    .Set("m_ActiveSubTarget", Reference(subTargetId))
+                    .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
+                    .Set("m_SurfaceType", JsonNumber.FromInteger(0))
+                    .Set("m_ZTestMode", JsonNumber.FromInteger(4))
+                    .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
+                    .Set("m_AlphaMode", JsonNumber.FromInteger(0))
+                    .Set("m_RenderFace", JsonNumber.FromInteger(2))
+                    .Set("m_AlphaClip", JsonLiteral.FromBoolean(false))
+                    .Set("m_CastShadows", JsonLiteral.FromBoolean(true))
+                    .Set("m_ReceiveShadows", JsonLiteral.FromBoolean(true))
+                    .Set("m_SupportsLODCrossFade", JsonLiteral.FromBoolean(false))
+                    .Set("m_CustomEditorGUI", new JsonString(""))
+                    .Set("m_SupportVFX", JsonLiteral.FromBoolean(false)),
+                lit
+                    ? Header(UniversalNamespace + "UniversalLitSubTarget", subTargetId, SgVersions.Latest(UniversalNamespace + "UniversalLitSubTarget"))
+                        .Set("m_WorkflowMode", JsonNumber.FromInteger(1))
+                        .Set("m_NormalDropOffSpace", JsonNumber.FromInteger(0))
+                        .Set("m_ClearCoat", JsonLiteral.FromBoolean(false))
+                        .Set("m_BlendModePreserveSpecular", JsonLiteral.FromBoolean(true))
+                    : Header(UniversalNamespace + "UniversalUnlitSubTarget", subTargetId, SgVersions.Latest(UniversalNamespace + "UniversalUnlitSubTarget")),
+            };
+            objects.Sort((a, b) => string.CompareOrdinal(((JsonString)a["m_ObjectId"]!).Value, ((JsonString)b["m_ObjectId"]!).Value));
+            var root = Header("UnityEditor.ShaderGraph.GraphData", rootId, SgVersions.Latest("UnityEditor.ShaderGraph.GraphData"))
+                .Set("m_Properties", new JsonArray())
+                .Set("m_Keywords", new JsonArray())
+                .Set("m_Dropdowns", new JsonArray())
+                .Set("m_CategoryData", List(categoryId))
+                .Set("m_Nodes", new JsonArray())
+                .Set("m_GroupDatas", new JsonArray())
+                .Set("m_StickyNoteDatas", new JsonArray())
+                .Set("m_Edges", new JsonArray())
+                .Set("m_VertexContext", Context(0))
+                .Set("m_FragmentContext", Context(200))
+                .Set("m_PreviewData", new JsonObject()
+                    .Set("serializedMesh", new JsonObject()
+                        .Set("m_SerializedMesh", new JsonString("{\"mesh\":{\"instanceID\":0}}"))
+                        .Set("m_Guid", new JsonString("")))
+                    .Set("preventRotation", JsonLiteral.FromBoolean(false)))
+                .Set("m_Path", new JsonString("Shader Graphs"))
+                .Set("m_GraphPrecision", JsonNumber.FromInteger(1))
+                .Set("m_PreviewMode", JsonNumber.FromInteger(2))
+                .Set("m_OutputNode", Reference(""))
+                .Set("m_ActiveTargets", List(targetId));
+            var text = new StringBuilder();
+            foreach (var obj in new[] { root }.Concat(objects)) text.Append(JsonPrinter.Print(obj, 0, "\n")).Append("\n\n");
+
+            var document = GraphDocument.Parse(text.ToString(), path);
+            document.Ids = ids;
+            foreach (var block in BlockDefinition.VertexBlocks) document.AddNode(block.Spec(0, 0));
+            document.AddNode(BlockDefinition.BaseColor.Spec(0, 200));
+            if (lit)
+                foreach (var block in BlockDefinition.LitFragmentBlocks) document.AddNode(block.Spec(0, 200));
+            return GraphDocument.Parse(document.ToText(), path);
+        }
+
+        private static JsonObject Header(string type, string id, int version) => new JsonObject()
+            .Set("m_SGVersion", JsonNumber.FromInteger(version))
+            .Set("m_Type", new JsonString(type))
+            .Set("m_ObjectId", new JsonString(id));
+
+        private static JsonObject Reference(string id) => new JsonObject().Set("m_Id", new JsonString(id));
+
+        private static JsonArray List(string id)
+        {
+            var list = new JsonArray();
+            list.Add(Reference(id));
+            return list;
+        }
+
+        private static JsonObject Context(float y) => new JsonObject()
+            .Set("m_Position", new JsonObject().Set("x", JsonNumber.FromFloat(0)).Set("y", JsonNumber.FromFloat(y)))
+            .Set("m_Blocks", new JsonArray());
+    }
+}

@@ -1,0 +1,60 @@
+#nullable enable
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Validation;
+
+namespace Polimi.ShaderEvo.Core.Tests.Catalog
+{
+    /// <summary>New graphs and the shipped seed are valid URP graphs with Unity's default master stack.</summary>
+    [TestFixture]
+    public sealed class GraphTemplateTests
+    {
+        private static readonly GraphValidator Validator = new GraphValidator(NodeCatalog.Default);
+
+        [TestCase(true, 9)]
+        [TestCase(false, 4)]
+        public void NewGraphsHaveTheDefaultStack(bool lit, int blocks)
+        {
+            var document = GraphTemplate.NewUniversal(lit, "New.shadergraph", new SeededIdSource(1));
+            Assert.That(document.Shading, Is.EqualTo(lit ? ShadingModel.Lit : ShadingModel.Unlit));
+            Assert.That(document.Targets.Single().Pipeline, Is.EqualTo(RenderPipeline.Universal));
+            Assert.That(document.OutputBlocks.Count, Is.EqualTo(blocks));
+            Assert.That(document.VertexContext!.Blocks.Select(b => b.BlockDescriptor), Is.EqualTo(new[] { "VertexDescription.Position", "VertexDescription.Normal", "VertexDescription.Tangent" }));
+            Assert.That(Validator.Validate(document), Is.Empty);
+            Assert.That(document.Diagnostics, Is.Empty);
+            Assert.That(GraphTemplate.NewUniversal(lit, "New.shadergraph", new SeededIdSource(1)).ToText(), Is.EqualTo(document.ToText()));
+        }
+
+        [Test]
+        public void NewGraphBlocksHaveTheKeysUnity2022Writes()
+        {
+            // A block Unity 2022.3 wrote, from the corpus, against ours.
+            var unity = GraphDocument.Load(Support.Corpus.PathOf("github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph"));
+            var ours = GraphTemplate.NewUniversal(false, "New.shadergraph", new SeededIdSource(2));
+            foreach (var block in ours.OutputBlocks)
+            {
+                var theirs = unity.OutputBlocks.FirstOrDefault(b => b.Name == block.Name);
+                if (theirs == null) continue;
+                Assert.That(block.Node.Json.Members.Select(m => m.Key), Is.EqualTo(theirs.Node.Json.Members.Select(m => m.Key)), block.Name);
+                Assert.That(block.Slot.Json.Members.Select(m => m.Key), Is.EqualTo(theirs.Slot.Json.Members.Select(m => m.Key)), block.Name);
+                foreach (var member in new[] { "m_DisplayName", "m_ShaderOutputName", "m_StageCapability", "m_Value", "m_DefaultValue", "m_Space", "m_ColorMode", "m_DefaultColor" })
+                    Assert.That(block.Slot.Json[member]?.ToString(), Is.EqualTo(theirs.Slot.Json[member]?.ToString()), $"{block.Name} {member}");
+            }
+        }
+
+        [Test]
+        public void TheShippedSeedIsValidAndDrivesBaseColor()
+        {
+            string seed = Path.Combine(Support.Corpus.PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph");
+            var document = GraphDocument.Load(seed);
+            Assert.That(document.ToBytes(), Is.EqualTo(File.ReadAllBytes(seed)));
+            Assert.That(Validator.Validate(document).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty);
+            var baseColor = document.OutputBlocks.Single(b => b.Name == "SurfaceDescription.BaseColor");
+            Assert.That(document.EdgeInto(baseColor.Slot.Reference), Is.Not.Null, "Base Color is driven by a subtree");
+            Assert.That(document.Nodes.Any(n => n.ShortTypeName == "GradientNoiseNode"), Is.True);
+        }
+    }
+}
