@@ -47,6 +47,27 @@ namespace Polimi.ShaderEvo.Cli.Tests
         }
 
         [Test]
+        public void TwoSeparateProcessesWriteTheSameBytes()
+        {
+            // String hashing is randomized per process: a separate process catches output that depends on it.
+            string input = Pair("Examples_Toon.shadergraph");
+            string cli = typeof(Program).Assembly.Location;
+            byte[] Run(string name)
+            {
+                string output = Path.Combine(folder, name);
+                var start = new System.Diagnostics.ProcessStartInfo("dotnet") { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+                foreach (var arg in new[] { cli, "upgrade", input, "-o", output }) start.ArgumentList.Add(arg);
+                using var process = System.Diagnostics.Process.Start(start)!;
+                process.StandardOutput.ReadToEnd();
+                process.StandardError.ReadToEnd();
+                Assert.That(process.WaitForExit(60000), Is.True);
+                Assert.That(process.ExitCode, Is.EqualTo(0));
+                return File.ReadAllBytes(output);
+            }
+            Assert.That(Run("A.shadergraph"), Is.EqualTo(Run("B.shadergraph")));
+        }
+
+        [Test]
         public void RefusesToOverwrite()
         {
             string output = Path.Combine(folder, "Existing.shadergraph");
