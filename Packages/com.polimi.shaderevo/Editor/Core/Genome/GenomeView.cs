@@ -1,0 +1,126 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Graph;
+
+namespace Polimi.ShaderEvo.Core.Genome
+{
+    /// <summary>
+    /// The genome of a graph: the forest of subtrees that feed the output blocks of the master stack,
+    /// with the topology queries the evolutionary operators need. A view, computed from the document's
+    /// edges when created; make a new one after editing the graph.
+    /// </summary>
+    public sealed class GenomeView
+    {
+        private readonly GraphDocument document;
+        private readonly Dictionary<string, List<GraphEdge>> into = new Dictionary<string, List<GraphEdge>>(StringComparer.Ordinal);
+        private readonly Dictionary<string, List<GraphEdge>> from = new Dictionary<string, List<GraphEdge>>(StringComparer.Ordinal);
+        private readonly Dictionary<OutputBlock, IReadOnlyList<GraphNode>> subtrees = new Dictionary<OutputBlock, IReadOnlyList<GraphNode>>();
+
+        /// <summary>The genome of <paramref name="document"/> (a multi-JSON graph: upgrade legacy graphs first).</summary>
+        public GenomeView(GraphDocument document)
+        {
+            this.document = document ?? throw new ArgumentNullException(nameof(document));
+            if (document.Format != DocumentFormat.MultiJson)
+                throw new ArgumentException($"{document.FilePath} is a legacy graph; upgrade it before evolving it.", nameof(document));
+            foreach (var edge in document.Edges)
+            {
+                Add(into, edge.Input.NodeId, edge);
+                Add(from, edge.Output.NodeId, edge);
+            }
+            Blocks = document.OutputBlocks.OrderBy(b => BlockOrder.IndexOf(b.Name) is int i && i >= 0 ? i : BlockOrder.Count).ToList();
+            foreach (var block in Blocks) subtrees[block] = Collect(block.Node.Id, upstream: true, includeStart: false);
+        }
+
+        /// <summary>The output blocks, vertex first, in the order of the master stack.</summary>
+        public IReadOnlyList<OutputBlock> Blocks { get; }
+
+        /// <summary>The block named <paramref name="descriptor"/> (<c>SurfaceDescription.BaseColor</c>), or null.</summary>
+        public OutputBlock? Block(string descriptor) => Blocks.FirstOrDefault(b => b.Name == descriptor);
+
+        /// <summary>The nodes of the subtree feeding <paramref name="block"/>, each before the nodes it feeds (sources first).</summary>
+        public IReadOnlyList<GraphNode> Subtree(OutputBlock block) => subtrees.TryGetValue(block, out var nodes) ? nodes : Array.Empty<GraphNode>();
+
+        /// <summary>The nodes <paramref name="node"/> depends on, directly or not (not itself), sources first.</summary>
+        public IReadOnlyList<GraphNode> Upstream(GraphNode node) => Collect(node.Id, upstream: true, includeStart: false);
+
+        /// <summary>The nodes that depend on <paramref name="node"/>, directly or not (not itself), blocks included.</summary>
+        public IReadOnlyList<GraphNode> Downstream(GraphNode node) => Collect(node.Id, upstream: false, includeStart: false);
+
+        /// <summary>The blocks whose subtree contains <paramref name="node"/>.</summary>
+        public IReadOnlyList<OutputBlock> BlocksFedBy(GraphNode node) => Blocks.Where(b => Subtree(b).Contains(node)).ToList();
+
+        /// <summary>Nodes that feed more than one block (crossover must copy them for each subtree it moves).</summary>
+        public IReadOnlyList<GraphNode> SharedNodes =>
+            document.Nodes.Where(n => n.Kind != NodeKind.Block && Blocks.Count(b => Subtree(b).Contains(n)) > 1).ToList();
+
+        /// <summary>
+        /// The stages a node's value is used in: vertex, fragment or both, from the blocks it feeds;
+        /// <see cref="StageCapability.None"/> for a node that feeds no block.
+        /// </summary>
+        public StageCapability EffectiveStage(GraphNode node)
+        {
+            var stage = StageCapability.None;
+            foreach (var block in BlocksFedBy(node))
+                stage |= block.Stage == ShaderStage.Vertex ? StageCapability.Vertex : StageCapability.Fragment;
+            return stage;
+        }
+
+        /// <summary>The input slots of a subtree's nodes (and of the block) that no edge feeds: the leaves a mutation may grow from or perturb.</summary>
+        public IReadOnlyList<GraphSlot> OpenInputs(OutputBlock block)
+        {
+            var result = new List<GraphSlot>();
+            foreach (var node in Subtree(block).Concat(new[] { block.Node }))
+                foreach (var slot in node.Slots)
+                    if (slot.Direction == SlotDirection.Input && !slot.Hidden && !IsFed(slot)) result.Add(slot);
+            return result;
+        }
+
+        /// <summary>Whether an edge feeds <paramref name="input"/>.</summary>
+        public bool IsFed(GraphSlot input) =>
+            into.TryGetValue(input.Node.Id, out var edges) && edges.Exists(e => e.Input.SlotId == input.SlotId);
+
+        private List<GraphNode> Collect(string start, bool upstream, bool includeStart)
+        {
+            // Depth-first, emitting a node after everything on its far side: sources first going up.
+            var order = new List<GraphNode>();
+            var seen = new HashSet<string>(StringComparer.Ordinal);
+            var stack = new Stack<(string Id, bool Expanded)>();
+            stack.Push((start, false));
+            while (stack.Count > 0)
+            {
+                var (id, expanded) = stack.Pop();
+                if (expanded)
+                {
+                    if ((includeStart || id != start) && document.FindNode(id) is GraphNode node) order.Add(node);
+                    continue;
+                }
+                if (!seen.Add(id)) continue;
+                stack.Push((id, true));
+                var edges = (upstream ? into : from).TryGetValue(id, out var list) ? list : new List<GraphEdge>();
+                for (int i = edges.Count - 1; i >= 0; i--)
+                {
+                    string next = upstream ? edges[i].Output.NodeId : edges[i].Input.NodeId;
+                    if (!seen.Contains(next)) stack.Push((next, false));
+                }
+            }
+            if (!upstream) order.Reverse();
+            return order;
+        }
+
+        private static void Add(Dictionary<string, List<GraphEdge>> index, string key, GraphEdge edge)
+        {
+            if (!index.TryGetValue(key, out var list)) index[key] = list = new List<GraphEdge>();
+            list.Add(edge);
+        }
+
+        private static readonly List<string> BlockOrder = new List<string>
+        {
+            "VertexDescription.Position", "VertexDescription.Normal", "VertexDescription.Tangent",
+            "SurfaceDescription.BaseColor", "SurfaceDescription.NormalTS", "SurfaceDescription.NormalOS", "SurfaceDescription.NormalWS",
+            "SurfaceDescription.Metallic", "SurfaceDescription.Specular", "SurfaceDescription.Smoothness", "SurfaceDescription.Emission",
+            "SurfaceDescription.Occlusion", "SurfaceDescription.Alpha", "SurfaceDescription.AlphaClipThreshold",
+        };
+    }
+}
