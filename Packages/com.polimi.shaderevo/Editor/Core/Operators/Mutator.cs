@@ -1,0 +1,64 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Validation;
+
+namespace Polimi.ShaderEvo.Core.Operators
+{
+    /// <summary>
+    /// Applies mutations to a copy of a graph, keeping only results that validate: a mutation whose
+    /// result has an error is undone and another is drawn (up to a bound), all from the one seeded
+    /// RNG, so a seed reproduces the same bytes.
+    /// </summary>
+    public sealed class Mutator
+    {
+        private const int AttemptsPerMutation = 8;
+        private readonly IReadOnlyList<IMutation> mutations;
+        private readonly NodeCatalog catalog;
+        private readonly GraphValidator validator;
+
+        /// <summary>A mutator drawing from <paramref name="mutations"/>.</summary>
+        public Mutator(IReadOnlyList<IMutation> mutations, NodeCatalog catalog)
+        {
+            if (mutations == null || mutations.Count == 0) throw new ArgumentException("at least one mutation is needed", nameof(mutations));
+            this.mutations = mutations;
+            this.catalog = catalog ?? throw new ArgumentNullException(nameof(catalog));
+            validator = new GraphValidator(catalog);
+        }
+
+        /// <summary>
+        /// <paramref name="count"/> mutations of a copy of <paramref name="parent"/> (which is not changed);
+        /// the operations list says what each did. Fewer are applied when the graph offers nothing more.
+        /// </summary>
+        public (GraphDocument Child, IReadOnlyList<string> Operations) Mutate(GraphDocument parent, int count, MutationStrength strength, Random random)
+        {
+            var operations = new List<string>();
+            var current = Copy(parent, random);
+            for (int i = 0; i < count; i++)
+            {
+                for (int attempt = 0; attempt < AttemptsPerMutation; attempt++)
+                {
+                    var trial = Copy(current, random);
+                    var mutation = mutations[random.Next(mutations.Count)];
+                    string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random));
+                    if (record == null) continue;
+                    var reread = GraphDocument.Parse(trial.ToText(), trial.FilePath);
+                    if (!validator.IsValid(reread)) continue;
+                    current = reread;
+                    operations.Add(record);
+                    break;
+                }
+            }
+            return (current, operations);
+        }
+
+        private static GraphDocument Copy(GraphDocument document, Random random)
+        {
+            var copy = GraphDocument.Parse(document.ToText(), document.FilePath);
+            copy.Ids = new SeededIdSource(random);
+            return copy;
+        }
+    }
+}

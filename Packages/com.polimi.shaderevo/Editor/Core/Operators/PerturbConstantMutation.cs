@@ -1,0 +1,109 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Operators
+{
+    /// <summary>
+    /// Moves a constant a little within its range: an unconnected input's value, a block's own value,
+    /// or a Color node's color. Colors stay in [0, 1] (HDR in [0, 4]); the [0, 1] blocks (Smoothness,
+    /// Metallic, Occlusion, Alpha, Alpha Clip) stay there; other values in ±max(1, 2|v|) of where they
+    /// started. The step is normal, its deviation a fraction of the range set by the strength.
+    /// </summary>
+    public sealed class PerturbConstantMutation : IMutation
+    {
+        private static readonly HashSet<string> UnitBlocks = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "SurfaceDescription.Smoothness", "SurfaceDescription.Metallic", "SurfaceDescription.Occlusion",
+            "SurfaceDescription.Alpha", "SurfaceDescription.AlphaClipThreshold",
+        };
+
+        // Slots whose unconnected value Unity ignores (it binds the mesh's UV, position, normal, ...).
+        private static readonly string[] BoundSlots = { "UVMaterialSlot", "PositionMaterialSlot", "NormalMaterialSlot", "TangentMaterialSlot", "BitangentMaterialSlot", "ViewDirectionMaterialSlot", "ScreenPositionMaterialSlot", "VertexColorMaterialSlot" };
+
+        /// <inheritdoc />
+        public string Name => "perturb constant";
+
+        /// <inheritdoc />
+        public string? Apply(MutationContext context)
+        {
+            var candidates = new List<(JsonObject Owner, string Key, string What, double Low, double High, bool Relative)>();
+            foreach (var block in context.TouchableBlocks)
+            {
+                if (context.Genome.IsFed(block.Slot) || Array.IndexOf(BoundSlots, block.Slot.ShortTypeName) >= 0) continue;
+                bool unit = UnitBlocks.Contains(block.Name);
+                AddIfNumeric(candidates, block.Slot.Json, "m_Value", $"block {block.Name}", block.Slot, unit);
+            }
+            foreach (var node in context.TouchableNodes)
+            {
+                foreach (var slot in node.Slots)
+                    if (slot.Direction == SlotDirection.Input && !slot.Hidden && !context.Genome.IsFed(slot) && Array.IndexOf(BoundSlots, slot.ShortTypeName) < 0)
+                        AddIfNumeric(candidates, slot.Json, "m_Value", $"{node.ShortTypeName} {node.Id} {slot.DisplayName}", slot, false);
+                if (node.ShortTypeName == "ColorNode" && node.GetSetting("m_Color") is JsonObject color && color["color"] is JsonObject)
+                {
+                    bool hdr = (color["mode"] as JsonNumber)?.Lexeme == "1";
+                    candidates.Add((color, "color", $"Color {node.Id}", 0, hdr ? 4 : 1, false));
+                }
+            }
+            if (candidates.Count == 0) return null;
+            var (owner, key, what, low, high, relative) = candidates[context.Random.Next(candidates.Count)];
+            var value = owner[key]!;
+            string before = Describe(value);
+            owner.Set(key, Perturb(value, low, high, relative, StrengthPolicy.StepFraction(context.Strength), context.Random));
+            return $"{Name}: {what} {before} -> {Describe(owner[key]!)}";
+        }
+
+        private static void AddIfNumeric(List<(JsonObject, string, string, double, double, bool)> candidates, JsonObject owner, string key, string what, GraphSlot slot, bool unit)
+        {
+            var value = owner[key];
+            if (value == null || !IsNumeric(value)) return;
+            string type = slot.ShortTypeName;
+            bool color = type.StartsWith("ColorRGB", StringComparison.Ordinal);
+            bool hdr = color && (slot.Json["m_ColorMode"] as JsonNumber)?.Lexeme == "1";
+            if (unit || color) candidates.Add((owner, key, what, 0, hdr ? 4 : 1, false));
+            else candidates.Add((owner, key, what, 0, 0, true));
+        }
+
+        private static bool IsNumeric(JsonNode value) =>
+            value is JsonNumber || (value is JsonObject obj && obj.Count > 0 && obj.Count <= 4 && obj.Members.All(m => m.Value is JsonNumber));
+
+        private static JsonNode Perturb(JsonNode value, double low, double high, bool relative, double fraction, Random random)
+        {
+            if (value is JsonNumber number) return JsonNumber.FromFloat(Step(number.ToSingle(), low, high, relative, fraction, random));
+            var result = new JsonObject();
+            foreach (var member in ((JsonObject)value).Members)
+            {
+                // Alpha of a color stays as it is; the visible channels move.
+                float component = ((JsonNumber)member.Value).ToSingle();
+                result.Set(member.Key, member.Key == "a" ? JsonNumber.FromFloat(component) : JsonNumber.FromFloat(Step(component, low, high, relative, fraction, random)));
+            }
+            return result;
+        }
+
+        private static float Step(float value, double low, double high, bool relative, double fraction, Random random)
+        {
+            if (relative)
+            {
+                double reach = Math.Max(1.0, 2 * Math.Abs(value));
+                low = value - reach;
+                high = value + reach;
+            }
+            double sigma = fraction * (high - low);
+            // Box-Muller from the one seeded generator.
+            double u1 = 1.0 - random.NextDouble(), u2 = random.NextDouble();
+            double gaussian = Math.Sqrt(-2.0 * Math.Log(u1)) * Math.Cos(2 * Math.PI * u2);
+            double moved = Math.Min(high, Math.Max(low, value + gaussian * sigma));
+            float result = (float)Math.Round(moved, 4);
+            if (result == value) result = (float)Math.Min(high, Math.Max(low, value + (value + sigma <= high ? sigma : -sigma)));
+            return result;
+        }
+
+        private static string Describe(JsonNode value) => value is JsonNumber number
+            ? number.ToSingle().ToString("0.####", CultureInfo.InvariantCulture)
+            : "(" + string.Join(", ", ((JsonObject)value).Members.Select(m => ((JsonNumber)m.Value).ToSingle().ToString("0.####", CultureInfo.InvariantCulture))) + ")";
+    }
+}

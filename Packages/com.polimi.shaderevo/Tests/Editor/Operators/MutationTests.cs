@@ -1,0 +1,95 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Genome;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Tests.Support;
+using Polimi.ShaderEvo.Core.Upgrade;
+using Polimi.ShaderEvo.Core.Validation;
+
+namespace Polimi.ShaderEvo.Core.Tests.Operators
+{
+    /// <summary>Random preset and constant mutations on real seeds: always valid, always a visible change, within the strength, reproducible.</summary>
+    [TestFixture]
+    public sealed class MutationTests
+    {
+        private static readonly IMutation[] All = { new ChangePresetMutation(), new PerturbConstantMutation() };
+
+        private static IEnumerable<TestCaseData> Seeds()
+        {
+            yield return new TestCaseData("seed").SetName("Seed Noise");
+            foreach (var file in new[]
+            {
+                "github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph",
+                "github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph",
+                "github-gamedevbill-Tutorials/CartFire.shadergraph",
+            })
+                yield return new TestCaseData(file).SetName("Seed " + file);
+        }
+
+        private static GraphDocument Load(string seed)
+        {
+            if (seed == "seed") return GraphDocument.Load(Path.Combine(Corpus.PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph"));
+            var document = GraphDocument.Load(Corpus.PathOf(seed));
+            return document.Format == DocumentFormat.Legacy ? LegacyUpgrader.Upgrade(document, null) : document;
+        }
+
+        /// <summary>The text of everything feeding the blocks a strength may not touch.</summary>
+        private static string Untouchable(GraphDocument document, MutationStrength strength)
+        {
+            var genome = new GenomeView(document);
+            var parts = new List<string>();
+            foreach (var block in genome.Blocks.Where(b => !StrengthPolicy.MayTouch(strength, b.Name)))
+            {
+                parts.Add(block.Slot.Json.ToString());
+                var edge = document.EdgeInto(block.Slot.Reference);
+                parts.Add(edge?.ToString() ?? "");
+                foreach (var node in genome.Subtree(block).OrderBy(n => n.Id, StringComparer.Ordinal))
+                    parts.Add(node.Json.ToString() + string.Join("", node.Slots.Select(s => s.Json.ToString())));
+            }
+            return string.Join("\n", parts);
+        }
+
+        [TestCaseSource(nameof(Seeds))]
+        public void MutantsAreValidVisiblyChangedAndRespectTheStrength(string seed)
+        {
+            var parent = Load(seed);
+            var validator = new GraphValidator(NodeCatalog.Default);
+            var mutator = new Mutator(All, NodeCatalog.Default);
+            string parentText = parent.ToText();
+            int changed = 0;
+            for (int i = 0; i < 60; i++)
+            {
+                var strength = (MutationStrength)(i % 3);
+                var (child, operations) = mutator.Mutate(parent, 1 + i % 3, strength, new Random(i));
+                Assert.That(parent.ToText(), Is.EqualTo(parentText), "the parent is not changed");
+                var errors = validator.Validate(child).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
+                Assert.That(errors, Is.Empty, $"{seed} #{i}: " + string.Join(" | ", errors) + " after " + string.Join("; ", operations));
+                Assert.That(Untouchable(child, strength), Is.EqualTo(Untouchable(parent, strength)), $"{seed} #{i} ({strength}) touched a block it may not: " + string.Join("; ", operations));
+                if (operations.Count == 0) continue;
+                changed++;
+                // Each single mutation changes the graph (a later one may undo an earlier one, so check one alone).
+                var (single, first) = mutator.Mutate(parent, 1, strength, new Random(1000 + i));
+                if (first.Count == 1) Assert.That(single.ToText(), Is.Not.EqualTo(parentText), "a recorded mutation changes the graph: " + first[0]);
+            }
+            Assert.That(changed, Is.GreaterThan(20), "most draws find something to mutate");
+        }
+
+        [Test]
+        public void TheSameSeedGivesTheSameBytes()
+        {
+            var parent = Load("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph");
+            var mutator = new Mutator(All, NodeCatalog.Default);
+            var a = mutator.Mutate(parent, 3, MutationStrength.High, new Random(99));
+            var b = mutator.Mutate(parent, 3, MutationStrength.High, new Random(99));
+            Assert.That(a.Child.ToText(), Is.EqualTo(b.Child.ToText()));
+            Assert.That(a.Operations, Is.EqualTo(b.Operations));
+            Assert.That(a.Operations.Count, Is.EqualTo(3));
+        }
+    }
+}
