@@ -18,7 +18,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
     [TestFixture]
     public sealed class MutationTests
     {
-        private static readonly IMutation[] All = { new ChangePresetMutation(), new PerturbConstantMutation() };
+        private static readonly IMutation[] All = { new ChangePresetMutation(), new PerturbConstantMutation(), new ReplaceNodeMutation(), new AnimateMutation() };
 
         private static IEnumerable<TestCaseData> Seeds()
         {
@@ -78,6 +78,20 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
                 if (first.Count == 1) Assert.That(single.ToText(), Is.Not.EqualTo(parentText), "a recorded mutation changes the graph: " + first[0]);
             }
             Assert.That(changed, Is.GreaterThan(20), "most draws find something to mutate");
+        }
+
+        [Test]
+        public void EveryKindOfMutationApplies()
+        {
+            var parent = Load("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph");
+            foreach (var mutation in All)
+            {
+                var mutator = new Mutator(new[] { mutation }, NodeCatalog.Default);
+                int applied = Enumerable.Range(0, 10).Count(i => mutator.Mutate(parent, 1, MutationStrength.High, new Random(i)).Operations.Count == 1);
+                Assert.That(applied, Is.GreaterThanOrEqualTo(8), $"{mutation.Name} applies to a real graph");
+                var (child, operations) = mutator.Mutate(parent, 1, MutationStrength.High, new Random(1));
+                Assert.That(operations.Single(), Does.StartWith(mutation.Name + ": "));
+            }
         }
 
         [Test]

@@ -1,0 +1,59 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Operators
+{
+    /// <summary>
+    /// Brings time into a constant: an unconnected float input (or a float block) with value c becomes
+    /// Time × k + c, so it moves at speed k (drawn from the seeded RNG, larger at higher strength).
+    /// </summary>
+    public sealed class AnimateMutation : IMutation
+    {
+        /// <inheritdoc />
+        public string Name => "animate";
+
+        /// <inheritdoc />
+        public string? Apply(MutationContext context)
+        {
+            var targets = new List<GraphSlot>();
+            foreach (var block in context.TouchableBlocks)
+                if (!context.Genome.IsFed(block.Slot) && block.Slot.Value is JsonNumber) targets.Add(block.Slot);
+            foreach (var node in context.TouchableNodes)
+                foreach (var slot in node.Slots)
+                    if (slot.Direction == SlotDirection.Input && !slot.Hidden && !context.Genome.IsFed(slot)
+                        && (slot.ShortTypeName == "Vector1MaterialSlot" || slot.ShortTypeName == "DynamicVectorMaterialSlot"))
+                        targets.Add(slot);
+            var target = context.Pick(targets);
+            if (target == null) return null;
+            float constant = target.Value is JsonNumber number ? number.ToSingle() : (target.Value as JsonObject)?["x"] is JsonNumber first ? first.ToSingle() : 0f;
+            double reach = context.Strength == MutationStrength.Low ? 0.5 : context.Strength == MutationStrength.Medium ? 1.5 : 4.0;
+            float speed = (float)Math.Round((0.1 + context.Random.NextDouble() * reach) * (context.Random.Next(2) == 0 ? 1 : -1), 3);
+
+            var document = context.Document;
+            var (x, y) = target.Node.Position;
+            GraphNode Make(string type, float dx) => NodeFactory.Create(document, context.Catalog.Find("UnityEditor.ShaderGraph." + type)!, x - dx, y);
+            var time = Make("TimeNode", 660);
+            var multiply = Make("MultiplyNode", 440);
+            var add = Make("AddNode", 220);
+            multiply.FindSlot(1)!.SetValue(Filled((JsonObject)multiply.FindSlot(1)!.Value!, speed));
+            add.FindSlot(1)!.SetValue(Filled((JsonObject)add.FindSlot(1)!.Value!, constant));
+            document.Connect(time.FindSlot(0)!, multiply.FindSlot(0)!);
+            document.Connect(multiply.FindSlot(2)!, add.FindSlot(0)!);
+            document.Connect(add.FindSlot(2)!, target);
+            string where = target.Node.Kind == NodeKind.Block ? $"block {target.Node.BlockDescriptor}" : $"{target.Node.ShortTypeName} {target.Node.Id} {target.DisplayName}";
+            return $"{Name}: {where} {constant:0.###} -> time * {speed:0.###} + {constant:0.###}";
+        }
+
+        /// <summary>A copy of a vector or matrix value with every component set to <paramref name="value"/>.</summary>
+        private static JsonObject Filled(JsonObject shape, float value)
+        {
+            var result = new JsonObject();
+            foreach (var member in shape.Members) result.Set(member.Key, JsonNumber.FromFloat(value));
+            return result;
+        }
+    }
+}
