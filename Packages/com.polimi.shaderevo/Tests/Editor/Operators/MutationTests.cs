@@ -18,7 +18,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
     [TestFixture]
     public sealed class MutationTests
     {
-        private static readonly IMutation[] All = { new ChangePresetMutation(), new PerturbConstantMutation(), new ReplaceNodeMutation(), new AnimateMutation() };
+        private static readonly IMutation[] All = { new ChangePresetMutation(), new PerturbConstantMutation(), new ReplaceNodeMutation(), new AnimateMutation(), new ShrinkMutation(), new SwapNoiseMutation() };
 
         private static IEnumerable<TestCaseData> Seeds()
         {
@@ -83,13 +83,15 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
         [Test]
         public void EveryKindOfMutationApplies()
         {
-            var parent = Load("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph");
+            // Hologram has presets, constants and math nodes; the seed has the noise.
+            var parents = new[] { Load("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph"), Load("seed") };
             foreach (var mutation in All)
             {
                 var mutator = new Mutator(new[] { mutation }, NodeCatalog.Default);
+                var parent = parents.First(p => mutator.Mutate(p, 1, MutationStrength.High, new Random(0)).Operations.Count == 1);
                 int applied = Enumerable.Range(0, 10).Count(i => mutator.Mutate(parent, 1, MutationStrength.High, new Random(i)).Operations.Count == 1);
                 Assert.That(applied, Is.GreaterThanOrEqualTo(8), $"{mutation.Name} applies to a real graph");
-                var (child, operations) = mutator.Mutate(parent, 1, MutationStrength.High, new Random(1));
+                var (_, operations) = mutator.Mutate(parent, 1, MutationStrength.High, new Random(1));
                 Assert.That(operations.Single(), Does.StartWith(mutation.Name + ": "));
             }
         }
