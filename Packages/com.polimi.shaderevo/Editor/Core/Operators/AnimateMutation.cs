@@ -34,11 +34,14 @@ namespace Polimi.ShaderEvo.Core.Operators
             float speed = (float)Math.Round((0.1 + context.Random.NextDouble() * reach) * (context.Random.Next(2) == 0 ? 1 : -1), 3);
 
             var document = context.Document;
-            var (x, y) = target.Node.Position;
-            GraphNode Make(string type, float dx) => NodeFactory.Create(document, context.Catalog.Find("UnityEditor.ShaderGraph." + type)!, x - dx, y);
-            var time = Make("TimeNode", 660);
-            var multiply = Make("MultiplyNode", 440);
-            var add = Make("AddNode", 220);
+            GraphNode Make(string type, GraphNode consumer)
+            {
+                var (x, y) = NodeLayout.LeftOf(document, consumer);
+                return NodeFactory.Create(document, context.Catalog.Find("UnityEditor.ShaderGraph." + type)!, x, y);
+            }
+            var add = Make("AddNode", target.Node);
+            var multiply = Make("MultiplyNode", add);
+            var time = Make("TimeNode", multiply);
             multiply.FindSlot(1)!.SetValue(Filled((JsonObject)multiply.FindSlot(1)!.Value!, speed));
             add.FindSlot(1)!.SetValue(Filled((JsonObject)add.FindSlot(1)!.Value!, constant));
             document.Connect(time.FindSlot(0)!, multiply.FindSlot(0)!);

@@ -18,7 +18,8 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
     [TestFixture]
     public sealed class MutationTests
     {
-        private static readonly IMutation[] All = { new ChangePresetMutation(), new PerturbConstantMutation(), new ReplaceNodeMutation(), new AnimateMutation(), new ShrinkMutation(), new SwapNoiseMutation() };
+        private static readonly IMutation[] All = { new ChangePresetMutation(), new PerturbConstantMutation(), new ReplaceNodeMutation(), new AnimateMutation(), new ShrinkMutation(), new SwapNoiseMutation(),
+            new ExpandMutation(new SubtreeGrower(NodeCatalog.Default), 1.0) };
 
         private static IEnumerable<TestCaseData> Seeds()
         {
@@ -93,6 +94,32 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
                 Assert.That(applied, Is.GreaterThanOrEqualTo(8), $"{mutation.Name} applies to a real graph");
                 var (_, operations) = mutator.Mutate(parent, 1, MutationStrength.High, new Random(1));
                 Assert.That(operations.Single(), Does.StartWith(mutation.Name + ": "));
+            }
+        }
+
+        [Test]
+        public void AddedNodesGoLeftOfTheirConsumerWithoutOverlapping()
+        {
+            var parent = Load("seed");
+            var old = new HashSet<string>(parent.Nodes.Select(n => n.Id));
+            var mutator = new Mutator(new IMutation[] { new AnimateMutation(), new ExpandMutation(new SubtreeGrower(NodeCatalog.Default), 1.0) }, NodeCatalog.Default);
+            for (int i = 0; i < 10; i++)
+            {
+                var (child, operations) = mutator.Mutate(parent, 2, MutationStrength.High, new Random(i));
+                var added = child.Nodes.Where(n => !old.Contains(n.Id)).ToList();
+                Assert.That(added, Is.Not.Empty, string.Join("; ", operations));
+                foreach (var node in added)
+                {
+                    var (x, y) = node.Position;
+                    foreach (var other in child.Nodes.Where(n => n != node && n.Kind != NodeKind.Block))
+                    {
+                        var (ox, oy) = other.Position;
+                        bool overlap = x < ox + 220 && ox < x + 220 && y < oy + 180 && oy < y + 180;
+                        Assert.That(overlap, Is.False, $"{node} at ({x}, {y}) overlaps {other} at ({ox}, {oy})");
+                    }
+                    foreach (var edge in child.Edges.Where(e => e.Output.NodeId == node.Id))
+                        Assert.That(x, Is.LessThan(child.FindNode(edge.Input.NodeId)!.Position.X), $"{node} is left of the node it feeds");
+                }
             }
         }
 
