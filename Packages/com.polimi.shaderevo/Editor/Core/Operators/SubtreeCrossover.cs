@@ -1,0 +1,130 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Genome;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Validation;
+
+namespace Polimi.ShaderEvo.Core.Operators
+{
+    /// <summary>
+    /// Crossover of two graphs: for blocks chosen at random, the whole subtrees that feed them are
+    /// exchanged, copied with fresh ids (nodes a subtree shares with other blocks are copied, the
+    /// originals stay where they are still used). Each offspring keeps its own parent's target; a block
+    /// its target does not use is not exchanged. Property nodes bring their property along (a
+    /// property of the same reference name and type already on the blackboard is reused); subtrees
+    /// with keyword or dropdown nodes stay home.
+    /// </summary>
+    public sealed class SubtreeCrossover
+    {
+        private readonly GraphValidator validator;
+
+        /// <summary>A crossover validating offspring with <paramref name="catalog"/>.</summary>
+        public SubtreeCrossover(NodeCatalog catalog) => validator = new GraphValidator(catalog);
+
+        /// <summary>Two offspring of <paramref name="a"/> and <paramref name="b"/> (which are not changed), and what was exchanged.</summary>
+        public (GraphDocument First, GraphDocument Second, IReadOnlyList<string> Operations) Cross(GraphDocument a, GraphDocument b, Random random)
+        {
+            var genomeA = new GenomeView(a);
+            var genomeB = new GenomeView(b);
+            var blocks = genomeA.Blocks.Select(x => x.Name).Intersect(genomeB.Blocks.Select(x => x.Name))
+                .Where(name => BlockDescriptors.IsUsed(a, name) != false && BlockDescriptors.IsUsed(b, name) != false)
+                .Where(name => Movable(genomeA, name) && Movable(genomeB, name))
+                .Where(name => genomeA.Subtree(genomeA.Block(name)!).Count + genomeB.Subtree(genomeB.Block(name)!).Count > 0)
+                .ToList();
+            var chosen = blocks.Where(_ => random.Next(2) == 0).ToList();
+            if (chosen.Count == 0 && blocks.Count > 0) chosen.Add(blocks[random.Next(blocks.Count)]);
+            var first = Copy(a, random);
+            var second = Copy(b, random);
+            var operations = new List<string>();
+            foreach (var name in chosen)
+            {
+                var trialFirst = Copy(first, random);
+                var trialSecond = Copy(second, random);
+                Exchange(trialFirst, b, name);
+                Exchange(trialSecond, a, name);
+                var rereadFirst = GraphDocument.Parse(trialFirst.ToText(), trialFirst.FilePath);
+                var rereadSecond = GraphDocument.Parse(trialSecond.ToText(), trialSecond.FilePath);
+                if (!validator.IsValid(rereadFirst) || !validator.IsValid(rereadSecond)) continue;
+                first = rereadFirst;
+                second = rereadSecond;
+                operations.Add($"crossover: exchanged the subtrees feeding {name} ({genomeA.Subtree(genomeA.Block(name)!).Count} and {genomeB.Subtree(genomeB.Block(name)!).Count} nodes)");
+            }
+            return (first, second, operations);
+        }
+
+        private static bool Movable(GenomeView genome, string block) =>
+            genome.Subtree(genome.Block(block)!).All(n => n.Kind == NodeKind.Regular || n.Kind == NodeKind.SubGraph || n.Kind == NodeKind.Property);
+
+        /// <summary>Replaces what feeds block <paramref name="name"/> in <paramref name="child"/> by a copy of what feeds it in <paramref name="donor"/>.</summary>
+        private static void Exchange(GraphDocument child, GraphDocument donor, string name)
+        {
+            var genome = new GenomeView(child);
+            var block = genome.Block(name)!;
+            var old = new HashSet<string>(genome.Subtree(block).Select(n => n.Id));
+            if (child.EdgeInto(block.Slot.Reference) is GraphEdge feed) child.Disconnect(feed);
+            RemoveOrphans(child, old);
+
+            var donorGenome = new GenomeView(donor);
+            var donorBlock = donorGenome.Block(name)!;
+            var subtree = donorGenome.Subtree(donorBlock);
+            if (subtree.Count == 0)
+            {
+                block.Slot.SetValue(donorBlock.Slot.Value!.Clone());
+                return;
+            }
+            // Place the copy below everything the child has, keeping the donor's arrangement.
+            float bottom = child.Nodes.Where(n => n.Kind != NodeKind.Block).Select(n => n.Position.Y).DefaultIfEmpty(0).Max() + 400;
+            float top = subtree.Min(n => n.Position.Y);
+            var copies = new Dictionary<string, GraphNode>(StringComparer.Ordinal);
+            foreach (var node in subtree)
+            {
+                var copy = NodeCopier.Copy(node, child, node.Position.X, node.Position.Y - top + bottom);
+                if (node.Kind == NodeKind.Property && donor.FindInput(node.PropertyId ?? "") is ShaderInput property)
+                    copy.SetSetting("m_Property", new Polimi.ShaderEvo.Core.Json.JsonObject().Set("m_Id", new Polimi.ShaderEvo.Core.Json.JsonString(PropertyIn(child, property).Id)));
+                copies[node.Id] = copy;
+            }
+            foreach (var edge in donor.Edges)
+            {
+                if (!copies.TryGetValue(edge.Output.NodeId, out var from)) continue;
+                if (copies.TryGetValue(edge.Input.NodeId, out var to)) child.Connect(from.FindSlot(edge.Output.SlotId)!, to.FindSlot(edge.Input.SlotId)!);
+                else if (edge.Input.NodeId == donorBlock.Node.Id) child.Connect(from.FindSlot(edge.Output.SlotId)!, block.Slot);
+            }
+        }
+
+        /// <summary>The child's property matching <paramref name="property"/> (same reference name and type), copied over when there is none.</summary>
+        private static ShaderInput PropertyIn(GraphDocument child, ShaderInput property)
+        {
+            var existing = child.Properties.FirstOrDefault(p => p.ReferenceName == property.ReferenceName && p.TypeName == property.TypeName);
+            if (existing != null) return existing;
+            var spec = new PropertySpec(property.TypeName, property.DisplayName, property.Value?.Clone() ?? new Polimi.ShaderEvo.Core.Json.JsonString("")) { Exposed = property.Exposed };
+            bool own = false;
+            foreach (var member in property.Json.Members)
+            {
+                if (own) spec.Fields.Add(new KeyValuePair<string, Polimi.ShaderEvo.Core.Json.JsonNode>(member.Key, member.Value.Clone()));
+                own |= member.Key == "m_Value";
+            }
+            return child.AddProperty(spec);
+        }
+
+        private static void RemoveOrphans(GraphDocument document, HashSet<string> candidates)
+        {
+            while (true)
+            {
+                var orphan = document.Nodes.FirstOrDefault(n => candidates.Contains(n.Id)
+                    && n.Slots.Where(s => s.Direction == SlotDirection.Output).All(s => document.EdgesFrom(s.Reference).Count == 0));
+                if (orphan == null) return;
+                document.RemoveNode(orphan);
+            }
+        }
+
+        private static GraphDocument Copy(GraphDocument document, Random random)
+        {
+            var copy = GraphDocument.Parse(document.ToText(), document.FilePath);
+            copy.Ids = new SeededIdSource(random);
+            return copy;
+        }
+    }
+}

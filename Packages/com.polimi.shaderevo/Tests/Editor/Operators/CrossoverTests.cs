@@ -1,0 +1,59 @@
+#nullable enable
+using System;
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Genome;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Tests.Support;
+using Polimi.ShaderEvo.Core.Validation;
+
+namespace Polimi.ShaderEvo.Core.Tests.Operators
+{
+    /// <summary>Subtree crossover between the seed and real graphs, lit with lit and lit with unlit.</summary>
+    [TestFixture]
+    public sealed class CrossoverTests
+    {
+        private static GraphDocument Seed() => GraphDocument.Load(Path.Combine(Corpus.PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph"));
+
+        private static string Shape(GraphDocument document, string block)
+        {
+            var genome = new GenomeView(document);
+            var found = genome.Block(block);
+            return found == null ? "" : string.Join(",", genome.Subtree(found).Select(n => n.ShortTypeName).OrderBy(t => t, StringComparer.Ordinal));
+        }
+
+        [TestCase("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph")]
+        [TestCase("github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph")]
+        public void OffspringAreValidKeepTheirTargetAndExchangeWholeSubtrees(string other)
+        {
+            var a = Seed();
+            var b = GraphDocument.Load(Corpus.PathOf(other));
+            var crossover = new SubtreeCrossover(NodeCatalog.Default);
+            var validator = new GraphValidator(NodeCatalog.Default);
+            int exchanges = 0;
+            for (int i = 0; i < 12; i++)
+            {
+                var (first, second, operations) = crossover.Cross(a, b, new Random(i));
+                Assert.That(validator.Validate(first).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty, string.Join("; ", operations));
+                Assert.That(validator.Validate(second).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty, string.Join("; ", operations));
+                Assert.That(first.Targets.Single().SubTarget!.TypeName, Is.EqualTo(a.Targets.Single().SubTarget!.TypeName), "each offspring keeps its own parent's target");
+                Assert.That(second.Targets.Single().SubTarget!.TypeName, Is.EqualTo(b.Targets.Single().SubTarget!.TypeName));
+                foreach (var block in new GenomeView(a).Blocks.Select(x => x.Name))
+                {
+                    bool exchanged = operations.Any(o => o.Contains(" " + block + " "));
+                    Assert.That(Shape(first, block), Is.EqualTo(exchanged ? Shape(b, block) : Shape(a, block)), $"#{i} {block} of the first offspring");
+                    if (new GenomeView(b).Block(block) != null)
+                        Assert.That(Shape(second, block), Is.EqualTo(exchanged ? Shape(a, block) : Shape(b, block)), $"#{i} {block} of the second offspring");
+                }
+                exchanges += operations.Count;
+            }
+            Assert.That(exchanges, Is.GreaterThan(5), "subtrees are exchanged");
+            var again = crossover.Cross(a, b, new Random(3));
+            var once = crossover.Cross(a, b, new Random(3));
+            Assert.That(again.First.ToText(), Is.EqualTo(once.First.ToText()), "the same seed gives the same bytes");
+        }
+    }
+}
