@@ -1,0 +1,42 @@
+#nullable enable
+using System;
+using System.Linq;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Validation;
+
+namespace Polimi.ShaderEvo.Core.Tests.Operators
+{
+    /// <summary>Random graphs: valid, lit or unlit as asked, never a flat color, reproducible.</summary>
+    [TestFixture]
+    public sealed class RandomGraphsTests
+    {
+        [TestCase(true)]
+        [TestCase(false)]
+        public void RandomGraphsAreValidAndVary(bool lit)
+        {
+            var graphs = new RandomGraphs(NodeCatalog.Default);
+            var validator = new GraphValidator(NodeCatalog.Default);
+            for (int i = 0; i < 25; i++)
+            {
+                var document = graphs.Create(lit, "Random.shadergraph", new Random(i));
+                Assert.That(document.Shading, Is.EqualTo(lit ? ShadingModel.Lit : ShadingModel.Unlit));
+                Assert.That(validator.Validate(document).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty);
+                Assert.That(RandomGraphs.Varies(document, "SurfaceDescription.BaseColor"), Is.True, "Base Color is driven by a varying subtree");
+                Assert.That(document.Nodes.All(n => n.Kind == NodeKind.Block || NodeCatalog.Default.Find(n.TypeName) != null), Is.True, "only stock catalog nodes");
+            }
+            Assert.That(graphs.Create(lit, "Random.shadergraph", new Random(5)).ToText(), Is.EqualTo(graphs.Create(lit, "Random.shadergraph", new Random(5)).ToText()));
+        }
+
+        [Test]
+        public void AFlatColorDoesNotCountAsVarying()
+        {
+            var document = GraphTemplate.NewUniversal(false, "Flat.shadergraph", new SeededIdSource(4));
+            var color = NodeFactory.Create(document, NodeCatalog.Default.Find("UnityEditor.ShaderGraph.ColorNode")!, -400, 0);
+            document.Connect(color.FindSlot(0)!, document.OutputBlocks.First(b => b.Name == "SurfaceDescription.BaseColor").Slot);
+            Assert.That(RandomGraphs.Varies(document, "SurfaceDescription.BaseColor"), Is.False);
+        }
+    }
+}
