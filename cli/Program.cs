@@ -13,6 +13,8 @@ namespace Polimi.ShaderEvo.Cli
             root.Subcommands.Add(InfoCommand.Create());
             root.Subcommands.Add(CheckCommand.Create());
             root.Subcommands.Add(UpgradeCommand.Create());
+            root.Subcommands.Add(MutateCommand.Create());
+            root.Subcommands.Add(CrossCommand.Create());
             return root.Parse(args).Invoke();
         }
     }

@@ -1,0 +1,40 @@
+using System;
+using System.CommandLine;
+using System.IO;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Upgrade;
+
+namespace Polimi.ShaderEvo.Cli
+{
+    /// <summary>Options and helpers shared by the commands that breed graphs.</summary>
+    internal static class EvolveOptions
+    {
+        public static Option<string> Out() => new Option<string>("--out") { Description = "Folder to write the new graphs into (created if missing)", Required = true };
+
+        public static Option<int> Rng() => new Option<int>("--rng") { Description = "Seed of the random generator: the same seed and arguments give the same bytes", DefaultValueFactory = _ => 1 };
+
+        /// <summary>Reads a seed graph, upgrading a legacy one in memory (the file is only read).</summary>
+        public static GraphDocument LoadSeed(string path)
+        {
+            var document = GraphDocument.Load(path);
+            return document.Format == DocumentFormat.Legacy ? LegacyUpgrader.UpgradeFile(path) : document;
+        }
+
+        /// <summary>Fails with a clear message when any of the files exists: outputs never overwrite.</summary>
+        public static void RequireNew(string[] paths)
+        {
+            foreach (var path in paths)
+                if (File.Exists(path)) throw new IOException($"{path}: already exists; choose another --out folder");
+        }
+
+        public static MutationStrength Strength(string value) => value switch
+        {
+            "low" => MutationStrength.Low,
+            "medium" => MutationStrength.Medium,
+            _ => MutationStrength.High,
+        };
+
+        public static string BaseName(string path) => Path.GetFileNameWithoutExtension(path);
+    }
+}
