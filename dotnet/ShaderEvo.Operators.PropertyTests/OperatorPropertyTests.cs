@@ -1,0 +1,78 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using CsCheck;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Tests.Support;
+using Polimi.ShaderEvo.Core.Upgrade;
+using Polimi.ShaderEvo.Core.Validation;
+
+namespace Polimi.ShaderEvo.Operators.PropertyTests
+{
+    /// <summary>
+    /// Thousands of random operator applications (every mutation, every strength, crossover) on corpus
+    /// seeds, legacy (upgraded) and multi-JSON: each result validates clean, uses only stock nodes
+    /// (plus what its parents already had), re-reads to the same text, grows boundedly, and is the
+    /// same when made again from the same seed.
+    /// </summary>
+    [TestFixture]
+    public sealed class OperatorPropertyTests
+    {
+        private const int Applications = 10000;
+
+        private static readonly Lazy<List<GraphDocument>> Seeds = new Lazy<List<GraphDocument>>(() =>
+        {
+            // URP shader graphs of both formats and lit/unlit, small enough for thousands of rounds.
+            return Corpus.Manifest()
+                .Where(r => r.Value["target"].StartsWith("URP") && (r.Value["lit_unlit"] == "lit" || r.Value["lit_unlit"] == "unlit")
+                    && int.Parse(r.Value["byte_size"]) < 60000)
+                .OrderBy(r => r.Key, StringComparer.Ordinal)
+                .Select(r => GraphDocument.Load(Corpus.PathOf(r.Key)))
+                .Select(d => d.Format == DocumentFormat.Legacy ? LegacyUpgrader.Upgrade(d, null) : d)
+                .ToList();
+        });
+
+        [Test]
+        public void EveryApplicationGivesAValidStockGraph()
+        {
+            var seeds = Seeds.Value;
+            Assert.That(seeds.Count(s => s.Targets.Any()), Is.GreaterThan(20));
+            Assert.That(seeds.Select(s => s.Shading).Distinct().Count(), Is.EqualTo(2), "lit and unlit seeds");
+            var catalog = NodeCatalog.Default;
+            var validator = new GraphValidator(catalog);
+            var crossover = new SubtreeCrossover(catalog);
+            int applied = 0;
+            Gen.Select(Gen.Int[0, seeds.Count - 1], Gen.Int[0, seeds.Count - 1], Gen.Int, Gen.Int[0, 3])
+                .Sample((first, second, seed, kind) =>
+                {
+                    var parent = seeds[first];
+                    GraphDocument child;
+                    if (kind == 3)
+                        child = crossover.Cross(parent, seeds[second], new Random(seed)).First;
+                    else
+                        child = new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed)).Child;
+                    var errors = validator.Validate(child).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
+                    if (errors.Count > 0) throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): {string.Join(" | ", errors)}");
+                    var known = new HashSet<string>(parent.Nodes.Concat(seeds[second].Nodes).Select(n => n.TypeName));
+                    var foreign = child.Nodes.Where(n => n.Kind != NodeKind.Block && catalog.Find(n.TypeName) == null && !known.Contains(n.TypeName)).ToList();
+                    if (foreign.Count > 0) throw new AssertionException($"non-stock node {foreign[0].TypeName}");
+                    string text = child.ToText();
+                    if (GraphDocument.Parse(text, child.FilePath).ToText() != text) throw new AssertionException("the child does not re-read to the same text");
+                    if (child.Nodes.Count > parent.Nodes.Count + seeds[second].Nodes.Count + 40) throw new AssertionException("unbounded growth");
+                    if (seed % 16 == 0)
+                    {
+                        var again = kind == 3
+                            ? crossover.Cross(parent, seeds[second], new Random(seed)).First
+                            : new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed)).Child;
+                        if (again.ToText() != text) throw new AssertionException("the same seed gave other bytes");
+                    }
+                    System.Threading.Interlocked.Increment(ref applied);
+                }, iter: Applications);
+            Assert.That(applied, Is.EqualTo(Applications));
+        }
+    }
+}
