@@ -10,7 +10,7 @@ namespace Polimi.ShaderEvo.Core.Operators
 {
     /// <summary>
     /// Moves a constant a little within its range: an unconnected input's value, a block's own value,
-    /// or a Color node's color. Colors stay in [0, 1] (HDR in [0, 4]); the [0, 1] blocks (Smoothness,
+    /// a Color node's color, or the default of a property the subtree reads (a slider keeps to its range). Colors stay in [0, 1] (HDR in [0, 4]); the [0, 1] blocks (Smoothness,
     /// Metallic, Occlusion, Alpha, Alpha Clip) stay there; other values in ±max(1, 2|v|) of where they
     /// started. The step is normal, its deviation a fraction of the range set by the strength.
     /// </summary>
@@ -48,6 +48,18 @@ namespace Polimi.ShaderEvo.Core.Operators
                     bool hdr = (color["mode"] as JsonNumber)?.Lexeme == "1";
                     candidates.Add((color, "color", $"Color {node.Id}", 0, hdr ? 4 : 1, false));
                 }
+            }
+            // Property defaults read by the touchable subtrees: sliders keep to their range.
+            foreach (var node in context.TouchableNodes)
+            {
+                if (node.Kind != NodeKind.Property || context.Document.FindInput(node.PropertyId ?? "") is not ShaderInput property) continue;
+                if (property.Value is JsonNumber && property.Json["m_RangeValues"] is JsonObject range && (property.Json["m_FloatType"] as JsonNumber)?.Lexeme == "1"
+                    && range["x"] is JsonNumber rangeLow && range["y"] is JsonNumber rangeHigh)
+                    candidates.Add((property.Json, "m_Value", $"property {property.DisplayName}", rangeLow.ToSingle(), rangeHigh.ToSingle(), false));
+                else if (property.Value is JsonNumber)
+                    candidates.Add((property.Json, "m_Value", $"property {property.DisplayName}", 0, 0, true));
+                else if (property.ShortTypeName == "ColorShaderProperty" && property.Value is JsonObject)
+                    candidates.Add((property.Json, "m_Value", $"property {property.DisplayName}", 0, (property.Json["m_ColorMode"] as JsonNumber)?.Lexeme == "1" ? 4 : 1, false));
             }
             if (candidates.Count == 0) return null;
             var (owner, key, what, low, high, relative) = candidates[context.Random.Next(candidates.Count)];

@@ -7,6 +7,7 @@ using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Operators;
 using Polimi.ShaderEvo.Core.Tests.Support;
 using Polimi.ShaderEvo.Core.Upgrade;
@@ -121,6 +122,28 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
                         Assert.That(x, Is.LessThan(child.FindNode(edge.Input.NodeId)!.Position.X), $"{node} is left of the node it feeds");
                 }
             }
+        }
+
+        [Test]
+        public void PropertyDefaultsArePerturbedWithinTheirSliderRange()
+        {
+            // Hologram's Base Color and Emission read properties; at high strength they may change.
+            var parent = Load("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph");
+            var mutator = new Mutator(new IMutation[] { new PerturbConstantMutation() }, NodeCatalog.Default);
+            int properties = 0;
+            for (int i = 0; i < 40; i++)
+            {
+                var (child, operations) = mutator.Mutate(parent, 1, MutationStrength.High, new Random(i));
+                if (!operations.Single().Contains(": property ")) continue;
+                properties++;
+                foreach (var property in child.Properties)
+                    if (property.Json["m_FloatType"] is JsonNumber type && type.Lexeme == "1" && property.Value is JsonNumber value)
+                    {
+                        var range = (JsonObject)property.Json["m_RangeValues"]!;
+                        Assert.That(value.ToSingle(), Is.InRange(((JsonNumber)range["x"]!).ToSingle(), ((JsonNumber)range["y"]!).ToSingle()));
+                    }
+            }
+            Assert.That(properties, Is.GreaterThan(0), "property defaults are among the constants");
         }
 
         [Test]
