@@ -9,46 +9,32 @@ using Polimi.ShaderEvo.Core.Json;
 namespace Polimi.ShaderEvo.Core.Catalog
 {
     /// <summary>
-    /// New, empty URP shader graphs as Shader Graph 14 creates them from Create > Shader Graph > URP >
-    /// Lit (or Unlit): the graph, its default category, the Universal target with its sub-target, and
-    /// the default blocks of the master stack.
+    /// New, empty shader graphs as Shader Graph 14 creates them from Create > Shader Graph > URP (or
+    /// Built-In) > Lit (or Unlit): the graph, its default category, the target with its sub-target, and
+    /// the default blocks of the master stack. (HDRP targets carry data objects not modelled here.)
     /// </summary>
     public static class GraphTemplate
     {
         private const string UniversalNamespace = "UnityEditor.Rendering.Universal.ShaderGraph.";
+        private const string BuiltInNamespace = "UnityEditor.Rendering.BuiltIn.ShaderGraph.";
 
-        /// <summary>A new URP graph, lit or unlit, named by <paramref name="path"/>, with ids from <paramref name="ids"/>.</summary>
-        public static GraphDocument NewUniversal(bool lit, string path, IIdSource ids)
+        /// <summary>
+        /// A new graph for <paramref name="pipeline"/> (Universal or BuiltIn), lit or unlit, named by
+        /// <paramref name="path"/>, with ids from <paramref name="ids"/>.
+        /// </summary>
+        public static GraphDocument New(RenderPipeline pipeline, bool lit, string path, IIdSource ids)
         {
             if (ids == null) throw new ArgumentNullException(nameof(ids));
+            if (pipeline != RenderPipeline.Universal && pipeline != RenderPipeline.BuiltIn)
+                throw new ArgumentException($"new graphs can target URP or the Built-in pipeline, not {pipeline}", nameof(pipeline));
             string rootId = ids.NewObjectId(), categoryId = ids.NewObjectId(), targetId = ids.NewObjectId(), subTargetId = ids.NewObjectId();
             var objects = new List<JsonObject>
             {
                 Header("UnityEditor.ShaderGraph.CategoryData", categoryId, 0)
                     .Set("m_Name", new JsonString(""))
                     .Set("m_ChildObjectList", new JsonArray()),
-                Header(UniversalNamespace + "UniversalTarget", targetId, SgVersions.Latest(UniversalNamespace + "UniversalTarget"))
-                    .Set("m_Datas", new JsonArray())
-                    .Set("m_ActiveSubTarget", Reference(subTargetId))
-                    .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
-                    .Set("m_SurfaceType", JsonNumber.FromInteger(0))
-                    .Set("m_ZTestMode", JsonNumber.FromInteger(4))
-                    .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
-                    .Set("m_AlphaMode", JsonNumber.FromInteger(0))
-                    .Set("m_RenderFace", JsonNumber.FromInteger(2))
-                    .Set("m_AlphaClip", JsonLiteral.FromBoolean(false))
-                    .Set("m_CastShadows", JsonLiteral.FromBoolean(true))
-                    .Set("m_ReceiveShadows", JsonLiteral.FromBoolean(true))
-                    .Set("m_SupportsLODCrossFade", JsonLiteral.FromBoolean(false))
-                    .Set("m_CustomEditorGUI", new JsonString(""))
-                    .Set("m_SupportVFX", JsonLiteral.FromBoolean(false)),
-                lit
-                    ? Header(UniversalNamespace + "UniversalLitSubTarget", subTargetId, SgVersions.Latest(UniversalNamespace + "UniversalLitSubTarget"))
-                        .Set("m_WorkflowMode", JsonNumber.FromInteger(1))
-                        .Set("m_NormalDropOffSpace", JsonNumber.FromInteger(0))
-                        .Set("m_ClearCoat", JsonLiteral.FromBoolean(false))
-                        .Set("m_BlendModePreserveSpecular", JsonLiteral.FromBoolean(true))
-                    : Header(UniversalNamespace + "UniversalUnlitSubTarget", subTargetId, SgVersions.Latest(UniversalNamespace + "UniversalUnlitSubTarget")),
+                pipeline == RenderPipeline.Universal ? UniversalTarget(targetId, subTargetId) : BuiltInTarget(targetId, subTargetId),
+                SubTarget(pipeline, lit, subTargetId),
             };
             objects.Sort((a, b) => string.CompareOrdinal(((JsonString)a["m_ObjectId"]!).Value, ((JsonString)b["m_ObjectId"]!).Value));
             var root = Header("UnityEditor.ShaderGraph.GraphData", rootId, SgVersions.Latest("UnityEditor.ShaderGraph.GraphData"))
@@ -82,6 +68,48 @@ namespace Polimi.ShaderEvo.Core.Catalog
             if (lit)
                 foreach (var block in BlockDefinition.LitFragmentBlocks) document.AddNode(block.Spec(0, 200));
             return GraphDocument.Parse(document.ToText(), path);
+        }
+
+        private static JsonObject UniversalTarget(string id, string subTargetId) =>
+            Header(UniversalNamespace + "UniversalTarget", id, SgVersions.Latest(UniversalNamespace + "UniversalTarget"))
+                .Set("m_Datas", new JsonArray())
+                .Set("m_ActiveSubTarget", Reference(subTargetId))
+                .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
+                .Set("m_SurfaceType", JsonNumber.FromInteger(0))
+                .Set("m_ZTestMode", JsonNumber.FromInteger(4))
+                .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
+                .Set("m_AlphaMode", JsonNumber.FromInteger(0))
+                .Set("m_RenderFace", JsonNumber.FromInteger(2))
+                .Set("m_AlphaClip", JsonLiteral.FromBoolean(false))
+                .Set("m_CastShadows", JsonLiteral.FromBoolean(true))
+                .Set("m_ReceiveShadows", JsonLiteral.FromBoolean(true))
+                .Set("m_SupportsLODCrossFade", JsonLiteral.FromBoolean(false))
+                .Set("m_CustomEditorGUI", new JsonString(""))
+                .Set("m_SupportVFX", JsonLiteral.FromBoolean(false));
+
+        private static JsonObject BuiltInTarget(string id, string subTargetId) =>
+            Header(BuiltInNamespace + "BuiltInTarget", id, SgVersions.Latest(BuiltInNamespace + "BuiltInTarget"))
+                .Set("m_ActiveSubTarget", Reference(subTargetId))
+                .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
+                .Set("m_SurfaceType", JsonNumber.FromInteger(0))
+                .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
+                .Set("m_ZTestMode", JsonNumber.FromInteger(4))
+                .Set("m_AlphaMode", JsonNumber.FromInteger(0))
+                .Set("m_RenderFace", JsonNumber.FromInteger(2))
+                .Set("m_AlphaClip", JsonLiteral.FromBoolean(false))
+                .Set("m_CustomEditorGUI", new JsonString(""));
+
+        private static JsonObject SubTarget(RenderPipeline pipeline, bool lit, string id)
+        {
+            string type = pipeline == RenderPipeline.Universal
+                ? UniversalNamespace + (lit ? "UniversalLitSubTarget" : "UniversalUnlitSubTarget")
+                : BuiltInNamespace + (lit ? "BuiltInLitSubTarget" : "BuiltInUnlitSubTarget");
+            var json = Header(type, id, SgVersions.Latest(type));
+            if (!lit) return json;
+            json.Set("m_WorkflowMode", JsonNumber.FromInteger(1)).Set("m_NormalDropOffSpace", JsonNumber.FromInteger(0));
+            if (pipeline == RenderPipeline.Universal)
+                json.Set("m_ClearCoat", JsonLiteral.FromBoolean(false)).Set("m_BlendModePreserveSpecular", JsonLiteral.FromBoolean(true));
+            return json;
         }
 
         private static JsonObject Header(string type, string id, int version) => new JsonObject()

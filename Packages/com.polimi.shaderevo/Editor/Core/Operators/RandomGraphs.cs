@@ -27,12 +27,12 @@ namespace Polimi.ShaderEvo.Core.Operators
             validator = new GraphValidator(catalog);
         }
 
-        /// <summary>A new random graph named by <paramref name="path"/>.</summary>
-        public GraphDocument Create(bool lit, string path, Random random)
+        /// <summary>A new random graph for <paramref name="pipeline"/> (URP by default, or Built-in), named by <paramref name="path"/>.</summary>
+        public GraphDocument Create(bool lit, string path, Random random, RenderPipeline pipeline = RenderPipeline.Universal)
         {
             for (int attempt = 0; ; attempt++)
             {
-                var document = GraphTemplate.NewUniversal(lit, path, new SeededIdSource(random));
+                var document = GraphTemplate.New(pipeline, lit, path, new SeededIdSource(random));
                 var genome = new GenomeView(document);
                 grower.Grow(document, genome.Block("SurfaceDescription.BaseColor")!.Slot, 3, random);
                 if (lit)

@@ -31,9 +31,22 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
         }
 
         [Test]
+        public void BuiltInRandomGraphsAreValid()
+        {
+            var graphs = new RandomGraphs(NodeCatalog.Default);
+            var validator = new GraphValidator(NodeCatalog.Default);
+            for (int i = 0; i < 10; i++)
+            {
+                var document = graphs.Create(i % 2 == 0, "Random.shadergraph", new Random(i), RenderPipeline.BuiltIn);
+                Assert.That(document.Targets.Single().Pipeline, Is.EqualTo(RenderPipeline.BuiltIn));
+                Assert.That(validator.Validate(document).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty);
+            }
+        }
+
+        [Test]
         public void AFlatColorDoesNotCountAsVarying()
         {
-            var document = GraphTemplate.NewUniversal(false, "Flat.shadergraph", new SeededIdSource(4));
+            var document = GraphTemplate.New(RenderPipeline.Universal, false, "Flat.shadergraph", new SeededIdSource(4));
             var color = NodeFactory.Create(document, NodeCatalog.Default.Find("UnityEditor.ShaderGraph.ColorNode")!, -400, 0);
             document.Connect(color.FindSlot(0)!, document.OutputBlocks.First(b => b.Name == "SurfaceDescription.BaseColor").Slot);
             Assert.That(RandomGraphs.Varies(document, "SurfaceDescription.BaseColor"), Is.False);
