@@ -35,12 +35,12 @@ namespace Polimi.ShaderEvo.Core.Operators
         public (GraphDocument Child, IReadOnlyList<string> Operations) Mutate(GraphDocument parent, int count, MutationStrength strength, Random random)
         {
             var operations = new List<string>();
-            var current = Copy(parent, random);
+            var current = GraphEdits.Copy(parent, random);
             for (int i = 0; i < count; i++)
             {
                 for (int attempt = 0; attempt < AttemptsPerMutation; attempt++)
                 {
-                    var trial = Copy(current, random);
+                    var trial = GraphEdits.Copy(current, random);
                     var mutation = mutations[random.Next(mutations.Count)];
                     string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random));
                     if (record == null) continue;
@@ -52,13 +52,6 @@ namespace Polimi.ShaderEvo.Core.Operators
                 }
             }
             return (current, operations);
-        }
-
-        private static GraphDocument Copy(GraphDocument document, Random random)
-        {
-            var copy = GraphDocument.Parse(document.ToText(), document.FilePath);
-            copy.Ids = new SeededIdSource(random);
-            return copy;
         }
     }
 }

@@ -22,9 +22,6 @@ namespace Polimi.ShaderEvo.Core.Operators
             "SurfaceDescription.Alpha", "SurfaceDescription.AlphaClipThreshold",
         };
 
-        // Slots whose unconnected value Unity ignores (it binds the mesh's UV, position, normal, ...).
-        private static readonly string[] BoundSlots = { "UVMaterialSlot", "PositionMaterialSlot", "NormalMaterialSlot", "TangentMaterialSlot", "BitangentMaterialSlot", "ViewDirectionMaterialSlot", "ScreenPositionMaterialSlot", "VertexColorMaterialSlot" };
-
         /// <inheritdoc />
         public string Name => "perturb constant";
 
@@ -34,14 +31,14 @@ namespace Polimi.ShaderEvo.Core.Operators
             var candidates = new List<(JsonObject Owner, string Key, string What, double Low, double High, bool Relative)>();
             foreach (var block in context.TouchableBlocks)
             {
-                if (context.Genome.IsFed(block.Slot) || Array.IndexOf(BoundSlots, block.Slot.ShortTypeName) >= 0) continue;
+                if (context.Genome.IsFed(block.Slot) || GraphEdits.IsBound(block.Slot)) continue;
                 bool unit = UnitBlocks.Contains(block.Name);
                 AddIfNumeric(candidates, block.Slot.Json, "m_Value", $"block {block.Name}", block.Slot, unit);
             }
             foreach (var node in context.TouchableNodes)
             {
                 foreach (var slot in node.Slots)
-                    if (slot.Direction == SlotDirection.Input && !slot.Hidden && !context.Genome.IsFed(slot) && Array.IndexOf(BoundSlots, slot.ShortTypeName) < 0)
+                    if (slot.Direction == SlotDirection.Input && !slot.Hidden && !context.Genome.IsFed(slot) && !GraphEdits.IsBound(slot))
                         AddIfNumeric(candidates, slot.Json, "m_Value", $"{node.ShortTypeName} {node.Id} {slot.DisplayName}", slot, false);
                 if (node.ShortTypeName == "ColorNode" && node.GetSetting("m_Color") is JsonObject color && color["color"] is JsonObject)
                 {

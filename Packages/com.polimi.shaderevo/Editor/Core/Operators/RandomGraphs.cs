@@ -16,7 +16,6 @@ namespace Polimi.ShaderEvo.Core.Operators
     /// </summary>
     public sealed class RandomGraphs
     {
-        private static readonly string[] BoundSlots = { "UVMaterialSlot", "PositionMaterialSlot", "NormalMaterialSlot", "TangentMaterialSlot", "BitangentMaterialSlot", "ViewDirectionMaterialSlot", "ScreenPositionMaterialSlot", "VertexColorMaterialSlot" };
         private readonly SubtreeGrower grower;
         private readonly GraphValidator validator;
 
@@ -55,7 +54,7 @@ namespace Polimi.ShaderEvo.Core.Operators
                 if (node.ShortTypeName == "TimeNode" || node.ShortTypeName == "UVNode" || node.ShortTypeName == "PositionNode"
                     || node.ShortTypeName == "NormalVectorNode" || node.ShortTypeName == "ViewDirectionNode" || node.ShortTypeName == "ScreenPositionNode") return true;
                 // An unconnected UV, position or normal input reads the mesh.
-                if (node.Slots.Any(s => s.Direction == SlotDirection.Input && Array.IndexOf(BoundSlots, s.ShortTypeName) >= 0 && !genome.IsFed(s))) return true;
+                if (node.Slots.Any(s => s.Direction == SlotDirection.Input && GraphEdits.IsBound(s) && !genome.IsFed(s))) return true;
             }
             return false;
         }

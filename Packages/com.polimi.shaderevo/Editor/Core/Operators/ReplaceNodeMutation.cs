@@ -15,13 +15,6 @@ namespace Polimi.ShaderEvo.Core.Operators
     /// </summary>
     public sealed class ReplaceNodeMutation : IMutation
     {
-        // Functions that turn ordinary inputs into NaN or infinity, which shows as black or flicker.
-        private static readonly HashSet<string> Unsafe = new HashSet<string>(StringComparer.Ordinal)
-        {
-            "SquareRootNode", "ReciprocalSquareRootNode", "ArcsineNode", "ArccosineNode", "HyperbolicCosineNode", "HyperbolicSineNode",
-            "TangentNode", "PowerNode", "DivideNode", "ModuloNode",
-        };
-
         /// <inheritdoc />
         public string Name => "replace node";
 
@@ -60,7 +53,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             foreach (var definition in catalog.Nodes)
             {
                 if (!definition.Category.StartsWith("Math", StringComparison.Ordinal) || definition.Settings.Count > 0
-                    || definition.SlotVariants.Count > 0 || Unsafe.Contains(definition.ShortTypeName)) continue;
+                    || definition.SlotVariants.Count > 0 || GraphEdits.NaNProne.Contains(definition.ShortTypeName)) continue;
                 string signature = string.Join(";", definition.Slots.Select(s => $"{s.Id},{s.Direction},{s.TypeName},{(int)s.Stage}"));
                 if (!bySignature.TryGetValue(signature, out var list)) bySignature[signature] = list = new List<NodeDefinition>();
                 list.Add(definition);

@@ -41,7 +41,7 @@ namespace Polimi.ShaderEvo.Core.Operators
                         document.Connect(source, target);
                         kept++;
                     }
-                int removed = RemoveOrphans(document, upstream);
+                int removed = GraphEdits.RemoveOrphans(document, upstream);
                 return $"{Name}: bypass {title} {id} ({kept} consumers now read {source}){Removed(removed)}";
             }
             // Cut: the node's output edges go, and its inputs take their constants again.
@@ -51,23 +51,8 @@ namespace Polimi.ShaderEvo.Core.Operators
             var consumer = document.FindSlot(edge.Input)!;
             document.Disconnect(edge);
             upstream.Add(node.Id);
-            int gone = RemoveOrphans(document, upstream);
+            int gone = GraphEdits.RemoveOrphans(document, upstream);
             return $"{Name}: cut {consumer} back to its constant{Removed(gone)}";
-        }
-
-        /// <summary>Removes the nodes of <paramref name="candidates"/> that feed no edge any more (repeatedly, up the tree); returns how many.</summary>
-        private static int RemoveOrphans(GraphDocument document, HashSet<string> candidates)
-        {
-            int removed = 0;
-            while (true)
-            {
-                var orphan = document.Nodes.FirstOrDefault(n => candidates.Contains(n.Id) && n.Kind != NodeKind.Block
-                    && n.Slots.Any(s => s.Direction == SlotDirection.Output)
-                    && n.Slots.Where(s => s.Direction == SlotDirection.Output).All(s => document.EdgesFrom(s.Reference).Count == 0));
-                if (orphan == null) return removed;
-                document.RemoveNode(orphan);
-                removed++;
-            }
         }
 
         private static string Removed(int count) => count == 0 ? "" : $"; removed {count} node{(count == 1 ? "" : "s")} left feeding nothing";

@@ -36,13 +36,13 @@ namespace Polimi.ShaderEvo.Core.Operators
                 .ToList();
             var chosen = blocks.Where(_ => random.Next(2) == 0).ToList();
             if (chosen.Count == 0 && blocks.Count > 0) chosen.Add(blocks[random.Next(blocks.Count)]);
-            var first = Copy(a, random);
-            var second = Copy(b, random);
+            var first = GraphEdits.Copy(a, random);
+            var second = GraphEdits.Copy(b, random);
             var operations = new List<string>();
             foreach (var name in chosen)
             {
-                var trialFirst = Copy(first, random);
-                var trialSecond = Copy(second, random);
+                var trialFirst = GraphEdits.Copy(first, random);
+                var trialSecond = GraphEdits.Copy(second, random);
                 Exchange(trialFirst, b, name);
                 Exchange(trialSecond, a, name);
                 var rereadFirst = GraphDocument.Parse(trialFirst.ToText(), trialFirst.FilePath);
@@ -65,7 +65,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             var block = genome.Block(name)!;
             var old = new HashSet<string>(genome.Subtree(block).Select(n => n.Id));
             if (child.EdgeInto(block.Slot.Reference) is GraphEdge feed) child.Disconnect(feed);
-            RemoveOrphans(child, old);
+            GraphEdits.RemoveOrphans(child, old);
 
             var donorGenome = new GenomeView(donor);
             var donorBlock = donorGenome.Block(name)!;
@@ -107,24 +107,6 @@ namespace Polimi.ShaderEvo.Core.Operators
                 own |= member.Key == "m_Value";
             }
             return child.AddProperty(spec);
-        }
-
-        private static void RemoveOrphans(GraphDocument document, HashSet<string> candidates)
-        {
-            while (true)
-            {
-                var orphan = document.Nodes.FirstOrDefault(n => candidates.Contains(n.Id)
-                    && n.Slots.Where(s => s.Direction == SlotDirection.Output).All(s => document.EdgesFrom(s.Reference).Count == 0));
-                if (orphan == null) return;
-                document.RemoveNode(orphan);
-            }
-        }
-
-        private static GraphDocument Copy(GraphDocument document, Random random)
-        {
-            var copy = GraphDocument.Parse(document.ToText(), document.FilePath);
-            copy.Ids = new SeededIdSource(random);
-            return copy;
         }
     }
 }

@@ -22,19 +22,12 @@ namespace Polimi.ShaderEvo.Core.Operators
             "Procedural/Noise", "Procedural/Shape", "Procedural", "UV", "Channel", "Input/Basic", "Input/Geometry", "Artistic/Adjustment", "Artistic/Blend",
         };
 
-        // Turn ordinary inputs into NaN or infinity, or need a texture to be more than white.
-        private static readonly HashSet<string> Excluded = new HashSet<string>(StringComparer.Ordinal)
-        {
-            "SquareRootNode", "ReciprocalSquareRootNode", "ArcsineNode", "ArccosineNode", "HyperbolicCosineNode", "HyperbolicSineNode",
-            "TangentNode", "PowerNode", "DivideNode", "ModuloNode", "ReciprocalNode", "LogNode", "ExponentialNode", "NormalizeNode",
-        };
-
         private readonly List<NodeDefinition> palette;
 
         /// <summary>A grower drawing from <paramref name="catalog"/>.</summary>
         public SubtreeGrower(NodeCatalog catalog)
         {
-            palette = catalog.Nodes.Where(d => Array.IndexOf(Categories, d.Category) >= 0 && !Excluded.Contains(d.ShortTypeName)
+            palette = catalog.Nodes.Where(d => Array.IndexOf(Categories, d.Category) >= 0 && !GraphEdits.NaNProne.Contains(d.ShortTypeName)
                 && d.Slots.All(s => SlotTypes.IsVectorLike(s.ValueType) || s.ValueType == SlotValueType.Dynamic)
                 && d.Slots.Any(s => s.Direction == SlotDirection.Output)).ToList();
         }

@@ -1,0 +1,52 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Graph;
+
+namespace Polimi.ShaderEvo.Core.Operators
+{
+    /// <summary>Small graph edits and facts several operators share.</summary>
+    internal static class GraphEdits
+    {
+        /// <summary>Slot classes whose unconnected value Unity ignores: it binds the mesh's UV, position, normal, ...</summary>
+        public static readonly string[] BoundSlots =
+        {
+            "UVMaterialSlot", "PositionMaterialSlot", "NormalMaterialSlot", "TangentMaterialSlot", "BitangentMaterialSlot",
+            "ViewDirectionMaterialSlot", "ScreenPositionMaterialSlot", "VertexColorMaterialSlot",
+        };
+
+        /// <summary>Math nodes that turn ordinary inputs into NaN or infinity, which shows as black or flicker.</summary>
+        public static readonly HashSet<string> NaNProne = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "SquareRootNode", "ReciprocalSquareRootNode", "ArcsineNode", "ArccosineNode", "HyperbolicCosineNode", "HyperbolicSineNode",
+            "TangentNode", "PowerNode", "DivideNode", "ModuloNode", "ReciprocalNode", "LogNode", "ExponentialNode", "NormalizeNode",
+        };
+
+        /// <summary>Whether <paramref name="slot"/> is of a bound class.</summary>
+        public static bool IsBound(GraphSlot slot) => Array.IndexOf(BoundSlots, slot.ShortTypeName) >= 0;
+
+        /// <summary>Removes the nodes of <paramref name="candidates"/> that feed no edge any more, repeatedly up the tree; returns how many.</summary>
+        public static int RemoveOrphans(GraphDocument document, HashSet<string> candidates)
+        {
+            int removed = 0;
+            while (true)
+            {
+                var orphan = document.Nodes.FirstOrDefault(n => candidates.Contains(n.Id) && n.Kind != NodeKind.Block
+                    && n.Slots.Any(s => s.Direction == SlotDirection.Output)
+                    && n.Slots.Where(s => s.Direction == SlotDirection.Output).All(s => document.EdgesFrom(s.Reference).Count == 0));
+                if (orphan == null) return removed;
+                document.RemoveNode(orphan);
+                removed++;
+            }
+        }
+
+        /// <summary>A working copy of <paramref name="document"/> whose new ids come from <paramref name="random"/>.</summary>
+        public static GraphDocument Copy(GraphDocument document, Random random)
+        {
+            var copy = GraphDocument.Parse(document.ToText(), document.FilePath);
+            copy.Ids = new SeededIdSource(random);
+            return copy;
+        }
+    }
+}
