@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
 
 namespace Polimi.ShaderEvo.Core.Genome
 {
@@ -76,6 +77,63 @@ namespace Polimi.ShaderEvo.Core.Genome
                     if (slot.Direction == SlotDirection.Input && !slot.Hidden && !IsFed(slot)) result.Add(slot);
             return result;
         }
+
+        /// <summary>
+        /// The constants of the subtree feeding <paramref name="block"/> (and of the block itself) with
+        /// their ranges: colors in [0, 1] (HDR [0, 4]), the [0, 1] blocks (Smoothness, Metallic,
+        /// Occlusion, Alpha, Alpha Clip) in [0, 1], slider properties in their slider range, the rest
+        /// relative to their value. Inputs bound to mesh data when unconnected (UV, position, ...) are not leaves.
+        /// </summary>
+        public IReadOnlyList<Leaf> Leaves(OutputBlock block)
+        {
+            var leaves = new List<Leaf>();
+            if (!IsFed(block.Slot) && !IsBound(block.Slot))
+                AddSlot(leaves, block.Node, block.Slot, $"block {block.Name}", UnitBlocks.Contains(block.Name));
+            foreach (var node in Subtree(block))
+            {
+                foreach (var slot in node.Slots)
+                    if (slot.Direction == SlotDirection.Input && !slot.Hidden && !IsFed(slot) && !IsBound(slot))
+                        AddSlot(leaves, node, slot, $"{node.ShortTypeName} {node.Id} {slot.DisplayName}", false);
+                if (node.ShortTypeName == "ColorNode" && node.GetSetting("m_Color") is JsonObject color && color["color"] is JsonObject)
+                    leaves.Add(new Leaf(node, color, "color", $"Color {node.Id}", 0, (color["mode"] as JsonNumber)?.Lexeme == "1" ? 4 : 1, false));
+                if (node.Kind == NodeKind.Property && document.FindInput(node.PropertyId ?? "") is ShaderInput property)
+                {
+                    string what = $"property {property.DisplayName}";
+                    if (property.Value is JsonNumber && (property.Json["m_FloatType"] as JsonNumber)?.Lexeme == "1" && property.Json["m_RangeValues"] is JsonObject range
+                        && range["x"] is JsonNumber low && range["y"] is JsonNumber high)
+                        leaves.Add(new Leaf(node, property.Json, "m_Value", what, low.ToSingle(), high.ToSingle(), false));
+                    else if (property.Value is JsonNumber)
+                        leaves.Add(new Leaf(node, property.Json, "m_Value", what, 0, 0, true));
+                    else if (property.ShortTypeName == "ColorShaderProperty" && property.Value is JsonObject)
+                        leaves.Add(new Leaf(node, property.Json, "m_Value", what, 0, (property.Json["m_ColorMode"] as JsonNumber)?.Lexeme == "1" ? 4 : 1, false));
+                }
+            }
+            return leaves;
+        }
+
+        /// <summary>Whether <paramref name="slot"/>'s class reads mesh data when unconnected, so its value is unused.</summary>
+        public static bool IsBound(GraphSlot slot) => Array.IndexOf(BoundSlots, slot.ShortTypeName) >= 0;
+
+        private static void AddSlot(List<Leaf> leaves, GraphNode node, GraphSlot slot, string what, bool unit)
+        {
+            var value = slot.Value;
+            if (value == null || !(value is JsonNumber || (value is JsonObject obj && obj.Count > 0 && obj.Count <= 4 && obj.Members.All(m => m.Value is JsonNumber)))) return;
+            bool color = slot.ShortTypeName.StartsWith("ColorRGB", StringComparison.Ordinal);
+            bool hdr = color && (slot.Json["m_ColorMode"] as JsonNumber)?.Lexeme == "1";
+            leaves.Add(unit || color ? new Leaf(node, slot.Json, "m_Value", what, 0, hdr ? 4 : 1, false) : new Leaf(node, slot.Json, "m_Value", what, 0, 0, true));
+        }
+
+        private static readonly string[] BoundSlots =
+        {
+            "UVMaterialSlot", "PositionMaterialSlot", "NormalMaterialSlot", "TangentMaterialSlot", "BitangentMaterialSlot",
+            "ViewDirectionMaterialSlot", "ScreenPositionMaterialSlot", "VertexColorMaterialSlot",
+        };
+
+        private static readonly HashSet<string> UnitBlocks = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "SurfaceDescription.Smoothness", "SurfaceDescription.Metallic", "SurfaceDescription.Occlusion",
+            "SurfaceDescription.Alpha", "SurfaceDescription.AlphaClipThreshold",
+        };
 
         /// <summary>Whether an edge feeds <paramref name="input"/>.</summary>
         public bool IsFed(GraphSlot input) =>

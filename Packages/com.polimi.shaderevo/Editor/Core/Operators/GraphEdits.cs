@@ -9,22 +9,12 @@ namespace Polimi.ShaderEvo.Core.Operators
     /// <summary>Small graph edits and facts several operators share.</summary>
     internal static class GraphEdits
     {
-        /// <summary>Slot classes whose unconnected value Unity ignores: it binds the mesh's UV, position, normal, ...</summary>
-        public static readonly string[] BoundSlots =
-        {
-            "UVMaterialSlot", "PositionMaterialSlot", "NormalMaterialSlot", "TangentMaterialSlot", "BitangentMaterialSlot",
-            "ViewDirectionMaterialSlot", "ScreenPositionMaterialSlot", "VertexColorMaterialSlot",
-        };
-
         /// <summary>Math nodes that turn ordinary inputs into NaN or infinity, which shows as black or flicker.</summary>
         public static readonly HashSet<string> NaNProne = new HashSet<string>(StringComparer.Ordinal)
         {
             "SquareRootNode", "ReciprocalSquareRootNode", "ArcsineNode", "ArccosineNode", "HyperbolicCosineNode", "HyperbolicSineNode",
             "TangentNode", "PowerNode", "DivideNode", "ModuloNode", "ReciprocalNode", "LogNode", "ExponentialNode", "NormalizeNode",
         };
-
-        /// <summary>Whether <paramref name="slot"/> is of a bound class.</summary>
-        public static bool IsBound(GraphSlot slot) => Array.IndexOf(BoundSlots, slot.ShortTypeName) >= 0;
 
         /// <summary>Removes the nodes of <paramref name="candidates"/> that feed no edge any more, repeatedly up the tree; returns how many.</summary>
         public static int RemoveOrphans(GraphDocument document, HashSet<string> candidates)

@@ -54,7 +54,7 @@ namespace Polimi.ShaderEvo.Core.Operators
                 if (node.ShortTypeName == "TimeNode" || node.ShortTypeName == "UVNode" || node.ShortTypeName == "PositionNode"
                     || node.ShortTypeName == "NormalVectorNode" || node.ShortTypeName == "ViewDirectionNode" || node.ShortTypeName == "ScreenPositionNode") return true;
                 // An unconnected UV, position or normal input reads the mesh.
-                if (node.Slots.Any(s => s.Direction == SlotDirection.Input && GraphEdits.IsBound(s) && !genome.IsFed(s))) return true;
+                if (node.Slots.Any(s => s.Direction == SlotDirection.Input && GenomeView.IsBound(s) && !genome.IsFed(s))) return true;
             }
             return false;
         }

@@ -36,6 +36,21 @@ namespace Polimi.ShaderEvo.Core.Tests.Genome
         }
 
         [Test]
+        public void LeavesAreTheConstantsWithTheirRanges()
+        {
+            var document = Seed();
+            var genome = new GenomeView(document);
+            var leaves = genome.Leaves(genome.Block("SurfaceDescription.BaseColor")!);
+            Assert.That(leaves.Count(l => l.Key == "color"), Is.EqualTo(2), "the two Color nodes");
+            Assert.That(leaves.Where(l => l.Key == "color").All(l => l.Low == 0 && l.High == 1 && !l.Relative), Is.True);
+            var scale = leaves.Single(l => l.Description.EndsWith(" Scale"));
+            Assert.That(scale.Relative, Is.True, "a noise scale has no natural bound");
+            Assert.That(leaves.Any(l => l.Description.EndsWith(" UV")), Is.False, "an unconnected UV input reads the mesh: not a constant");
+            var metallic = genome.Leaves(genome.Block("SurfaceDescription.Metallic")!).Single();
+            Assert.That((metallic.Description, metallic.Low, metallic.High), Is.EqualTo(("block SurfaceDescription.Metallic", 0.0, 1.0)));
+        }
+
+        [Test]
         public void ANodeFeedingBothStagesIsInBoth()
         {
             var document = Seed();
