@@ -2,7 +2,6 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
-using CsCheck;
 using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Graph;
@@ -14,7 +13,7 @@ using Polimi.ShaderEvo.Core.Validation;
 namespace Polimi.ShaderEvo.Operators.PropertyTests
 {
     /// <summary>
-    /// Thousands of random operator applications (every mutation, every strength, crossover) on corpus
+    /// Ten thousand random operator applications (every mutation, every strength, crossover) on corpus
     /// seeds, legacy (upgraded) and multi-JSON: each result validates clean, uses only stock nodes
     /// (plus what its parents already had), re-reads to the same text, grows boundedly, and is the
     /// same when made again from the same seed.
@@ -46,9 +45,12 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
             var validator = new GraphValidator(catalog);
             var crossover = new SubtreeCrossover(catalog);
             int applied = 0;
-            Gen.Select(Gen.Int[0, seeds.Count - 1], Gen.Int[0, seeds.Count - 1], Gen.Int, Gen.Int[0, 3])
-                .Sample((first, second, seed, kind) =>
+            // A seeded sweep, each case drawing its own parameters from its index: the same 10,000 cases
+            // on every run and every thread schedule, so CI cannot pass or fail by luck.
+            System.Threading.Tasks.Parallel.For(0, Applications, index =>
                 {
+                    var draw = new Random(unchecked(index * 7919 + 20261214));
+                    int first = draw.Next(seeds.Count), second = draw.Next(seeds.Count), seed = draw.Next(), kind = draw.Next(4);
                     var parent = seeds[first];
                     GraphDocument child;
                     if (kind == 3)
@@ -71,7 +73,7 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                         if (again.ToText() != text) throw new AssertionException("the same seed gave other bytes");
                     }
                     System.Threading.Interlocked.Increment(ref applied);
-                }, iter: Applications);
+                });
             Assert.That(applied, Is.EqualTo(Applications));
         }
     }
