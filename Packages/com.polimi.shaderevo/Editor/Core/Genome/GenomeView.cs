@@ -18,6 +18,7 @@ namespace Polimi.ShaderEvo.Core.Genome
         private readonly Dictionary<string, List<GraphEdge>> into = new Dictionary<string, List<GraphEdge>>(StringComparer.Ordinal);
         private readonly Dictionary<string, List<GraphEdge>> from = new Dictionary<string, List<GraphEdge>>(StringComparer.Ordinal);
         private readonly Dictionary<OutputBlock, IReadOnlyList<GraphNode>> subtrees = new Dictionary<OutputBlock, IReadOnlyList<GraphNode>>();
+        private readonly Dictionary<OutputBlock, HashSet<GraphNode>> members = new Dictionary<OutputBlock, HashSet<GraphNode>>();
 
         /// <summary>The genome of <paramref name="document"/> (a multi-JSON graph: upgrade legacy graphs first).</summary>
         public GenomeView(GraphDocument document)
@@ -31,7 +32,12 @@ namespace Polimi.ShaderEvo.Core.Genome
                 Add(from, edge.Output.NodeId, edge);
             }
             Blocks = document.OutputBlocks.OrderBy(b => BlockOrder.IndexOf(b.Name) is int i && i >= 0 ? i : BlockOrder.Count).ToList();
-            foreach (var block in Blocks) subtrees[block] = Collect(block.Node.Id, upstream: true, includeStart: false);
+            foreach (var block in Blocks)
+            {
+                var subtree = Collect(block.Node.Id, upstream: true, includeStart: false);
+                subtrees[block] = subtree;
+                members[block] = new HashSet<GraphNode>(subtree);
+            }
         }
 
         /// <summary>The output blocks, vertex first, in the order of the master stack.</summary>
@@ -50,11 +56,11 @@ namespace Polimi.ShaderEvo.Core.Genome
         public IReadOnlyList<GraphNode> Downstream(GraphNode node) => Collect(node.Id, upstream: false, includeStart: false);
 
         /// <summary>The blocks whose subtree contains <paramref name="node"/>.</summary>
-        public IReadOnlyList<OutputBlock> BlocksFedBy(GraphNode node) => Blocks.Where(b => Subtree(b).Contains(node)).ToList();
+        public IReadOnlyList<OutputBlock> BlocksFedBy(GraphNode node) => Blocks.Where(b => members[b].Contains(node)).ToList();
 
         /// <summary>Nodes that feed more than one block (crossover must copy them for each subtree it moves).</summary>
         public IReadOnlyList<GraphNode> SharedNodes =>
-            document.Nodes.Where(n => n.Kind != NodeKind.Block && Blocks.Count(b => Subtree(b).Contains(n)) > 1).ToList();
+            document.Nodes.Where(n => n.Kind != NodeKind.Block && Blocks.Count(b => members[b].Contains(n)) > 1).ToList();
 
         /// <summary>
         /// The stages a node's value is used in: vertex, fragment or both, from the blocks it feeds;

@@ -37,20 +37,26 @@ namespace Polimi.ShaderEvo.Core.Operators
         public GenomeView Genome { get; }
 
         /// <summary>The blocks the strength allows, in stack order.</summary>
-        public IReadOnlyList<OutputBlock> TouchableBlocks => Genome.Blocks.Where(b => StrengthPolicy.MayTouch(Strength, b.Name)).ToList();
+        public IReadOnlyList<OutputBlock> TouchableBlocks => touchableBlocks ??= Genome.Blocks.Where(b => StrengthPolicy.MayTouch(Strength, b.Name)).ToList();
 
         /// <summary>The nodes feeding only blocks the strength allows (a node shared with a forbidden block is left alone).</summary>
         public IReadOnlyList<GraphNode> TouchableNodes
         {
             get
             {
+                if (touchableNodes != null) return touchableNodes;
                 var result = new List<GraphNode>();
+                var seen = new HashSet<GraphNode>();
                 foreach (var block in TouchableBlocks)
                     foreach (var node in Genome.Subtree(block))
-                        if (!result.Contains(node) && Genome.BlocksFedBy(node).All(b => StrengthPolicy.MayTouch(Strength, b.Name))) result.Add(node);
-                return result;
+                        if (seen.Add(node) && Genome.BlocksFedBy(node).All(b => StrengthPolicy.MayTouch(Strength, b.Name))) result.Add(node);
+                return touchableNodes = result;
             }
         }
+
+        // Computed once: a context serves one mutation, made before the graph is changed.
+        private IReadOnlyList<OutputBlock>? touchableBlocks;
+        private IReadOnlyList<GraphNode>? touchableNodes;
 
         /// <summary>One of <paramref name="items"/>, drawn uniformly; null when there is none.</summary>
         public T? Pick<T>(IReadOnlyList<T> items) where T : class => items.Count == 0 ? null : items[Random.Next(items.Count)];
