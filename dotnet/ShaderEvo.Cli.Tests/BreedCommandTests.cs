@@ -12,7 +12,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
     {
         private string folder = "";
 
-        private static string Seed => Path.Combine(Corpus.PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph");
+        private static string Seed => Corpus.SeedGraph;
 
         [SetUp]
         public void MakeFolder()

@@ -30,14 +30,14 @@ namespace Polimi.ShaderEvo.Core.Catalog
             string rootId = ids.NewObjectId(), categoryId = ids.NewObjectId(), targetId = ids.NewObjectId(), subTargetId = ids.NewObjectId();
             var objects = new List<JsonObject>
             {
-                Header("UnityEditor.ShaderGraph.CategoryData", categoryId, 0)
+                MultiJsonObjects.Header("UnityEditor.ShaderGraph.CategoryData", categoryId, 0)
                     .Set("m_Name", new JsonString(""))
                     .Set("m_ChildObjectList", new JsonArray()),
                 pipeline == RenderPipeline.Universal ? UniversalTarget(targetId, subTargetId) : BuiltInTarget(targetId, subTargetId),
                 SubTarget(pipeline, lit, subTargetId),
             };
             objects.Sort((a, b) => string.CompareOrdinal(((JsonString)a["m_ObjectId"]!).Value, ((JsonString)b["m_ObjectId"]!).Value));
-            var root = Header("UnityEditor.ShaderGraph.GraphData", rootId, SgVersions.Latest("UnityEditor.ShaderGraph.GraphData"))
+            var root = MultiJsonObjects.Header("UnityEditor.ShaderGraph.GraphData", rootId, SgVersions.Latest("UnityEditor.ShaderGraph.GraphData"))
                 .Set("m_Properties", new JsonArray())
                 .Set("m_Keywords", new JsonArray())
                 .Set("m_Dropdowns", new JsonArray())
@@ -56,7 +56,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 .Set("m_Path", new JsonString("Shader Graphs"))
                 .Set("m_GraphPrecision", JsonNumber.FromInteger(1))
                 .Set("m_PreviewMode", JsonNumber.FromInteger(2))
-                .Set("m_OutputNode", Reference(""))
+                .Set("m_OutputNode", MultiJsonObjects.Reference(""))
                 .Set("m_ActiveTargets", List(targetId));
             var text = new StringBuilder();
             foreach (var obj in new[] { root }.Concat(objects)) text.Append(JsonPrinter.Print(obj, 0, "\n")).Append("\n\n");
@@ -71,9 +71,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
         }
 
         private static JsonObject UniversalTarget(string id, string subTargetId) =>
-            Header(UniversalNamespace + "UniversalTarget", id, SgVersions.Latest(UniversalNamespace + "UniversalTarget"))
+            MultiJsonObjects.Header(UniversalNamespace + "UniversalTarget", id, SgVersions.Latest(UniversalNamespace + "UniversalTarget"))
                 .Set("m_Datas", new JsonArray())
-                .Set("m_ActiveSubTarget", Reference(subTargetId))
+                .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
                 .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
                 .Set("m_SurfaceType", JsonNumber.FromInteger(0))
                 .Set("m_ZTestMode", JsonNumber.FromInteger(4))
@@ -88,8 +88,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 .Set("m_SupportVFX", JsonLiteral.FromBoolean(false));
 
         private static JsonObject BuiltInTarget(string id, string subTargetId) =>
-            Header(BuiltInNamespace + "BuiltInTarget", id, SgVersions.Latest(BuiltInNamespace + "BuiltInTarget"))
-                .Set("m_ActiveSubTarget", Reference(subTargetId))
+            MultiJsonObjects.Header(BuiltInNamespace + "BuiltInTarget", id, SgVersions.Latest(BuiltInNamespace + "BuiltInTarget"))
+                .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
                 .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
                 .Set("m_SurfaceType", JsonNumber.FromInteger(0))
                 .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
@@ -104,7 +104,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
             string type = pipeline == RenderPipeline.Universal
                 ? UniversalNamespace + (lit ? "UniversalLitSubTarget" : "UniversalUnlitSubTarget")
                 : BuiltInNamespace + (lit ? "BuiltInLitSubTarget" : "BuiltInUnlitSubTarget");
-            var json = Header(type, id, SgVersions.Latest(type));
+            var json = MultiJsonObjects.Header(type, id, SgVersions.Latest(type));
             if (!lit) return json;
             json.Set("m_WorkflowMode", JsonNumber.FromInteger(1)).Set("m_NormalDropOffSpace", JsonNumber.FromInteger(0));
             if (pipeline == RenderPipeline.Universal)
@@ -112,17 +112,10 @@ namespace Polimi.ShaderEvo.Core.Catalog
             return json;
         }
 
-        private static JsonObject Header(string type, string id, int version) => new JsonObject()
-            .Set("m_SGVersion", JsonNumber.FromInteger(version))
-            .Set("m_Type", new JsonString(type))
-            .Set("m_ObjectId", new JsonString(id));
-
-        private static JsonObject Reference(string id) => new JsonObject().Set("m_Id", new JsonString(id));
-
         private static JsonArray List(string id)
         {
             var list = new JsonArray();
-            list.Add(Reference(id));
+            list.Add(MultiJsonObjects.Reference(id));
             return list;
         }
 

@@ -265,11 +265,11 @@ namespace Polimi.ShaderEvo.Core.Graph
             foreach (var slot in spec.Slots)
             {
                 string slotId = document.Ids.NewObjectId();
-                slotRefs.Add(Reference(slotId));
+                slotRefs.Add(MultiJsonObjects.Reference(slotId));
                 slotJsons.Add((SlotJson(slot, slotId), slotId, slot));
             }
-            var node = Header(spec.TypeName, id, spec.SgVersion ?? SgVersions.Latest(spec.TypeName));
-            node.Set("m_Group", Reference(""));
+            var node = MultiJsonObjects.Header(spec.TypeName, id, spec.SgVersion ?? SgVersions.Latest(spec.TypeName));
+            node.Set("m_Group", MultiJsonObjects.Reference(""));
             node.Set("m_Name", new JsonString(spec.Name));
             var rect = new JsonObject()
                 .Set("serializedVersion", new JsonString("2"))
@@ -296,10 +296,10 @@ namespace Polimi.ShaderEvo.Core.Graph
                 model.AddSlot(new GraphSlot(document, model, slot.Json, slot.Id, slot.Spec.TypeName));
             }
             AddChunk(node, id, spec.TypeName);
-            RootList("m_Nodes").Add(Reference(id));
+            RootList("m_Nodes").Add(MultiJsonObjects.Reference(id));
             if (context != null)
             {
-                (context.Json["m_Blocks"] as JsonArray ?? SetArray(context.Json, "m_Blocks")).Add(Reference(id));
+                (context.Json["m_Blocks"] as JsonArray ?? SetArray(context.Json, "m_Blocks")).Add(MultiJsonObjects.Reference(id));
                 context.AddBlock(model);
             }
             return model;
@@ -328,7 +328,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                     foreach (var field in spec.Fields)
                         if (field.Key == "m_DefaultValue" && existing.Json["m_DefaultValue"]?.ToString() != field.Value.ToString())
                             existing.Json.Set("m_DefaultValue", field.Value.Clone());
-                    references.Add(Reference(existing.Id));
+                    references.Add(MultiJsonObjects.Reference(existing.Id));
                     result.Add(existing);
                     continue;
                 }
@@ -338,7 +338,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                     json.Set("m_Value", existing.Value.Clone());
                 if (existing != null) chunks.RemoveAll(c => c.Id == existing.Id);
                 AddChunk(json, slotId, spec.TypeName);
-                references.Add(Reference(slotId));
+                references.Add(MultiJsonObjects.Reference(slotId));
                 result.Add(new GraphSlot(document, node, json, slotId, spec.TypeName));
             }
             foreach (var removed in old) chunks.RemoveAll(c => c.Id == removed.Id);
@@ -361,7 +361,7 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         private static JsonObject SlotJson(SlotSpec slot, string slotId)
         {
-            var json = Header(slot.TypeName, slotId, 0);
+            var json = MultiJsonObjects.Header(slot.TypeName, slotId, 0);
             json.Set("m_Id", JsonNumber.FromInteger(slot.SlotId));
             json.Set("m_DisplayName", new JsonString(slot.DisplayName));
             json.Set("m_SlotType", JsonNumber.FromInteger((int)slot.Direction));
@@ -376,7 +376,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         {
             var document = Document;
             string id = document.Ids.NewObjectId();
-            var json = Header(spec.TypeName, id, SgVersions.Latest(spec.TypeName));
+            var json = MultiJsonObjects.Header(spec.TypeName, id, SgVersions.Latest(spec.TypeName));
             json.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(document.Ids.NewGuid())));
             json.Set("m_Name", new JsonString(spec.DisplayName));
             json.Set("m_DefaultRefNameVersion", JsonNumber.FromInteger(1));
@@ -394,7 +394,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             json.Set("m_Value", spec.Value.Clone());
             foreach (var field in spec.Fields) json.Set(field.Key, field.Value.Clone());
             AddChunk(json, id, spec.TypeName);
-            RootList("m_Properties").Add(Reference(id));
+            RootList("m_Properties").Add(MultiJsonObjects.Reference(id));
 
             if (chunks[0].Json["m_CategoryData"] is JsonArray categoryList)
             {
@@ -403,16 +403,16 @@ namespace Polimi.ShaderEvo.Core.Graph
                 {
                     string categoryId = document.Ids.NewObjectId();
                     const string categoryType = "UnityEditor.ShaderGraph.CategoryData";
-                    var categoryJson = Header(categoryType, categoryId, 0)
+                    var categoryJson = MultiJsonObjects.Header(categoryType, categoryId, 0)
                         .Set("m_Name", new JsonString(""))
                         .Set("m_ChildObjectList", new JsonArray());
                     AddChunk(categoryJson, categoryId, categoryType);
-                    categoryList.Add(Reference(categoryId));
+                    categoryList.Add(MultiJsonObjects.Reference(categoryId));
                     category = new GraphCategory(document, categoryJson, categoryId, categoryType);
                     document.Register(category);
                     document.categories.Add(category);
                 }
-                (category.Json["m_ChildObjectList"] as JsonArray ?? SetArray(category.Json, "m_ChildObjectList")).Add(Reference(id));
+                (category.Json["m_ChildObjectList"] as JsonArray ?? SetArray(category.Json, "m_ChildObjectList")).Add(MultiJsonObjects.Reference(id));
             }
             return new ShaderInput(document, json, id, spec.TypeName, ShaderInputKind.Property);
         }
@@ -434,7 +434,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             foreach (var context in new[] { Document.VertexContext, Document.FragmentContext })
                 if (context?.Json["m_Blocks"] is JsonArray blocks) RemoveReference(blocks, node.Id);
             var root = chunks[0].Json;
-            if (JsonRead.MemberReferenceId(root, "m_OutputNode", null) == node.Id) root.Set("m_OutputNode", Reference(""));
+            if (JsonRead.MemberReferenceId(root, "m_OutputNode", null) == node.Id) root.Set("m_OutputNode", MultiJsonObjects.Reference(""));
             chunks.RemoveAll(c => c.Id == node.Id || node.Slots.Any(s => s.Id == c.Id));
             reordered = true;
         }
@@ -473,15 +473,8 @@ namespace Polimi.ShaderEvo.Core.Graph
             return array;
         }
 
-        private static JsonObject Header(string type, string id, int version) => new JsonObject()
-            .Set("m_SGVersion", JsonNumber.FromInteger(version))
-            .Set("m_Type", new JsonString(type))
-            .Set("m_ObjectId", new JsonString(id));
-
-        private static JsonObject Reference(string id) => new JsonObject().Set("m_Id", new JsonString(id));
-
         private static JsonObject EdgeEnd(SlotReference end) => new JsonObject()
-            .Set("m_Node", Reference(end.NodeId))
+            .Set("m_Node", MultiJsonObjects.Reference(end.NodeId))
             .Set("m_SlotId", JsonNumber.FromInteger(end.SlotId));
 
         private static void RemoveReference(JsonArray list, string id)

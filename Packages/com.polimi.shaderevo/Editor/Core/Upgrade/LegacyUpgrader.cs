@@ -435,13 +435,6 @@ namespace Polimi.ShaderEvo.Core.Upgrade
 
         // ---- JSON helpers ----
 
-        private static JsonObject Header(string type, string id, int version) => new JsonObject()
-            .Set("m_SGVersion", JsonNumber.FromInteger(version))
-            .Set("m_Type", new JsonString(type))
-            .Set("m_ObjectId", new JsonString(id));
-
-        private static JsonObject Reference(string id) => new JsonObject().Set("m_Id", new JsonString(id));
-
         private static JsonObject VectorValue(int size, float value)
         {
             var vector = new JsonObject();
@@ -580,8 +573,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
 
                 string categoryId = DerivedId("CategoryData");
                 var children = new JsonArray();
-                foreach (var child in categoryChildren) children.Add(Reference(child));
-                Add(categoryId, Header(CategoryType, categoryId, SgVersions.Latest(CategoryType))
+                foreach (var child in categoryChildren) children.Add(MultiJsonObjects.Reference(child));
+                Add(categoryId, MultiJsonObjects.Header(CategoryType, categoryId, SgVersions.Latest(CategoryType))
                     .Set("m_Name", new JsonString(""))
                     .Set("m_ChildObjectList", children));
 
@@ -593,8 +586,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     if (previous != null && previous.Value.Equals(edge)) continue;
                     previous = edge;
                     edgeList.Add(new JsonObject()
-                        .Set("m_OutputSlot", new JsonObject().Set("m_Node", Reference(edge.OutNode)).Set("m_SlotId", JsonNumber.FromInteger(edge.OutSlot)))
-                        .Set("m_InputSlot", new JsonObject().Set("m_Node", Reference(edge.InNode)).Set("m_SlotId", JsonNumber.FromInteger(edge.InSlot))));
+                        .Set("m_OutputSlot", new JsonObject().Set("m_Node", MultiJsonObjects.Reference(edge.OutNode)).Set("m_SlotId", JsonNumber.FromInteger(edge.OutSlot)))
+                        .Set("m_InputSlot", new JsonObject().Set("m_Node", MultiJsonObjects.Reference(edge.InNode)).Set("m_SlotId", JsonNumber.FromInteger(edge.InSlot))));
                 }
 
                 // The contexts sit where the output node was (Unity: the master node, or the sub-graph output).
@@ -607,7 +600,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 long concretePrecision = IntegerOf(root, "m_ConcretePrecision", 0);
 
                 string graphId = DerivedId("GraphData");
-                var graph = Header(GraphDataType, graphId, SgVersions.Latest(GraphDataType))
+                var graph = MultiJsonObjects.Header(GraphDataType, graphId, SgVersions.Latest(GraphDataType))
                     .Set("m_Properties", properties)
                     .Set("m_Keywords", keywords)
                     .Set("m_Dropdowns", new JsonArray())
@@ -630,10 +623,10 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     .Set("m_Path", CopyString(root, "m_Path", ""))
                     .Set("m_GraphPrecision", JsonNumber.FromInteger(concretePrecision == 1 ? 2 : 0))
                     .Set("m_PreviewMode", JsonNumber.FromInteger(2))
-                    .Set("m_OutputNode", Reference(isSubGraph && output != null && nodeIds.TryGetValue(output.Id, out var outputId) ? outputId : ""))
+                    .Set("m_OutputNode", MultiJsonObjects.Reference(isSubGraph && output != null && nodeIds.TryGetValue(output.Id, out var outputId) ? outputId : ""))
                     .Set("m_SubDatas", new JsonArray())
                     .Set("m_ActiveTargets", activeTargets);
-                ((JsonArray)graph["m_CategoryData"]!).Add(Reference(categoryId));
+                ((JsonArray)graph["m_CategoryData"]!).Add(MultiJsonObjects.Reference(categoryId));
 
                 objects.Sort((a, b) => string.CompareOrdinal(a.Key, b.Key));
                 var text = new StringBuilder();
@@ -675,10 +668,10 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     var json = group.Json;
                     string guid = StringOf(json, "m_GuidSerialized");
                     if (guid.Length > 0 && !groupIds.ContainsKey(guid)) groupIds[guid] = id;
-                    Add(id, Header(GroupType, id, SgVersions.Latest(GroupType))
+                    Add(id, MultiJsonObjects.Header(GroupType, id, SgVersions.Latest(GroupType))
                         .Set("m_Title", CopyString(json, "m_Title", ""))
                         .Set("m_Position", json["m_Position"] is JsonObject position ? position.Clone() : VectorValue(2, 0f)));
-                    groups.Add(Reference(id));
+                    groups.Add(MultiJsonObjects.Reference(id));
                 }
             }
 
@@ -696,14 +689,14 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     string id = DerivedId("stickynote" + index.ToString(CultureInfo.InvariantCulture));
                     index++;
                     var json = note.Json;
-                    Add(id, Header(StickyNoteType, id, SgVersions.Latest(StickyNoteType))
+                    Add(id, MultiJsonObjects.Header(StickyNoteType, id, SgVersions.Latest(StickyNoteType))
                         .Set("m_Title", CopyString(json, "m_Title", ""))
                         .Set("m_Content", CopyString(json, "m_Content", ""))
                         .Set("m_TextSize", CopyNumber(json, "m_TextSize", 0))
                         .Set("m_Theme", CopyNumber(json, "m_Theme", 0))
                         .Set("m_Position", json["m_Position"] is JsonObject position ? position.Clone() : DefaultRect())
-                        .Set("m_Group", Reference(GroupReference(json))));
-                    stickyNotes.Add(Reference(id));
+                        .Set("m_Group", MultiJsonObjects.Reference(GroupReference(json))));
+                    stickyNotes.Add(MultiJsonObjects.Reference(id));
                 }
             }
 
@@ -760,7 +753,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     else defaultName = "";
                     if (defaultName.Length == 0) defaultName = (shortType == "ColorShaderProperty" ? "Color" : ConcreteName(shortType)) + "_" + id;
 
-                    var result = Header(type, id, version);
+                    var result = MultiJsonObjects.Header(type, id, version);
                     AppendInputHeader(result, json, guid, defaultName, overrideName, exposed);
                     result.Set("m_Precision", CopyNumber(json, "m_Precision", 0));
                     result.Set("overrideHLSLDeclaration", JsonLiteral.FromBoolean(overrideDeclaration));
@@ -771,7 +764,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     AppendFields(result, json, PropertyFields.TryGetValue(shortType, out var fields) ? fields : null, LegacyInputMembers);
 
                     Add(id, result);
-                    properties.Add(Reference(id));
+                    properties.Add(MultiJsonObjects.Reference(id));
                     categoryChildren.Add(id);
                     if (guid.Length > 0 && !propertyIds.ContainsKey(guid)) propertyIds[guid] = id;
                 }
@@ -859,7 +852,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     bool exposed = BooleanOf(json, "m_GeneratePropertyBlock", true);
                     if (editable && definition != 2) exposed = keywordType == 1 || referenceName.EndsWith("_ON", StringComparison.Ordinal);
 
-                    var result = Header(KeywordType, id, SgVersions.Latest(KeywordType));
+                    var result = MultiJsonObjects.Header(KeywordType, id, SgVersions.Latest(KeywordType));
                     AppendInputHeader(result, json, guid, defaultName, overrideName, exposed);
                     result.Set("m_KeywordType", JsonNumber.FromInteger(keywordType));
                     result.Set("m_KeywordDefinition", JsonNumber.FromInteger(definition));
@@ -870,7 +863,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     result.Set("m_IsEditable", JsonLiteral.FromBoolean(editable));
 
                     Add(id, result);
-                    keywords.Add(Reference(id));
+                    keywords.Add(MultiJsonObjects.Reference(id));
                     categoryChildren.Add(id);
                     if (guid.Length > 0 && !keywordIds.ContainsKey(guid)) keywordIds[guid] = id;
                 }
@@ -896,13 +889,13 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     string slotId = NameBasedGuid.CreateId(guid, ElementData(slot));
                     if (usedIds.Contains(slotId) || slotNumbers.Contains(slot.SlotId)) continue;
                     Add(slotId, ConvertSlot(slot, slotId));
-                    slotRefs.Add(Reference(slotId));
+                    slotRefs.Add(MultiJsonObjects.Reference(slotId));
                     slotNumbers.Add(slot.SlotId);
                 }
                 nodeSlots[id] = slotNumbers;
 
-                var result = Header(type, id, 0);
-                result.Set("m_Group", Reference(GroupReference(json)));
+                var result = MultiJsonObjects.Header(type, id, 0);
+                result.Set("m_Group", MultiJsonObjects.Reference(GroupReference(json)));
                 result.Set("m_Name", CopyString(json, "m_Name", ""));
                 result.Set("m_DrawState", json["m_DrawState"] is JsonObject drawState ? drawState.Clone()
                     : new JsonObject().Set("m_Expanded", JsonLiteral.FromBoolean(true)).Set("m_Position", DefaultRect()));
@@ -919,24 +912,24 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 foreach (var member in json.Members)
                 {
                     if (member.Key == "m_PropertyGuidSerialized" && shortType == "PropertyNode")
-                        result.Set("m_Property", Reference(propertyIds.TryGetValue(StringOf(json, member.Key), out var propertyId) ? propertyId : ""));
+                        result.Set("m_Property", MultiJsonObjects.Reference(propertyIds.TryGetValue(StringOf(json, member.Key), out var propertyId) ? propertyId : ""));
                     else if (member.Key == "m_KeywordGuidSerialized" && shortType == "KeywordNode")
-                        result.Set("m_Keyword", Reference(keywordIds.TryGetValue(StringOf(json, member.Key), out var keywordId) ? keywordId : ""));
+                        result.Set("m_Keyword", MultiJsonObjects.Reference(keywordIds.TryGetValue(StringOf(json, member.Key), out var keywordId) ? keywordId : ""));
                     else if (!LegacyNodeMembers.Contains(member.Key) && result[member.Key] == null)
                         result.Set(member.Key, member.Value.Clone());
                 }
-                if (shortType == "PropertyNode" && result["m_Property"] == null) result.Set("m_Property", Reference(""));
-                if (shortType == "KeywordNode" && result["m_Keyword"] == null) result.Set("m_Keyword", Reference(""));
+                if (shortType == "PropertyNode" && result["m_Property"] == null) result.Set("m_Property", MultiJsonObjects.Reference(""));
+                if (shortType == "KeywordNode" && result["m_Keyword"] == null) result.Set("m_Keyword", MultiJsonObjects.Reference(""));
 
                 Add(id, result);
-                nodes.Add(Reference(id));
+                nodes.Add(MultiJsonObjects.Reference(id));
             }
 
             private static JsonObject ConvertSlot(GraphSlot slot, string slotId)
             {
                 var json = slot.Json;
                 string type = CurrentTypeName(slot.TypeName);
-                var result = Header(type, slotId, 0);
+                var result = MultiJsonObjects.Header(type, slotId, 0);
                 result.Set("m_Id", CopyNumber(json, "m_Id", slot.SlotId));
                 result.Set("m_DisplayName", CopyString(json, "m_DisplayName", ""));
                 result.Set("m_SlotType", CopyNumber(json, "m_SlotType", 0));
@@ -997,10 +990,10 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     else Map(BaseColor, 6);
                     Map(Alpha, 4);
                     if (alphaTest) Map(AlphaClipThreshold, 7);
-                    Add(targetId, Header(VfxTargetType, targetId, SgVersions.Latest(VfxTargetType))
+                    Add(targetId, MultiJsonObjects.Header(VfxTargetType, targetId, SgVersions.Latest(VfxTargetType))
                         .Set("m_Lit", JsonLiteral.FromBoolean(lit))
                         .Set("m_AlphaTest", JsonLiteral.FromBoolean(alphaTest)));
-                    activeTargets.Add(Reference(targetId));
+                    activeTargets.Add(MultiJsonObjects.Reference(targetId));
                     AddBlocks(master, blockMap);
                     return;
                 }
@@ -1063,9 +1056,9 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 JsonObject targetJson;
                 if (target == UpgradeTarget.Universal)
                 {
-                    targetJson = Header(UniversalTargetType, targetId, SgVersions.Latest(UniversalTargetType))
+                    targetJson = MultiJsonObjects.Header(UniversalTargetType, targetId, SgVersions.Latest(UniversalTargetType))
                         .Set("m_Datas", new JsonArray())
-                        .Set("m_ActiveSubTarget", Reference(subTargetId))
+                        .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
                         .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
                         .Set("m_SurfaceType", JsonNumber.FromInteger(surfaceType))
                         .Set("m_ZTestMode", JsonNumber.FromInteger(4))
@@ -1081,9 +1074,9 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 }
                 else
                 {
-                    targetJson = Header(BuiltInTargetType, targetId, SgVersions.Latest(BuiltInTargetType))
+                    targetJson = MultiJsonObjects.Header(BuiltInTargetType, targetId, SgVersions.Latest(BuiltInTargetType))
                         .Set("m_Datas", new JsonArray())
-                        .Set("m_ActiveSubTarget", Reference(subTargetId))
+                        .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
                         .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
                         .Set("m_SurfaceType", JsonNumber.FromInteger(surfaceType))
                         .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
@@ -1094,10 +1087,10 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                         .Set("m_CustomEditorGUI", new JsonString(editorGui));
                 }
                 Add(targetId, targetJson);
-                var subTargetJson = Header(subTargetType, subTargetId, SgVersions.Latest(subTargetType));
+                var subTargetJson = MultiJsonObjects.Header(subTargetType, subTargetId, SgVersions.Latest(subTargetType));
                 foreach (var field in subTarget) subTargetJson.Set(field.Key, field.Value);
                 Add(subTargetId, subTargetJson);
-                activeTargets.Add(Reference(targetId));
+                activeTargets.Add(MultiJsonObjects.Reference(targetId));
                 AddBlocks(master, blockMap);
             }
 
@@ -1121,9 +1114,9 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     var masterSlot = master.FindSlot(entry.Value);
                     Add(slotId, BlockSlot(block, slotId, masterSlot));
                     var slots = new JsonArray();
-                    slots.Add(Reference(slotId));
-                    Add(blockId, Header(BlockNodeType, blockId, SgVersions.Latest(BlockNodeType))
-                        .Set("m_Group", Reference(""))
+                    slots.Add(MultiJsonObjects.Reference(slotId));
+                    Add(blockId, MultiJsonObjects.Header(BlockNodeType, blockId, SgVersions.Latest(BlockNodeType))
+                        .Set("m_Group", MultiJsonObjects.Reference(""))
                         .Set("m_Name", new JsonString(block.Name))
                         .Set("m_DrawState", new JsonObject().Set("m_Expanded", JsonLiteral.FromBoolean(true)).Set("m_Position", DefaultRect()))
                         .Set("m_Slots", slots)
@@ -1134,8 +1127,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                         .Set("m_PreviewMode", JsonNumber.FromInteger(0))
                         .Set("m_CustomColors", new JsonObject().Set("m_SerializableColors", new JsonArray()))
                         .Set("m_SerializedDescriptor", new JsonString(block.Name)));
-                    nodes.Add(Reference(blockId));
-                    (block.Vertex ? vertexBlocks : fragmentBlocks).Add(Reference(blockId));
+                    nodes.Add(MultiJsonObjects.Reference(blockId));
+                    (block.Vertex ? vertexBlocks : fragmentBlocks).Add(MultiJsonObjects.Reference(blockId));
                     nodeSlots[blockId] = new HashSet<int> { 0 };
                     if (masterSlot == null) continue;
                     // Edges into the master slot now feed the block.
@@ -1150,7 +1143,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
             {
                 string masterType = masterSlot == null ? "" : ShortName(CurrentTypeName(masterSlot.TypeName));
                 var master = masterSlot?.Json;
-                var result = Header(block.SlotType, slotId, 0)
+                var result = MultiJsonObjects.Header(block.SlotType, slotId, 0)
                     .Set("m_Id", JsonNumber.FromInteger(0))
                     .Set("m_DisplayName", new JsonString(block.DisplayName))
                     .Set("m_SlotType", JsonNumber.FromInteger(0))

@@ -60,7 +60,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
         [Test]
         public void TheShippedSeedIsValidAndDrivesBaseColor()
         {
-            string seed = Path.Combine(Support.Corpus.PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph");
+            string seed = Support.Corpus.SeedGraph;
             var document = GraphDocument.Load(seed);
             Assert.That(document.ToBytes(), Is.EqualTo(File.ReadAllBytes(seed)));
             Assert.That(Validator.Validate(document).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty);

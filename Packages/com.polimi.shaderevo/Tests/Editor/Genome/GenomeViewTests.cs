@@ -15,7 +15,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Genome
     public sealed class GenomeViewTests
     {
         private static GraphDocument Seed() =>
-            GraphDocument.Load(Path.Combine(Corpus.PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph"));
+            GraphDocument.Load(Corpus.SeedGraph);
 
         [Test]
         public void TheSeedsNoiseFeedsTwoBlocks()

@@ -16,7 +16,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
     [TestFixture]
     public sealed class CrossoverTests
     {
-        private static GraphDocument Seed() => GraphDocument.Load(Path.Combine(Corpus.PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph"));
+        private static GraphDocument Seed() => GraphDocument.Load(Corpus.SeedGraph);
 
         private static string Shape(GraphDocument document, string block)
         {

@@ -36,7 +36,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
 
         private static GraphDocument Load(string seed)
         {
-            if (seed == "seed") return GraphDocument.Load(Path.Combine(Corpus.PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph"));
+            if (seed == "seed") return GraphDocument.Load(Corpus.SeedGraph);
             var document = GraphDocument.Load(Corpus.PathOf(seed));
             return document.Format == DocumentFormat.Legacy ? LegacyUpgrader.Upgrade(document, null) : document;
         }

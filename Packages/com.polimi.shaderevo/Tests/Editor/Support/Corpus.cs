@@ -102,6 +102,9 @@ namespace Polimi.ShaderEvo.Core.Tests.Support
             return "";
         }
 
+        /// <summary>The seed graph shipped with the package (<c>Samples~/Seeds/Noise Seed.shadergraph</c>).</summary>
+        public static string SeedGraph => Path.Combine(PackageRoot(), "Samples~", "Seeds", "Noise Seed.shadergraph");
+
         private static string? FindShared()
         {
             var configured = Environment.GetEnvironmentVariable("SHADEREVO_SHARED");
