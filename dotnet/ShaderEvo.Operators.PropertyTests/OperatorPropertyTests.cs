@@ -25,14 +25,23 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
 
         private static readonly Lazy<List<GraphDocument>> Seeds = new Lazy<List<GraphDocument>>(() =>
         {
-            // URP shader graphs of both formats and lit/unlit, small enough for thousands of rounds.
-            return Corpus.Manifest()
-                .Where(r => r.Value["target"].StartsWith("URP") && (r.Value["lit_unlit"] == "lit" || r.Value["lit_unlit"] == "unlit")
+            // URP, HDRP and Built-in shader graphs of both formats and lit/unlit, small enough for
+            // thousands of rounds (legacy HDRP master nodes cannot be upgraded), and random graphs of
+            // the three pipelines.
+            var seeds = Corpus.Manifest()
+                .Where(r => (r.Value["target"].StartsWith("URP") || r.Value["target"].StartsWith("BuiltIn")
+                        || (r.Value["target"].StartsWith("HDRP") && r.Value["format"] == "multijson"))
+                    && (r.Value["lit_unlit"] == "lit" || r.Value["lit_unlit"] == "unlit")
                     && int.Parse(r.Value["byte_size"]) < 60000)
                 .OrderBy(r => r.Key, StringComparer.Ordinal)
                 .Select(r => GraphDocument.Load(Corpus.PathOf(r.Key)))
                 .Select(d => d.Format == DocumentFormat.Legacy ? LegacyUpgrader.Upgrade(d, null) : d)
                 .ToList();
+            var random = new RandomGraphs(NodeCatalog.Default);
+            foreach (var pipeline in new[] { RenderPipeline.Universal, RenderPipeline.HighDefinition, RenderPipeline.BuiltIn })
+                for (int i = 0; i < 4; i++)
+                    seeds.Add(random.Create(i % 2 == 0, "Random.shadergraph", new Random(i), pipeline));
+            return seeds;
         });
 
         [Test]
@@ -41,6 +50,8 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
             var seeds = Seeds.Value;
             Assert.That(seeds.Count(s => s.Targets.Any()), Is.GreaterThan(20));
             Assert.That(seeds.Select(s => s.Shading).Distinct().Count(), Is.EqualTo(2), "lit and unlit seeds");
+            Assert.That(seeds.SelectMany(s => s.Targets).Select(t => t.Pipeline).Distinct().Count(), Is.EqualTo(3), "URP, HDRP and Built-in seeds");
+            Assert.That(seeds.Count(s => s.Keywords.Count > 0), Is.GreaterThan(2), "seeds with keywords");
             var catalog = NodeCatalog.Default;
             var validator = new GraphValidator(catalog);
             var crossover = new SubtreeCrossover(catalog);

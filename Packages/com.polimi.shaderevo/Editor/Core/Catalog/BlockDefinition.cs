@@ -6,7 +6,7 @@ using Polimi.ShaderEvo.Core.Json;
 namespace Polimi.ShaderEvo.Core.Catalog
 {
     /// <summary>
-    /// A master-stack block (Shader Graph 10+ <c>BlockNode</c>) of the URP and Built-in targets, as
+    /// A master-stack block (Shader Graph 10+ <c>BlockNode</c>) of the URP, Built-in and HDRP targets, as
     /// Shader Graph 14 writes it: descriptor, the one input slot's class, names and fresh values.
     /// </summary>
     public sealed class BlockDefinition
@@ -66,15 +66,21 @@ namespace Polimi.ShaderEvo.Core.Catalog
         /// <summary>Base Color, the fragment block of every graph.</summary>
         public static readonly BlockDefinition BaseColor = Color("SurfaceDescription.BaseColor", "Base Color", 0.5f, 0, false);
 
-        /// <summary>The fragment blocks of a new URP Lit graph after Base Color, in stack order.</summary>
-        public static readonly IReadOnlyList<BlockDefinition> LitFragmentBlocks = new[]
-        {
-            Space("SurfaceDescription.NormalTS", "Normal (Tangent Space)", "NormalMaterialSlot", ShaderStage.Fragment, 3),
-            Float("SurfaceDescription.Metallic", "Metallic", 0f),
-            Float("SurfaceDescription.Smoothness", "Smoothness", 0.5f),
-            Color("SurfaceDescription.Emission", "Emission", 0f, 1, true),
-            Float("SurfaceDescription.Occlusion", "Ambient Occlusion", 1f),
-        };
+        private static readonly BlockDefinition NormalTS = Space("SurfaceDescription.NormalTS", "Normal (Tangent Space)", "NormalMaterialSlot", ShaderStage.Fragment, 3);
+        private static readonly BlockDefinition BentNormal = Space("SurfaceDescription.BentNormal", "Bent Normal", "NormalMaterialSlot", ShaderStage.Fragment, 3);
+        private static readonly BlockDefinition Metallic = Float("SurfaceDescription.Metallic", "Metallic", 0f);
+        private static readonly BlockDefinition Smoothness = Float("SurfaceDescription.Smoothness", "Smoothness", 0.5f);
+        private static readonly BlockDefinition Emission = Color("SurfaceDescription.Emission", "Emission", 0f, 1, true);
+        private static readonly BlockDefinition Occlusion = Float("SurfaceDescription.Occlusion", "Ambient Occlusion", 1f);
+        private static readonly BlockDefinition Alpha = Float("SurfaceDescription.Alpha", "Alpha", 1f);
+
+        /// <summary>
+        /// The fragment blocks of a new graph of <paramref name="pipeline"/>, in stack order, as the
+        /// Create > Shader Graph menu items of URP 14, Built-in and HDRP 14 make them.
+        /// </summary>
+        public static IReadOnlyList<BlockDefinition> FragmentBlocks(RenderPipeline pipeline, bool lit) => pipeline == RenderPipeline.HighDefinition
+            ? (lit ? new[] { BaseColor, NormalTS, BentNormal, Metallic, Emission, Smoothness, Occlusion, Alpha } : new[] { BaseColor, Emission, Alpha })
+            : (lit ? new[] { BaseColor, NormalTS, Metallic, Smoothness, Emission, Occlusion } : new[] { BaseColor });
 
         private static BlockDefinition Float(string descriptor, string name, float value) =>
             new BlockDefinition(descriptor, name, "Vector1MaterialSlot", ShaderStage.Fragment, JsonNumber.FromFloat(value), JsonNumber.FromFloat(value));

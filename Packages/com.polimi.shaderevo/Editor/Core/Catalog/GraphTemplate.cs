@@ -10,32 +10,40 @@ namespace Polimi.ShaderEvo.Core.Catalog
 {
     /// <summary>
     /// New, empty shader graphs as Shader Graph 14 creates them from Create > Shader Graph > URP (or
-    /// Built-In) > Lit (or Unlit): the graph, its default category, the target with its sub-target, and
-    /// the default blocks of the master stack. (HDRP targets carry data objects not modelled here.)
+    /// Built-In, or HDRP) > Lit (or Unlit): the graph, its default category, the target with its
+    /// sub-target (and, for HDRP, its data objects), and the default blocks of the master stack.
     /// </summary>
     public static class GraphTemplate
     {
         private const string UniversalNamespace = "UnityEditor.Rendering.Universal.ShaderGraph.";
         private const string BuiltInNamespace = "UnityEditor.Rendering.BuiltIn.ShaderGraph.";
+        private const string HighDefinitionNamespace = "UnityEditor.Rendering.HighDefinition.ShaderGraph.";
 
         /// <summary>
-        /// A new graph for <paramref name="pipeline"/> (Universal or BuiltIn), lit or unlit, named by
-        /// <paramref name="path"/>, with ids from <paramref name="ids"/>.
+        /// A new graph for <paramref name="pipeline"/> (Universal, BuiltIn or HighDefinition), lit or
+        /// unlit, named by <paramref name="path"/>, with ids from <paramref name="ids"/>.
         /// </summary>
         public static GraphDocument New(RenderPipeline pipeline, bool lit, string path, IIdSource ids)
         {
             if (ids == null) throw new ArgumentNullException(nameof(ids));
-            if (pipeline != RenderPipeline.Universal && pipeline != RenderPipeline.BuiltIn)
-                throw new ArgumentException($"new graphs can target URP or the Built-in pipeline, not {pipeline}", nameof(pipeline));
+            if (pipeline != RenderPipeline.Universal && pipeline != RenderPipeline.BuiltIn && pipeline != RenderPipeline.HighDefinition)
+                throw new ArgumentException($"new graphs can target URP, HDRP or the Built-in pipeline, not {pipeline}", nameof(pipeline));
             string rootId = ids.NewObjectId(), categoryId = ids.NewObjectId(), targetId = ids.NewObjectId(), subTargetId = ids.NewObjectId();
             var objects = new List<JsonObject>
             {
                 MultiJsonObjects.Header("UnityEditor.ShaderGraph.CategoryData", categoryId, 0)
                     .Set("m_Name", new JsonString(""))
                     .Set("m_ChildObjectList", new JsonArray()),
-                pipeline == RenderPipeline.Universal ? UniversalTarget(targetId, subTargetId) : BuiltInTarget(targetId, subTargetId),
                 SubTarget(pipeline, lit, subTargetId),
             };
+            if (pipeline == RenderPipeline.HighDefinition)
+            {
+                var datas = HighDefinitionDatas(lit, ids);
+                objects.AddRange(datas);
+                objects.Add(HighDefinitionTarget(targetId, subTargetId, datas));
+            }
+            else
+                objects.Add(pipeline == RenderPipeline.Universal ? UniversalTarget(targetId, subTargetId) : BuiltInTarget(targetId, subTargetId));
             objects.Sort((a, b) => string.CompareOrdinal(((JsonString)a["m_ObjectId"]!).Value, ((JsonString)b["m_ObjectId"]!).Value));
             var root = MultiJsonObjects.Header("UnityEditor.ShaderGraph.GraphData", rootId, SgVersions.Latest("UnityEditor.ShaderGraph.GraphData"))
                 .Set("m_Properties", new JsonArray())
@@ -64,9 +72,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
             var document = GraphDocument.Parse(text.ToString(), path);
             document.Ids = ids;
             foreach (var block in BlockDefinition.VertexBlocks) document.AddNode(block.Spec(0, 0));
-            document.AddNode(BlockDefinition.BaseColor.Spec(0, 200));
-            if (lit)
-                foreach (var block in BlockDefinition.LitFragmentBlocks) document.AddNode(block.Spec(0, 200));
+            foreach (var block in BlockDefinition.FragmentBlocks(pipeline, lit)) document.AddNode(block.Spec(0, 200));
             return GraphDocument.Parse(document.ToText(), path);
         }
 
@@ -99,13 +105,81 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 .Set("m_AlphaClip", JsonLiteral.FromBoolean(false))
                 .Set("m_CustomEditorGUI", new JsonString(""));
 
+        /// <summary>HDRP's target. Its data objects are listed in the order HDRP 14 adds them (its type cache's, as in 2022.3 files).</summary>
+        private static JsonObject HighDefinitionTarget(string id, string subTargetId, IReadOnlyList<JsonObject> datas)
+        {
+            var list = new JsonArray();
+            foreach (var data in datas) list.Add(MultiJsonObjects.Reference(((JsonString)data["m_ObjectId"]!).Value));
+            return MultiJsonObjects.Header(HighDefinitionNamespace + "HDTarget", id, SgVersions.Latest(HighDefinitionNamespace + "HDTarget"))
+                .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
+                .Set("m_Datas", list)
+                .Set("m_CustomEditorGUI", new JsonString(""))
+                .Set("m_SupportVFX", JsonLiteral.FromBoolean(false))
+                .Set("m_SupportComputeForVertexSetup", JsonLiteral.FromBoolean(false));
+        }
+
+        /// <summary>
+        /// HDRP 14's data objects with their field initialisers: an opaque, single-sided, standard
+        /// material. The material-update hash is the one HDRP computes for these settings on import
+        /// (lit: 529, from receive-SSR on and subsurface scattering off; unlit: 0), so the first import
+        /// does not change the file.
+        /// </summary>
+        private static IReadOnlyList<JsonObject> HighDefinitionDatas(bool lit, IIdSource ids)
+        {
+            var builtin = Data("BuiltinData", ids)
+                .Set("m_Distortion", False).Set("m_DistortionMode", Int(0)).Set("m_DistortionDepthTest", True)
+                .Set("m_AddPrecomputedVelocity", False).Set("m_TransparentWritesMotionVec", False)
+                .Set("m_DepthOffset", False).Set("m_ConservativeDepthOffset", False).Set("m_TransparencyFog", True)
+                .Set("m_AlphaTestShadow", False).Set("m_BackThenFrontRendering", False)
+                .Set("m_TransparentDepthPrepass", False).Set("m_TransparentDepthPostpass", False).Set("m_SupportLodCrossFade", False);
+            var system = Data("SystemData", ids)
+                .Set("m_MaterialNeedsUpdateHash", Int(lit ? 529 : 0))
+                .Set("m_SurfaceType", Int(0)) // Opaque
+                .Set("m_RenderingPass", Int(1)) // RenderQueueType.Opaque
+                .Set("m_BlendMode", Int(0)) // Alpha
+                .Set("m_ZTest", Int(4)) // LessEqual
+                .Set("m_ZWrite", False)
+                .Set("m_TransparentCullMode", Int(2)).Set("m_OpaqueCullMode", Int(2)) // Back
+                .Set("m_SortPriority", Int(0)).Set("m_AlphaTest", False)
+                .Set("m_TransparentDepthPrepass", False).Set("m_TransparentDepthPostpass", False).Set("m_SupportLodCrossFade", False)
+                .Set("m_DoubleSidedMode", Int(0)).Set("m_DOTSInstancing", False).Set("m_CustomVelocity", False)
+                .Set("m_Tessellation", False).Set("m_TessellationMode", Int(0))
+                .Set("m_TessellationFactorMinDistance", JsonNumber.FromFloat(20f)).Set("m_TessellationFactorMaxDistance", JsonNumber.FromFloat(50f))
+                .Set("m_TessellationFactorTriangleSize", JsonNumber.FromFloat(100f)).Set("m_TessellationShapeFactor", JsonNumber.FromFloat(0.75f))
+                .Set("m_TessellationBackFaceCullEpsilon", JsonNumber.FromFloat(-0.25f)).Set("m_TessellationMaxDisplacement", JsonNumber.FromFloat(0.01f))
+                .Set("m_Version", Int(1)) // ShaderGraphVersion.FirstTimeMigration: nothing to migrate
+                .Set("inspectorFoldoutMask", Int(0));
+            if (!lit)
+                return new[] { builtin, system, Data("HDUnlitData", ids).Set("m_EnableShadowMatte", False).Set("m_DistortionOnly", False) };
+            var litData = Data("HDLitData", ids)
+                .Set("m_RayTracing", False).Set("m_MaterialType", Int(0)).Set("m_RefractionModel", Int(0))
+                .Set("m_SSSTransmission", True).Set("m_EnergyConservingSpecular", True).Set("m_ClearCoat", False);
+            var lighting = Data("LightingData", ids)
+                .Set("m_NormalDropOffSpace", Int(0)).Set("m_BlendPreserveSpecular", True).Set("m_ReceiveDecals", True)
+                .Set("m_ReceiveSSR", True).Set("m_ReceiveSSRTransparent", False).Set("m_SpecularAA", False)
+                .Set("m_SpecularOcclusionMode", Int(1)) // FromAO
+                .Set("m_OverrideBakedGI", False);
+            return new[] { litData, builtin, lighting, system };
+        }
+
+        private static JsonObject Data(string type, IIdSource ids) =>
+            MultiJsonObjects.Header(HighDefinitionNamespace + type, ids.NewObjectId(), SgVersions.Latest(HighDefinitionNamespace + type));
+
+        private static JsonNode Int(int value) => JsonNumber.FromInteger(value);
+
+        private static JsonNode True => JsonLiteral.FromBoolean(true);
+
+        private static JsonNode False => JsonLiteral.FromBoolean(false);
+
         private static JsonObject SubTarget(RenderPipeline pipeline, bool lit, string id)
         {
             string type = pipeline == RenderPipeline.Universal
                 ? UniversalNamespace + (lit ? "UniversalLitSubTarget" : "UniversalUnlitSubTarget")
-                : BuiltInNamespace + (lit ? "BuiltInLitSubTarget" : "BuiltInUnlitSubTarget");
+                : pipeline == RenderPipeline.HighDefinition
+                    ? HighDefinitionNamespace + (lit ? "HDLitSubTarget" : "HDUnlitSubTarget")
+                    : BuiltInNamespace + (lit ? "BuiltInLitSubTarget" : "BuiltInUnlitSubTarget");
             var json = MultiJsonObjects.Header(type, id, SgVersions.Latest(type));
-            if (!lit) return json;
+            if (!lit || pipeline == RenderPipeline.HighDefinition) return json;
             json.Set("m_WorkflowMode", JsonNumber.FromInteger(1)).Set("m_NormalDropOffSpace", JsonNumber.FromInteger(0));
             if (pipeline == RenderPipeline.Universal)
                 json.Set("m_ClearCoat", JsonLiteral.FromBoolean(false)).Set("m_BlendModePreserveSpecular", JsonLiteral.FromBoolean(true));

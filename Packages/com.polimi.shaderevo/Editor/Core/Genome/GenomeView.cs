@@ -20,6 +20,9 @@ namespace Polimi.ShaderEvo.Core.Genome
         private readonly Dictionary<OutputBlock, IReadOnlyList<GraphNode>> subtrees = new Dictionary<OutputBlock, IReadOnlyList<GraphNode>>();
         private readonly Dictionary<OutputBlock, HashSet<GraphNode>> members = new Dictionary<OutputBlock, HashSet<GraphNode>>();
 
+        /// <summary>The graph this is a view of.</summary>
+        public GraphDocument Document => document;
+
         /// <summary>The genome of <paramref name="document"/> (a multi-JSON graph: upgrade legacy graphs first).</summary>
         public GenomeView(GraphDocument document)
         {

@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
+using System.Linq;
 using System.Text;
 using Polimi.ShaderEvo.Core.Json;
 
@@ -373,6 +374,23 @@ namespace Polimi.ShaderEvo.Core.Graph
             Register(property);
             properties.Add(property);
             return property;
+        }
+
+        /// <summary>
+        /// Adds a copy of <paramref name="source"/>, a property, keyword or dropdown of another graph
+        /// (multi-JSON only), with fresh ids and everything else as it was, reference name included.
+        /// </summary>
+        /// <exception cref="InvalidOperationException">This graph already has an input with that reference name.</exception>
+        public ShaderInput CopyInput(ShaderInput source)
+        {
+            if (source == null) throw new ArgumentNullException(nameof(source));
+            var layoutOfThis = RequireMulti("add blackboard inputs");
+            if (properties.Concat(keywords).Concat(dropdowns).Any(i => i.ReferenceName == source.ReferenceName))
+                throw new InvalidOperationException($"{FilePath} already has a blackboard input named {source.ReferenceName}.");
+            var input = layoutOfThis.CopyInput(source);
+            Register(input);
+            (input.Kind == ShaderInputKind.Keyword ? keywords : input.Kind == ShaderInputKind.Dropdown ? dropdowns : properties).Add(input);
+            return input;
         }
 
         internal void Register(GraphObject obj)

@@ -395,7 +395,29 @@ namespace Polimi.ShaderEvo.Core.Graph
             foreach (var field in spec.Fields) json.Set(field.Key, field.Value.Clone());
             AddChunk(json, id, spec.TypeName);
             RootList("m_Properties").Add(MultiJsonObjects.Reference(id));
+            AddToDefaultCategory(id);
+            return new ShaderInput(document, json, id, spec.TypeName, ShaderInputKind.Property);
+        }
 
+        /// <summary>A copy of another graph's blackboard input under fresh ids, listed where its kind goes and in the default category.</summary>
+        public ShaderInput CopyInput(ShaderInput source)
+        {
+            var document = Document;
+            string id = document.Ids.NewObjectId();
+            var json = (JsonObject)source.Json.Clone();
+            json.Set("m_ObjectId", new JsonString(id));
+            if (json["m_Guid"] is JsonObject)
+                json.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(document.Ids.NewGuid())));
+            AddChunk(json, id, source.TypeName);
+            string list = source.Kind == ShaderInputKind.Keyword ? "m_Keywords" : source.Kind == ShaderInputKind.Dropdown ? "m_Dropdowns" : "m_Properties";
+            RootList(list).Add(MultiJsonObjects.Reference(id));
+            AddToDefaultCategory(id);
+            return new ShaderInput(document, json, id, source.TypeName, source.Kind);
+        }
+
+        private void AddToDefaultCategory(string id)
+        {
+            var document = Document;
             if (chunks[0].Json["m_CategoryData"] is JsonArray categoryList)
             {
                 var category = document.categories.Find(c => c.Name.Length == 0);
@@ -414,7 +436,6 @@ namespace Polimi.ShaderEvo.Core.Graph
                 }
                 (category.Json["m_ChildObjectList"] as JsonArray ?? SetArray(category.Json, "m_ChildObjectList")).Add(MultiJsonObjects.Reference(id));
             }
-            return new ShaderInput(document, json, id, spec.TypeName, ShaderInputKind.Property);
         }
 
         public override GraphEdge AddEdge(SlotReference output, SlotReference input)

@@ -10,7 +10,7 @@ using Polimi.ShaderEvo.Core.Validation;
 namespace Polimi.ShaderEvo.Core.Operators
 {
     /// <summary>
-    /// Random new URP graphs, lit or unlit: random subtrees grown into Base Color (always, and always
+    /// Random new graphs (URP, HDRP or Built-in), lit or unlit: random subtrees grown into Base Color (always, and always
     /// varying over the surface or in time, so no individual is a flat color) and, for lit graphs,
     /// sometimes into Smoothness, Metallic and Emission.
     /// </summary>
@@ -26,7 +26,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             validator = new GraphValidator(catalog);
         }
 
-        /// <summary>A new random graph for <paramref name="pipeline"/> (URP by default, or Built-in), named by <paramref name="path"/>.</summary>
+        /// <summary>A new random graph for <paramref name="pipeline"/> (URP by default, HDRP or Built-in), named by <paramref name="path"/>.</summary>
         public GraphDocument Create(bool lit, string path, Random random, RenderPipeline pipeline = RenderPipeline.Universal)
         {
             for (int attempt = 0; ; attempt++)

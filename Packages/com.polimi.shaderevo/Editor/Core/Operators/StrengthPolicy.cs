@@ -9,14 +9,15 @@ namespace Polimi.ShaderEvo.Core.Operators
     {
         private static readonly string[] LowBlocks =
         {
-            "SurfaceDescription.Smoothness", "SurfaceDescription.Metallic", "SurfaceDescription.Occlusion", "SurfaceDescription.Alpha",
+            "SurfaceDescription.Smoothness", "SurfaceDescription.Metallic", "SurfaceDescription.Specular", "SurfaceDescription.Occlusion",
+            "SurfaceDescription.Alpha", "SurfaceDescription.AlphaClipThreshold",
         };
 
         private static readonly string[] MediumBlocks = { "SurfaceDescription.Emission" };
 
         private static readonly string[] HighBlocks =
         {
-            "SurfaceDescription.BaseColor", "SurfaceDescription.NormalTS", "SurfaceDescription.NormalOS", "SurfaceDescription.NormalWS",
+            "SurfaceDescription.BaseColor", "SurfaceDescription.NormalTS", "SurfaceDescription.NormalOS", "SurfaceDescription.NormalWS", "SurfaceDescription.BentNormal",
             "VertexDescription.Normal", "VertexDescription.Tangent", "VertexDescription.Position",
         };
 

@@ -5,6 +5,7 @@ using System.Linq;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Validation;
 
 namespace Polimi.ShaderEvo.Core.Operators
@@ -14,8 +15,10 @@ namespace Polimi.ShaderEvo.Core.Operators
     /// exchanged, copied with fresh ids (nodes a subtree shares with other blocks are copied, the
     /// originals stay where they are still used). Each offspring keeps its own parent's target; a block
     /// its target does not use is not exchanged. Property nodes bring their property along (a
-    /// property of the same reference name and type already on the blackboard is reused); subtrees
-    /// with keyword or dropdown nodes stay home.
+    /// property of the same reference name and type already on the blackboard is reused), and keyword
+    /// nodes their keyword (an identical keyword already there is reused; a subtree whose keyword
+    /// clashes with a different one of the same reference name stays home). Dropdowns exist only in
+    /// sub-graphs, which are not crossed.
     /// </summary>
     public sealed class SubtreeCrossover
     {
@@ -31,7 +34,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             var genomeB = new GenomeView(b);
             var blocks = genomeA.Blocks.Select(x => x.Name).Intersect(genomeB.Blocks.Select(x => x.Name))
                 .Where(name => BlockDescriptors.IsUsed(a, name) != false && BlockDescriptors.IsUsed(b, name) != false)
-                .Where(name => Movable(genomeA, name) && Movable(genomeB, name))
+                .Where(name => Movable(genomeA, name, b) && Movable(genomeB, name, a))
                 .Where(name => genomeA.Subtree(genomeA.Block(name)!).Count + genomeB.Subtree(genomeB.Block(name)!).Count > 0)
                 .ToList();
             var chosen = blocks.Where(_ => random.Next(2) == 0).ToList();
@@ -55,8 +58,33 @@ namespace Polimi.ShaderEvo.Core.Operators
             return (first, second, operations);
         }
 
-        private static bool Movable(GenomeView genome, string block) =>
-            genome.Subtree(genome.Block(block)!).All(n => n.Kind == NodeKind.Regular || n.Kind == NodeKind.SubGraph || n.Kind == NodeKind.Property);
+        /// <summary>Whether the subtree feeding <paramref name="block"/> in <paramref name="donor"/> can be copied into <paramref name="child"/>.</summary>
+        private static bool Movable(GenomeView donor, string block, GraphDocument child) =>
+            donor.Subtree(donor.Block(block)!).All(n =>
+                n.Kind == NodeKind.Regular || n.Kind == NodeKind.SubGraph || n.Kind == NodeKind.Property
+                || (n.Kind == NodeKind.Keyword && donor.Document.FindInput(n.KeywordId ?? "") is ShaderInput keyword && KeywordFits(keyword, child)));
+
+        /// <summary>Whether <paramref name="child"/> has an identical keyword, or no input of that reference name.</summary>
+        private static bool KeywordFits(ShaderInput keyword, GraphDocument child)
+        {
+            var named = child.Properties.Concat(child.Keywords).Concat(child.Dropdowns).FirstOrDefault(i => i.ReferenceName == keyword.ReferenceName);
+            return named == null || IsSameKeyword(named, keyword);
+        }
+
+        /// <summary>Same type and definition (entries, scope, default, ...): everything but the ids.</summary>
+        private static bool IsSameKeyword(ShaderInput x, ShaderInput y)
+        {
+            if (x.Kind != ShaderInputKind.Keyword || x.TypeName != y.TypeName) return false;
+            return Definition(x) == Definition(y);
+        }
+
+        private static string Definition(ShaderInput input)
+        {
+            var json = (JsonObject)input.Json.Clone();
+            json.Remove("m_ObjectId");
+            json.Remove("m_Guid");
+            return JsonPrinter.Print(json, 0, "\n");
+        }
 
         /// <summary>Replaces what feeds block <paramref name="name"/> in <paramref name="child"/> by a copy of what feeds it in <paramref name="donor"/>.</summary>
         private static void Exchange(GraphDocument child, GraphDocument donor, string name)
@@ -83,7 +111,9 @@ namespace Polimi.ShaderEvo.Core.Operators
             {
                 var copy = NodeCopier.Copy(node, child, node.Position.X, node.Position.Y - top + bottom);
                 if (node.Kind == NodeKind.Property && donor.FindInput(node.PropertyId ?? "") is ShaderInput property)
-                    copy.SetSetting("m_Property", new Polimi.ShaderEvo.Core.Json.JsonObject().Set("m_Id", new Polimi.ShaderEvo.Core.Json.JsonString(PropertyIn(child, property).Id)));
+                    copy.SetSetting("m_Property", MultiJsonObjects.Reference(PropertyIn(child, property).Id));
+                if (node.Kind == NodeKind.Keyword && donor.FindInput(node.KeywordId ?? "") is ShaderInput keyword)
+                    copy.SetSetting("m_Keyword", MultiJsonObjects.Reference(KeywordIn(child, keyword).Id));
                 copies[node.Id] = copy;
             }
             foreach (var edge in donor.Edges)
@@ -94,16 +124,24 @@ namespace Polimi.ShaderEvo.Core.Operators
             }
         }
 
-        /// <summary>The child's property matching <paramref name="property"/> (same reference name and type), copied over when there is none.</summary>
+        /// <summary>The child's keyword identical to <paramref name="keyword"/>, copied over when there is none (<see cref="KeywordFits"/> holds).</summary>
+        private static ShaderInput KeywordIn(GraphDocument child, ShaderInput keyword) =>
+            child.Keywords.FirstOrDefault(k => IsSameKeyword(k, keyword)) ?? child.CopyInput(keyword);
+
+        /// <summary>
+        /// The child's property matching <paramref name="property"/> (same reference name and type);
+        /// else a copy of it, renamed from its display name when its reference name is taken.
+        /// </summary>
         private static ShaderInput PropertyIn(GraphDocument child, ShaderInput property)
         {
-            var existing = child.Properties.FirstOrDefault(p => p.ReferenceName == property.ReferenceName && p.TypeName == property.TypeName);
-            if (existing != null) return existing;
-            var spec = new PropertySpec(property.TypeName, property.DisplayName, property.Value?.Clone() ?? new Polimi.ShaderEvo.Core.Json.JsonString("")) { Exposed = property.Exposed };
+            var named = child.Properties.Concat(child.Keywords).Concat(child.Dropdowns).FirstOrDefault(p => p.ReferenceName == property.ReferenceName);
+            if (named != null && named.Kind == ShaderInputKind.Property && named.TypeName == property.TypeName) return named;
+            if (named == null) return child.CopyInput(property);
+            var spec = new PropertySpec(property.TypeName, property.DisplayName, property.Value?.Clone() ?? new JsonString("")) { Exposed = property.Exposed };
             bool own = false;
             foreach (var member in property.Json.Members)
             {
-                if (own) spec.Fields.Add(new KeyValuePair<string, Polimi.ShaderEvo.Core.Json.JsonNode>(member.Key, member.Value.Clone()));
+                if (own) spec.Fields.Add(new KeyValuePair<string, JsonNode>(member.Key, member.Value.Clone()));
                 own |= member.Key == "m_Value";
             }
             return child.AddProperty(spec);

@@ -37,7 +37,48 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             Assert.That(document.Targets.Single().SubTarget!.ShortTypeName, Is.EqualTo(subTarget));
             Assert.That(document.Targets.Single().SgVersion, Is.EqualTo(2));
             Assert.That(Validator.Validate(document), Is.Empty);
-            Assert.That(() => GraphTemplate.New(RenderPipeline.HighDefinition, lit, "x.shadergraph", new SeededIdSource(3)), Throws.ArgumentException);
+            Assert.That(() => GraphTemplate.New(RenderPipeline.VisualEffect, lit, "x.shadergraph", new SeededIdSource(3)), Throws.ArgumentException);
+        }
+
+        // HDRP graphs Unity 2022.3.9f1 wrote (Megacity 2019): a transparent, double-sided lit graph
+        // and a transparent unlit graph. Their data objects hold every field HDRP 14 writes.
+        [TestCase(true, "github-Unity-Technologies-Megacity-2019/Shield.shadergraph", "HDLitSubTarget", 11)]
+        [TestCase(false, "github-Unity-Technologies-Megacity-2019/LaserBeam.shadergraph", "HDUnlitSubTarget", 6)]
+        public void HighDefinitionGraphsHaveTheTargetAndDataUnity2022Writes(bool lit, string unityFile, string subTarget, int blocks)
+        {
+            var ours = GraphTemplate.New(RenderPipeline.HighDefinition, lit, "New.shadergraph", new SeededIdSource(5));
+            var unity = GraphDocument.Load(Support.Corpus.PathOf(unityFile));
+            Assert.That(Validator.Validate(ours), Is.Empty);
+            Assert.That(ours.Diagnostics, Is.Empty);
+            Assert.That(ours.Shading, Is.EqualTo(lit ? ShadingModel.Lit : ShadingModel.Unlit));
+            var target = ours.Targets.Single();
+            var theirs = unity.Targets.Single();
+            Assert.That(target.Pipeline, Is.EqualTo(RenderPipeline.HighDefinition));
+            Assert.That(target.SubTarget!.ShortTypeName, Is.EqualTo(subTarget));
+            Assert.That(target.SubTarget.Json.Members.Select(m => m.Key), Is.EqualTo(theirs.SubTarget!.Json.Members.Select(m => m.Key)));
+            Assert.That(target.Json.Members.Select(m => m.Key), Is.EqualTo(theirs.Json.Members.Select(m => m.Key)));
+            Assert.That(target.Datas.Select(d => d.TypeName), Is.EquivalentTo(theirs.Datas.Select(d => d.TypeName)));
+
+            // What those two graphs set away from a new graph's defaults: transparency, blending,
+            // double-sidedness, and which inspector foldouts were open.
+            var customised = new[] { "m_SurfaceType", "m_RenderingPass", "m_BlendMode", "m_DoubleSidedMode", "inspectorFoldoutMask" };
+            foreach (var data in target.Datas)
+            {
+                var unityData = theirs.Datas.Single(d => d.TypeName == data.TypeName);
+                Assert.That(data.Json.Members.Select(m => m.Key), Is.EqualTo(unityData.Json.Members.Select(m => m.Key)), data.ShortTypeName);
+                foreach (var member in data.Json.Members.Where(m => m.Key != "m_ObjectId" && !customised.Contains(m.Key)))
+                    Assert.That(member.Value.ToString(), Is.EqualTo(unityData.Json[member.Key]!.ToString()), $"{data.ShortTypeName}.{member.Key}");
+            }
+
+            Assert.That(ours.OutputBlocks.Count, Is.EqualTo(blocks));
+            Assert.That(ours.OutputBlocks.Select(b => b.Name), Is.EqualTo(unity.OutputBlocks.Select(b => b.Name).Take(blocks)), "HDRP's default stack, in order");
+            foreach (var block in ours.OutputBlocks)
+            {
+                var unityBlock = unity.OutputBlocks.Single(b => b.Name == block.Name);
+                Assert.That(block.Node.Json.Members.Select(m => m.Key), Is.EqualTo(unityBlock.Node.Json.Members.Select(m => m.Key)), block.Name);
+                foreach (var member in block.Slot.Json.Members.Where(m => m.Key != "m_ObjectId"))
+                    Assert.That(member.Value.ToString(), Is.EqualTo(unityBlock.Slot.Json[member.Key]?.ToString()), $"{block.Name} {member.Key}");
+            }
         }
 
         [Test]

@@ -55,5 +55,59 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
             var once = crossover.Cross(a, b, new Random(3));
             Assert.That(again.First.ToText(), Is.EqualTo(once.First.ToText()), "the same seed gives the same bytes");
         }
+
+        // A lit graph whose Base Color goes through a Boolean keyword node (vertex colors on or off).
+        private const string KeywordGraph = "github-nmcguinness-GD_IntroToShaderGraph/Vertex Painting - Albedo and Normal.shadergraph";
+
+        [Test]
+        public void KeywordSubtreesBringTheirKeyword()
+        {
+            var a = Seed();
+            var b = GraphDocument.Load(Corpus.PathOf(KeywordGraph));
+            var keyword = b.Keywords.Single();
+            var crossover = new SubtreeCrossover(NodeCatalog.Default);
+            var validator = new GraphValidator(NodeCatalog.Default);
+            int moved = 0;
+            for (int i = 0; i < 16; i++)
+            {
+                var (first, _, operations) = crossover.Cross(a, b, new Random(i));
+                var keywordNodes = first.Nodes.Where(n => n.Kind == NodeKind.Keyword).ToList();
+                if (keywordNodes.Count == 0) continue;
+                moved++;
+                Assert.That(validator.Validate(first).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty, string.Join("; ", operations));
+                var copied = first.Keywords.Single();
+                Assert.That(copied.ReferenceName, Is.EqualTo(keyword.ReferenceName));
+                Assert.That(copied.Id, Is.Not.EqualTo(keyword.Id), "fresh ids");
+                Assert.That(keywordNodes.All(n => n.KeywordId == copied.Id), Is.True, "the copied nodes use the copied keyword");
+                Assert.That(first.Categories.Any(c => c.Json["m_ChildObjectList"]!.ToString().Contains(copied.Id)), Is.True, "listed on the blackboard");
+                var reread = GraphDocument.Parse(first.ToText(), first.FilePath);
+                Assert.That(reread.Keywords.Single().ReferenceName, Is.EqualTo(keyword.ReferenceName));
+                Assert.That(reread.Diagnostics.Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty);
+            }
+            Assert.That(moved, Is.GreaterThan(0), "some crossover moved the keyword subtree into the seed's offspring");
+        }
+
+        [Test]
+        public void AKeywordClashingWithADifferentOneStaysHome()
+        {
+            var a = GraphDocument.Load(Corpus.PathOf(KeywordGraph));
+            // The same graph with its keyword made a multi-compile keyword: same reference name, other definition.
+            var b = GraphDocument.Parse(a.ToText(), "Other.shadergraph");
+            var keyword = b.Keywords.Single();
+            keyword.Json.Set("m_KeywordDefinition", Polimi.ShaderEvo.Core.Json.JsonNumber.FromInteger(1 - (int)((Polimi.ShaderEvo.Core.Json.JsonNumber)keyword.Json["m_KeywordDefinition"]!).ToDouble()));
+            b = GraphDocument.Parse(b.ToText(), "Other.shadergraph");
+            var crossover = new SubtreeCrossover(NodeCatalog.Default);
+            var genome = new GenomeView(a);
+            var withKeyword = genome.Blocks.Where(x => genome.Subtree(x).Any(n => n.Kind == NodeKind.Keyword)).Select(x => x.Name).ToList();
+            Assert.That(withKeyword, Is.Not.Empty);
+            for (int i = 0; i < 16; i++)
+            {
+                var (first, second, operations) = crossover.Cross(a, b, new Random(i));
+                foreach (var block in withKeyword)
+                    Assert.That(operations.Any(o => o.Contains(" " + block + " ")), Is.False, $"#{i}: {block} was exchanged");
+                Assert.That(first.Keywords.Count, Is.EqualTo(1));
+                Assert.That(second.Keywords.Count, Is.EqualTo(1));
+            }
+        }
     }
 }

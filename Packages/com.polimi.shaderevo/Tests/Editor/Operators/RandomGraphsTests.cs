@@ -30,16 +30,20 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
             Assert.That(graphs.Create(lit, "Random.shadergraph", new Random(5)).ToText(), Is.EqualTo(graphs.Create(lit, "Random.shadergraph", new Random(5)).ToText()));
         }
 
-        [Test]
-        public void BuiltInRandomGraphsAreValid()
+        [TestCase(RenderPipeline.BuiltIn)]
+        [TestCase(RenderPipeline.HighDefinition)]
+        public void OtherPipelinesRandomGraphsAreValid(RenderPipeline pipeline)
         {
             var graphs = new RandomGraphs(NodeCatalog.Default);
             var validator = new GraphValidator(NodeCatalog.Default);
             for (int i = 0; i < 10; i++)
             {
-                var document = graphs.Create(i % 2 == 0, "Random.shadergraph", new Random(i), RenderPipeline.BuiltIn);
-                Assert.That(document.Targets.Single().Pipeline, Is.EqualTo(RenderPipeline.BuiltIn));
+                bool lit = i % 2 == 0;
+                var document = graphs.Create(lit, "Random.shadergraph", new Random(i), pipeline);
+                Assert.That(document.Targets.Single().Pipeline, Is.EqualTo(pipeline));
+                Assert.That(document.Shading, Is.EqualTo(lit ? ShadingModel.Lit : ShadingModel.Unlit));
                 Assert.That(validator.Validate(document).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty);
+                Assert.That(RandomGraphs.Varies(document, "SurfaceDescription.BaseColor"), Is.True);
             }
         }
 
