@@ -15,6 +15,14 @@ namespace Polimi.ShaderEvo.Cli
             root.Subcommands.Add(UpgradeCommand.Create());
             root.Subcommands.Add(MutateCommand.Create());
             root.Subcommands.Add(CrossCommand.Create());
+            root.Subcommands.Add(InitCommand.Create());
+            root.Subcommands.Add(ListCommand.Create());
+            root.Subcommands.Add(RateCommand.Create());
+            root.Subcommands.Add(BreedCommand.Create());
+            root.Subcommands.Add(SaveCommand.Create());
+            root.Subcommands.Add(UndoCommand.Create());
+            root.Subcommands.Add(LineageCommand.Create());
+            root.Subcommands.Add(DemoCommand.Create());
             return root.Parse(args).Invoke();
         }
     }

@@ -11,7 +11,15 @@ namespace Polimi.ShaderEvo.Core.Graph
     public static class AtomicFile
     {
         /// <summary>Replaces (or creates) <paramref name="path"/> with <paramref name="bytes"/>.</summary>
-        public static void WriteAllBytes(string path, byte[] bytes)
+        public static void WriteAllBytes(string path, byte[] bytes) => Write(path, bytes, true);
+
+        /// <summary>
+        /// Creates <paramref name="path"/> with <paramref name="bytes"/>; an <see cref="IOException"/>
+        /// when it exists (even if it appears while writing): never overwrites.
+        /// </summary>
+        public static void CreateNew(string path, byte[] bytes) => Write(path, bytes, false);
+
+        private static void Write(string path, byte[] bytes, bool replace)
         {
             string full = Path.GetFullPath(path);
             string folder = Path.GetDirectoryName(full) ?? ".";
@@ -23,7 +31,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                     stream.Write(bytes, 0, bytes.Length);
                     stream.Flush(true);
                 }
-                if (File.Exists(full)) File.Replace(temp, full, null);
+                if (replace && File.Exists(full)) File.Replace(temp, full, null);
                 else File.Move(temp, full);
             }
             finally

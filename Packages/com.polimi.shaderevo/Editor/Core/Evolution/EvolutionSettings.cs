@@ -1,0 +1,65 @@
+#nullable enable
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
+
+namespace Polimi.ShaderEvo.Core.Evolution
+{
+    /// <summary>The settings of an evolution session, as the editor window shows them.</summary>
+    public sealed class EvolutionSettings
+    {
+        /// <summary>How many individuals the population holds; constant over the session.</summary>
+        public int PopulationSize { get; set; } = 12;
+
+        /// <summary>Offspring made (and individuals removed) per step.</summary>
+        public int OffspringPerStep { get; set; } = 2;
+
+        /// <summary>Mutations applied to each offspring after crossover.</summary>
+        public int MutationsPerOffspring { get; set; } = 2;
+
+        /// <summary>Which blocks mutations may touch and how far values move.</summary>
+        public MutationStrength Strength { get; set; } = MutationStrength.Medium;
+
+        /// <summary>Whether mutations may grow the graph.</summary>
+        public bool Expansion { get; set; } = true;
+
+        /// <summary>The chance that a drawn expansion applies (0 to 1).</summary>
+        public double ExpansionProbability { get; set; } = 0.5;
+
+        /// <summary>How many individuals each tournament compares.</summary>
+        public int TournamentSize { get; set; } = 3;
+
+        /// <summary>Seeded or random start.</summary>
+        public StartMode Start { get; set; } = StartMode.Seeded;
+
+        /// <summary>For a random start: lit (true) or unlit graphs.</summary>
+        public bool Lit { get; set; } = true;
+
+        /// <summary>For a random start: the render pipeline of the new graphs.</summary>
+        public RenderPipeline Pipeline { get; set; } = RenderPipeline.Universal;
+
+        /// <summary>The seed of the session's one random generator.</summary>
+        public int RngSeed { get; set; } = 1;
+
+        /// <summary>A copy, to override for one step.</summary>
+        public EvolutionSettings Clone() => (EvolutionSettings)MemberwiseClone();
+
+        /// <summary>What is wrong with these settings, one line each (empty when they can be used).</summary>
+        public IReadOnlyList<string> Problems()
+        {
+            var problems = new List<string>();
+            if (OffspringPerStep < 1) problems.Add($"offspring per step must be at least 1 (is {OffspringPerStep})");
+            // Two parents stay and the offspring must replace others, so at least offspring + 2 individuals.
+            if (PopulationSize < OffspringPerStep + 2)
+                problems.Add($"population size must be at least offspring per step + 2 = {OffspringPerStep + 2} (is {PopulationSize})");
+            if (PopulationSize > 1000) problems.Add($"population size must be at most 1000 (is {PopulationSize})");
+            if (MutationsPerOffspring < 0 || MutationsPerOffspring > 50) problems.Add($"mutations per offspring must be between 0 and 50 (is {MutationsPerOffspring})");
+            if (!(ExpansionProbability >= 0 && ExpansionProbability <= 1)) problems.Add($"expansion probability must be between 0 and 1 (is {ExpansionProbability})");
+            if (TournamentSize < 1 || TournamentSize > PopulationSize - 1)
+                problems.Add($"tournament size must be between 1 and population size - 1 = {PopulationSize - 1} (is {TournamentSize})");
+            if (Pipeline != RenderPipeline.Universal && Pipeline != RenderPipeline.HighDefinition && Pipeline != RenderPipeline.BuiltIn)
+                problems.Add($"the pipeline must be URP, HDRP or Built-in (is {Pipeline})");
+            return problems;
+        }
+    }
+}

@@ -1,0 +1,74 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Graph;
+
+namespace Polimi.ShaderEvo.Core.Evolution
+{
+    /// <summary>
+    /// One member of the population: its graph, where it came from (parents, the operations that made
+    /// it, the step it was born in), the user's votes, and whether it was saved as an elite. Its record
+    /// outlives it, for lineage.
+    /// </summary>
+    public sealed class Individual
+    {
+        private readonly List<string> savedTo = new List<string>();
+
+        /// <summary>Creates an individual (its votes start at zero).</summary>
+        public Individual(int id, GraphDocument? document, IReadOnlyList<int> parents, IReadOnlyList<string> operations, int born)
+        {
+            if (id < 1) throw new ArgumentOutOfRangeException(nameof(id), "ids start at 1");
+            Id = id;
+            Document = document;
+            Parents = parents ?? throw new ArgumentNullException(nameof(parents));
+            Operations = operations ?? throw new ArgumentNullException(nameof(operations));
+            Born = born;
+        }
+
+        /// <summary>The id, unique in its session and never reused.</summary>
+        public int Id { get; }
+
+        /// <summary>The graph; null for a record whose individual is no longer in the population.</summary>
+        public GraphDocument? Document { get; internal set; }
+
+        /// <summary>The ids of the parents (none for seeds and random individuals, one for a seed's variant, two for offspring).</summary>
+        public IReadOnlyList<int> Parents { get; }
+
+        /// <summary>What made it: the crossover and mutation records, one readable line each.</summary>
+        public IReadOnlyList<string> Operations { get; }
+
+        /// <summary>The step it was born in (0 for the first population).</summary>
+        public int Born { get; }
+
+        /// <summary>Thumbs up received since the last clear.</summary>
+        public int Ups { get; internal set; }
+
+        /// <summary>Thumbs down received since the last clear.</summary>
+        public int Downs { get; internal set; }
+
+        /// <summary>The score tournament selection compares: ups minus downs.</summary>
+        public int Score => Ups - Downs;
+
+        /// <summary>Where it was saved as an elite (relative to the session folder when possible); saved individuals are never removed.</summary>
+        public IReadOnlyList<string> SavedTo => savedTo;
+
+        /// <summary>Whether it was saved as an elite (and is so protected from removal).</summary>
+        public bool Saved => savedTo.Count > 0;
+
+        internal void AddSavedTo(string path) => savedTo.Add(path);
+
+        /// <summary>Applies a vote.</summary>
+        public void Rate(Vote vote)
+        {
+            switch (vote)
+            {
+                case Vote.Up: Ups++; break;
+                case Vote.Down: Downs++; break;
+                default: Ups = 0; Downs = 0; break;
+            }
+        }
+
+        /// <inheritdoc />
+        public override string ToString() => "#" + Id;
+    }
+}

@@ -1,0 +1,34 @@
+#nullable enable
+using System.Collections.Generic;
+
+namespace Polimi.ShaderEvo.Core.Evolution
+{
+    /// <summary>What one step did: its parents (and how they were chosen), the offspring added and the individuals removed.</summary>
+    public sealed class StepOutcome
+    {
+        /// <summary>Describes a step.</summary>
+        public StepOutcome(int step, IReadOnlyList<int> parents, bool chosenByUser, IReadOnlyList<int> added, IReadOnlyList<int> removed)
+        {
+            Step = step;
+            Parents = parents;
+            ChosenByUser = chosenByUser;
+            Added = added;
+            Removed = removed;
+        }
+
+        /// <summary>The step's number (1 for the first).</summary>
+        public int Step { get; }
+
+        /// <summary>The two parents.</summary>
+        public IReadOnlyList<int> Parents { get; }
+
+        /// <summary>True when the user chose the parents, false for tournament selection.</summary>
+        public bool ChosenByUser { get; }
+
+        /// <summary>The offspring's ids.</summary>
+        public IReadOnlyList<int> Added { get; }
+
+        /// <summary>The ids removed to make room.</summary>
+        public IReadOnlyList<int> Removed { get; }
+    }
+}

@@ -1,0 +1,283 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Upgrade;
+using Polimi.ShaderEvo.Core.Validation;
+
+namespace Polimi.ShaderEvo.Core.Session
+{
+    /// <summary>
+    /// An interactive evolution session living in its folder: what the editor window and the
+    /// <c>shaderevo</c> commands call. Every action is saved before it returns (see
+    /// <see cref="SessionStore"/> for how a crash is survived); seed files are only read.
+    /// </summary>
+    public sealed class EvolutionSession
+    {
+        private readonly NodeCatalog catalog;
+        private SessionState state;
+
+        private EvolutionSession(SessionStore store, SessionState state, NodeCatalog catalog)
+        {
+            Store = store;
+            this.state = state;
+            this.catalog = catalog;
+        }
+
+        internal SessionStore Store { get; }
+
+        /// <summary>The session folder (full path).</summary>
+        public string Folder => Store.Folder;
+
+        /// <summary>A copy of the settings.</summary>
+        public EvolutionSettings Settings => state.Settings.Clone();
+
+        /// <summary>Steps taken (and not undone).</summary>
+        public int Step => state.Population.Step;
+
+        /// <summary>The members, in the order the window shows them.</summary>
+        public IReadOnlyList<Individual> Members => state.Population.Members;
+
+        /// <summary>Every individual the session has had, removed ones included, by id.</summary>
+        public IReadOnlyCollection<Individual> Records => state.Population.Records;
+
+        /// <summary>Whether there is a step to undo.</summary>
+        public bool CanUndo => state.Undo.Count > 0;
+
+        /// <summary>
+        /// Starts a session in <paramref name="folder"/> (which must not exist, or be empty): seeded from
+        /// <paramref name="seedFiles"/> (legacy graphs are upgraded in memory; the files are only read)
+        /// or random, as <paramref name="settings"/> say. The folder appears complete or not at all.
+        /// </summary>
+        public static EvolutionSession Create(string folder, EvolutionSettings settings, IReadOnlyList<string> seedFiles, NodeCatalog? catalog = null)
+        {
+            catalog ??= NodeCatalog.Default;
+            string full = Path.GetFullPath(folder);
+            if (File.Exists(full)) throw new EvolutionException($"{full} is a file; a session needs a folder of its own");
+            if (Directory.Exists(full) && Directory.EnumerateFileSystemEntries(full).Any())
+                throw new EvolutionException($"{full} already holds files; a session needs a new or empty folder");
+            var problems = settings.Problems();
+            if (problems.Count > 0) throw new EvolutionException("bad settings: " + string.Join("; ", problems));
+            if (settings.Start == StartMode.Seeded && seedFiles.Count == 0) throw new EvolutionException("a seeded session needs at least one seed graph");
+            if (settings.Start == StartMode.Random && seedFiles.Count > 0) throw new EvolutionException("a random session takes no seed graphs");
+
+            var validator = new GraphValidator(catalog);
+            // Seeds are recorded by the path as given: the same commands give the same session file.
+            var seeds = seedFiles.Select(path => (LoadSeed(path, validator), path.Replace('\\', '/'))).ToList();
+            var random = new SessionRandom(settings.RngSeed);
+            var population = new Breeder(catalog).Start(settings.Clone(), seeds, random);
+            var newState = new SessionState(settings.Clone(), random, population, new List<UndoSnapshot>());
+
+            // Built beside the target and renamed into place: an interrupted start leaves no half session.
+            string parent = Path.GetDirectoryName(full) ?? ".";
+            Directory.CreateDirectory(parent);
+            string building = Path.Combine(parent, "." + Path.GetFileName(full) + "." + Guid.NewGuid().ToString("N").Substring(0, 8) + ".tmp");
+            try
+            {
+                var store = new SessionStore(building);
+                foreach (var member in population.Members) store.WriteIndividual(member);
+                store.WriteState(newState);
+                if (Directory.Exists(full)) Directory.Delete(full);
+                Directory.Move(building, full);
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                if (Directory.Exists(building)) Directory.Delete(building, true);
+                throw new EvolutionException($"cannot create the session in {full}: {e.Message}", e);
+            }
+            return Open(full, catalog);
+        }
+
+        /// <summary>Opens the session in <paramref name="folder"/>, completing any action a crash interrupted.</summary>
+        public static EvolutionSession Open(string folder, NodeCatalog? catalog = null)
+        {
+            var store = new SessionStore(folder);
+            return new EvolutionSession(store, Read(store), catalog ?? NodeCatalog.Default);
+        }
+
+        /// <summary>The member <paramref name="id"/>.</summary>
+        /// <exception cref="EvolutionException">No such member (the message says if it was removed).</exception>
+        public Individual Member(int id)
+        {
+            var member = state.Population.Member(id);
+            if (member != null) return member;
+            var record = state.Population.Record(id);
+            string members = string.Join(", ", Members.Select(m => m.Id));
+            throw new EvolutionException(record != null
+                ? $"#{id} is no longer in the population (a later step removed it); members: {members}"
+                : $"there is no individual #{id} in {Folder}; members: {members}");
+        }
+
+        /// <summary>The record of <paramref name="id"/>, member or removed.</summary>
+        /// <exception cref="EvolutionException">The session never had it.</exception>
+        public Individual Record(int id) => state.Population.Record(id)
+            ?? throw new EvolutionException($"there is no individual #{id} in {Folder}; ids run from 1 to {state.Population.NextId - 1}");
+
+        /// <summary>The graph file of member <paramref name="id"/>.</summary>
+        public string FileOf(int id) => Store.LivingPath(Member(id).Id);
+
+        /// <summary>Gives member <paramref name="id"/> a thumbs up or down, or clears its votes.</summary>
+        public void Rate(int id, Vote vote)
+        {
+            var member = Member(id);
+            Commit(() => member.Rate(vote));
+        }
+
+        /// <summary>Changes the settings from now on (the window's settings panel).</summary>
+        public void ChangeSettings(Action<EvolutionSettings> change)
+        {
+            var changed = state.Settings.Clone();
+            change(changed);
+            var problems = changed.Problems();
+            if (problems.Count > 0) throw new EvolutionException("bad settings: " + string.Join("; ", problems));
+            Commit(() => state.Settings = changed);
+        }
+
+        /// <summary>
+        /// One step: parents <paramref name="parents"/> (two member ids) or by tournament, offspring by
+        /// crossover and mutation replacing random non-elite members. <paramref name="overrides"/> change
+        /// the settings for this step only.
+        /// </summary>
+        public StepOutcome Breed(IReadOnlyList<int>? parents = null, Action<EvolutionSettings>? overrides = null)
+        {
+            var settings = state.Settings.Clone();
+            overrides?.Invoke(settings);
+            var population = state.Population;
+            var snapshot = new UndoSnapshot(population.Step + 1, population.Members.Select(m => m.Id).ToList(),
+                population.Members.ToDictionary(m => m.Id, m => (m.Ups, m.Downs)));
+            try
+            {
+                var outcome = new Breeder(catalog).Step(population, settings, parents, state.Random);
+                state.Undo.Add(snapshot);
+                foreach (var id in outcome.Added) Store.WriteIndividual(population.Member(id)!);
+                Store.WriteState(state);
+                foreach (var id in outcome.Removed) Store.Retire(id);
+                return outcome;
+            }
+            catch
+            {
+                state = Read(Store);
+                throw;
+            }
+        }
+
+        /// <summary>
+        /// Undoes the last step not yet undone: the members, their order and votes are as they were
+        /// before it, the offspring it made are gone (files included). A step whose offspring has been
+        /// saved as an elite cannot be undone, as saved elites are never removed.
+        /// </summary>
+        public StepOutcome Undo()
+        {
+            if (state.Undo.Count == 0) throw new EvolutionException("nothing to undo: no step has been taken (or every step has been undone)");
+            var snapshot = state.Undo[state.Undo.Count - 1];
+            var population = state.Population;
+            var offspring = population.Records.Where(r => r.Born == snapshot.Step && !snapshot.Members.Contains(r.Id)).Select(r => r.Id).ToList();
+            var saved = offspring.Select(id => population.Record(id)!).Where(r => r.Saved).ToList();
+            if (saved.Count > 0)
+                throw new EvolutionException($"cannot undo step {snapshot.Step}: its offspring {string.Join(", ", saved)} {(saved.Count == 1 ? "is a saved elite" : "are saved elites")} ({string.Join(", ", saved.SelectMany(s => s.SavedTo))}), and saved elites are never removed");
+            var current = population.Members.Select(m => m.Id).ToList();
+            var restored = snapshot.Members.Where(id => !current.Contains(id)).ToList();
+            try
+            {
+                foreach (var id in restored) Store.Restore(id);
+                population.SetMembers(snapshot.Members);
+                foreach (var member in population.Members) (member.Ups, member.Downs) = snapshot.Votes[member.Id];
+                foreach (var id in offspring) population.Forget(id);
+                population.Step = snapshot.Step - 1;
+                state.Undo.RemoveAt(state.Undo.Count - 1);
+                Store.WriteState(state);
+                foreach (var id in offspring) Store.Forget(id);
+                foreach (var id in restored) Store.DropHistoryCopy(id);
+                foreach (var member in population.Members) member.Document ??= GraphDocument.Load(Store.LivingPath(member.Id));
+                return new StepOutcome(snapshot.Step, Array.Empty<int>(), false, restored, offspring);
+            }
+            catch
+            {
+                state = Read(Store);
+                throw;
+            }
+        }
+
+        /// <summary>
+        /// Saves member <paramref name="id"/> as an ordinary <c>.shadergraph</c> in <paramref name="folder"/>
+        /// (a project's Assets folder, typically) under a name no file has there, and protects it from
+        /// removal. Returns the file written.
+        /// </summary>
+        public string SaveElite(int id, string folder)
+        {
+            var member = Member(id);
+            string target = Path.GetFullPath(folder);
+            if (File.Exists(target)) throw new EvolutionException($"{target} is a file; give the folder to save into");
+            try
+            {
+                Directory.CreateDirectory(target);
+                byte[] bytes = member.Document!.ToBytes();
+                for (int n = 0; ; n++)
+                {
+                    // Unity's own convention for a free name: "Name", "Name 1", "Name 2", ...
+                    string path = Path.Combine(target, $"ShaderEvo {id:D4}{(n == 0 ? "" : " " + n)}.shadergraph");
+                    if (File.Exists(path)) continue;
+                    try
+                    {
+                        Store.BeforeChange?.Invoke("save " + Path.GetFileName(path));
+                        AtomicFile.CreateNew(path, bytes);
+                    }
+                    catch (IOException) when (File.Exists(path))
+                    {
+                        continue;
+                    }
+                    Commit(() => member.AddSavedTo(Relative(Folder, path)));
+                    return path;
+                }
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                throw new EvolutionException($"cannot save #{id} into {target}: {e.Message}", e);
+            }
+        }
+
+        private void Commit(Action change)
+        {
+            try
+            {
+                change();
+                Store.WriteState(state);
+            }
+            catch
+            {
+                state = Read(Store);
+                throw;
+            }
+        }
+
+        private static SessionState Read(SessionStore store) => store.Read();
+
+        private static GraphDocument LoadSeed(string path, GraphValidator validator)
+        {
+            try
+            {
+                if (!File.Exists(path)) throw new EvolutionException($"seed {path}: no such file");
+                var document = GraphDocument.Load(path);
+                if (document.Format == DocumentFormat.Legacy) document = LegacyUpgrader.UpgradeFile(path);
+                if (document.Targets.Count == 0 && document.MasterNode == null)
+                    throw new EvolutionException($"seed {path}: it is not a shader graph with a master stack (a sub-graph?)");
+                var errors = validator.Validate(document).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
+                if (errors.Count > 0)
+                    throw new EvolutionException($"seed {path} is not a valid shader graph, so its offspring could not be: {string.Join("; ", errors.Take(5))}");
+                return document;
+            }
+            catch (ShaderGraphFormatException e)
+            {
+                throw new EvolutionException($"seed {e.Message}", e);
+            }
+        }
+
+        /// <summary><paramref name="path"/> relative to <paramref name="folder"/>, with forward slashes: the same on every machine.</summary>
+        private static string Relative(string folder, string path) =>
+            Path.GetRelativePath(folder, Path.GetFullPath(path)).Replace('\\', '/');
+    }
+}

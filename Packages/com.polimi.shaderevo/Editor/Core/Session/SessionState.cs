@@ -1,0 +1,31 @@
+#nullable enable
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Evolution;
+
+namespace Polimi.ShaderEvo.Core.Session
+{
+    /// <summary>Everything a session folder's population file holds.</summary>
+    public sealed class SessionState
+    {
+        /// <summary>Bundles a session's state.</summary>
+        public SessionState(EvolutionSettings settings, SessionRandom random, Population population, List<UndoSnapshot> undo)
+        {
+            Settings = settings;
+            Random = random;
+            Population = population;
+            Undo = undo;
+        }
+
+        /// <summary>The session's settings.</summary>
+        public EvolutionSettings Settings { get; set; }
+
+        /// <summary>The one random generator, at its current state.</summary>
+        public SessionRandom Random { get; }
+
+        /// <summary>The members and every record.</summary>
+        public Population Population { get; }
+
+        /// <summary>Snapshots for undo, oldest first.</summary>
+        public List<UndoSnapshot> Undo { get; }
+    }
+}

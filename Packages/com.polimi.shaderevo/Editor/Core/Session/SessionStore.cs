@@ -1,0 +1,191 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using System.Text;
+using System.Text.RegularExpressions;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Graph;
+
+namespace Polimi.ShaderEvo.Core.Session
+{
+    /// <summary>
+    /// A session folder on disk: <c>population.json</c>, one <c>.shadergraph</c> per member in
+    /// <c>population/</c>, and the files of removed individuals in <c>.history/</c> (kept for undo;
+    /// Unity ignores dot folders, so they are never imported). Every write is atomic, and an action
+    /// is committed by the one write of <c>population.json</c>: what comes before it only adds
+    /// files, what comes after only tidies, so a crash at any point leaves the previous or the
+    /// next state, which <see cref="Read"/> completes.
+    /// </summary>
+    internal sealed class SessionStore
+    {
+        /// <summary>The population file's name.</summary>
+        public const string PopulationFileName = "population.json";
+
+        private static readonly Regex IndividualFile = new Regex(@"^individual-(\d+)\.shadergraph$", RegexOptions.CultureInvariant);
+
+        public SessionStore(string folder)
+        {
+            Folder = Path.GetFullPath(folder);
+            LivingFolder = Path.Combine(Folder, "population");
+            HistoryFolder = Path.Combine(Folder, ".history");
+        }
+
+        public string Folder { get; }
+
+        public string LivingFolder { get; }
+
+        public string HistoryFolder { get; }
+
+        public string PopulationFile => Path.Combine(Folder, PopulationFileName);
+
+        /// <summary>Called before every change on disk, with what it is about to do (tests interrupt sessions here).</summary>
+        internal Action<string>? BeforeChange { get; set; }
+
+        public static string FileName(int id) => $"individual-{id:D4}.shadergraph";
+
+        public string LivingPath(int id) => Path.Combine(LivingFolder, FileName(id));
+
+        public string HistoryPath(int id) => Path.Combine(HistoryFolder, FileName(id));
+
+        /// <summary>Commits <paramref name="state"/>.</summary>
+        public void WriteState(SessionState state)
+        {
+            Change("write " + PopulationFileName);
+            AtomicFile.WriteAllBytes(PopulationFile, new UTF8Encoding(false).GetBytes(SessionFile.Write(state)));
+        }
+
+        /// <summary>Writes a member's graph (before the commit that makes it a member).</summary>
+        public void WriteIndividual(Individual individual)
+        {
+            Directory.CreateDirectory(LivingFolder);
+            Change("write " + FileName(individual.Id));
+            AtomicFile.WriteAllBytes(LivingPath(individual.Id), individual.Document!.ToBytes());
+        }
+
+        /// <summary>Moves a removed individual's file (and Unity's .meta beside it) into the history folder.</summary>
+        public void Retire(int id)
+        {
+            Directory.CreateDirectory(HistoryFolder);
+            if (File.Exists(HistoryPath(id))) DeleteWithMeta(LivingPath(id));
+            else MoveWithMeta(LivingPath(id), HistoryPath(id));
+        }
+
+        /// <summary>Copies a removed individual's file back among the members (before the commit of an undo).</summary>
+        public void Restore(int id)
+        {
+            Directory.CreateDirectory(LivingFolder);
+            Change("restore " + FileName(id));
+            AtomicFile.WriteAllBytes(LivingPath(id), File.ReadAllBytes(HistoryPath(id)));
+            if (File.Exists(HistoryPath(id) + ".meta") && !File.Exists(LivingPath(id) + ".meta"))
+                AtomicFile.WriteAllBytes(LivingPath(id) + ".meta", File.ReadAllBytes(HistoryPath(id) + ".meta"));
+        }
+
+        /// <summary>Deletes every file of an individual that no longer exists (undone offspring).</summary>
+        public void Forget(int id)
+        {
+            DeleteWithMeta(LivingPath(id));
+            DeleteWithMeta(HistoryPath(id));
+        }
+
+        /// <summary>Deletes the history copy of a restored member.</summary>
+        public void DropHistoryCopy(int id) => DeleteWithMeta(HistoryPath(id));
+
+        /// <summary>Reads the session, finishes any interrupted action's tidying, and loads the members' graphs.</summary>
+        public SessionState Read()
+        {
+            if (!Directory.Exists(Folder)) throw new EvolutionException($"{Folder}: no such session folder");
+            if (!File.Exists(PopulationFile))
+                throw new EvolutionException($"{Folder} is not a ShaderEvo session: it has no {PopulationFileName} (make one with shaderevo init)");
+            string text;
+            try
+            {
+                text = File.ReadAllText(PopulationFile, Encoding.UTF8);
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                throw new EvolutionException($"{PopulationFile}: cannot be read: {e.Message}", e);
+            }
+            var state = SessionFile.Read(text, PopulationFile);
+            Tidy(state);
+            foreach (var member in state.Population.Members)
+            {
+                try
+                {
+                    member.Document = GraphDocument.Load(LivingPath(member.Id));
+                }
+                catch (ShaderGraphFormatException e)
+                {
+                    throw new EvolutionException($"the session in {Folder} is damaged: {e.Message}", e);
+                }
+            }
+            return state;
+        }
+
+        /// <summary>
+        /// Makes the folders agree with the committed state: members' files in place (copied back from
+        /// the history after an interrupted undo), removed individuals' files in the history,
+        /// uncommitted or undone individuals' files and stray temporary files gone. Touches only
+        /// files named as ShaderEvo names them.
+        /// </summary>
+        private void Tidy(SessionState state)
+        {
+            var population = state.Population;
+            var members = new HashSet<int>(population.Members.Select(m => m.Id));
+            foreach (var (id, path) in Individuals(LivingFolder))
+            {
+                if (members.Contains(id)) continue;
+                if (population.Record(id) == null) DeleteWithMeta(path);
+                else Retire(id);
+            }
+            foreach (var (id, path) in Individuals(HistoryFolder))
+                if (population.Record(id) == null || (members.Contains(id) && File.Exists(LivingPath(id)))) DeleteWithMeta(path);
+            foreach (var id in members)
+            {
+                if (File.Exists(LivingPath(id))) continue;
+                if (File.Exists(HistoryPath(id)))
+                {
+                    Restore(id);
+                    DropHistoryCopy(id);
+                }
+                else throw new EvolutionException($"the session in {Folder} is damaged: the graph of member #{id} ({LivingPath(id)}) is missing");
+            }
+            foreach (var folder in new[] { Folder, LivingFolder, HistoryFolder })
+                if (Directory.Exists(folder))
+                    foreach (var temp in Directory.GetFiles(folder, ".*.tmp"))
+                    {
+                        Change("delete " + Path.GetFileName(temp));
+                        File.Delete(temp);
+                    }
+        }
+
+        private static IEnumerable<(int Id, string Path)> Individuals(string folder)
+        {
+            if (!Directory.Exists(folder)) yield break;
+            foreach (var path in Directory.GetFiles(folder).OrderBy(p => p, StringComparer.Ordinal))
+            {
+                var match = IndividualFile.Match(Path.GetFileName(path));
+                if (match.Success && int.TryParse(match.Groups[1].Value, out int id)) yield return (id, path);
+            }
+        }
+
+        private void MoveWithMeta(string from, string to)
+        {
+            if (!File.Exists(from)) return;
+            Change($"move {Path.GetFileName(from)}");
+            File.Move(from, to);
+            if (File.Exists(from + ".meta") && !File.Exists(to + ".meta")) File.Move(from + ".meta", to + ".meta");
+        }
+
+        private void DeleteWithMeta(string path)
+        {
+            if (!File.Exists(path) && !File.Exists(path + ".meta")) return;
+            Change("delete " + Path.GetFileName(path));
+            if (File.Exists(path)) File.Delete(path);
+            if (File.Exists(path + ".meta")) File.Delete(path + ".meta");
+        }
+
+        private void Change(string what) => BeforeChange?.Invoke(what);
+    }
+}

@@ -1,0 +1,86 @@
+#nullable enable
+using System.IO;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Session;
+using Polimi.ShaderEvo.Core.Tests.Support;
+
+namespace Polimi.ShaderEvo.Core.Tests.Session
+{
+    /// <summary>A damaged population file or session folder gives a located error, never a crash.</summary>
+    [TestFixture]
+    public sealed class SessionFileTests
+    {
+        private static string MakeSession(TempFolder temp)
+        {
+            var session = EvolutionSession.Create(temp["session"], new EvolutionSettings { PopulationSize = 4, RngSeed = 2 }, new[] { Corpus.SeedGraph });
+            session.Breed();
+            return session.Folder;
+        }
+
+        private static string Damage(string folder, string from, string to)
+        {
+            string path = Path.Combine(folder, SessionStore.PopulationFileName);
+            string text = File.ReadAllText(path);
+            Assert.That(text, Does.Contain(from), "the damage applies");
+            File.WriteAllText(path, text.Replace(from, to));
+            return Assert.Throws<EvolutionException>(() => EvolutionSession.Open(folder))!.Message;
+        }
+
+        [TestCase("\"step\": 1,", "\"step\": 1", "population.json:", "expected ',' or '}'")]
+        [TestCase("\"version\": 1,", "\"version\": 7,", "version: expected 1", "found 7")]
+        [TestCase("\"strength\": \"medium\"", "\"strength\": \"huge\"", "settings.strength: expected low, medium or high", "huge")]
+        [TestCase("\"rng\": \"", "\"rng\": \"zz", "rng: expected 64 hexadecimal digits", "")]
+        [TestCase("\"populationSize\": 4", "\"populationSize\": 2", "settings: population size must be at least", "")]
+        [TestCase("\"members\": [\n        ", "\"members\": [\n        999,\n        ", "members[0]: expected the id of a recorded individual, found 999", "")]
+        [TestCase("\"born\": 0,", "\"born\": \"zero\",", "individuals[0].born: expected an integer, found a string", "")]
+        public void DamagedPopulationFilesAreLocatedErrors(string from, string to, string expected, string alsoExpected)
+        {
+            using var temp = new TempFolder("damaged");
+            string message = Damage(MakeSession(temp), from, to);
+            Assert.That(message, Does.Contain("population.json"));
+            Assert.That(message, Does.Contain(expected));
+            Assert.That(message, Does.Contain(alsoExpected));
+        }
+
+        [Test]
+        public void LocatedErrorsGiveLineAndColumn()
+        {
+            using var temp = new TempFolder("damaged");
+            string message = Damage(MakeSession(temp), "\"ups\": 0,", "\"ups\": true,");
+            Assert.That(message, Does.Match(@"population\.json:\d+:\d+: individuals\[0\]\.ups: expected an integer, found true"));
+        }
+
+        [Test]
+        public void AMissingMemberFileIsADamagedSession()
+        {
+            using var temp = new TempFolder("damaged");
+            string folder = MakeSession(temp);
+            var session = EvolutionSession.Open(folder);
+            File.Delete(session.FileOf(session.Members[1].Id));
+            var e = Assert.Throws<EvolutionException>(() => EvolutionSession.Open(folder))!;
+            Assert.That(e.Message, Does.Contain($"the graph of member #{session.Members[1].Id}").And.Contain("is missing"));
+        }
+
+        [Test]
+        public void ABrokenMemberGraphNamesTheFile()
+        {
+            using var temp = new TempFolder("damaged");
+            string folder = MakeSession(temp);
+            var session = EvolutionSession.Open(folder);
+            File.WriteAllText(session.FileOf(session.Members[0].Id), "{ \"m_SGVersion\": ");
+            var e = Assert.Throws<EvolutionException>(() => EvolutionSession.Open(folder))!;
+            Assert.That(e.Message, Does.Contain("damaged").And.Contain(SessionStore.FileName(session.Members[0].Id)));
+        }
+
+        [Test]
+        public void TheFileReadsBackToTheSameText()
+        {
+            using var temp = new TempFolder("session");
+            string folder = MakeSession(temp);
+            string path = Path.Combine(folder, SessionStore.PopulationFileName);
+            string text = File.ReadAllText(path);
+            Assert.That(SessionFile.Write(SessionFile.Read(text, path)), Is.EqualTo(text));
+        }
+    }
+}

@@ -1,0 +1,67 @@
+using System;
+using System.CommandLine;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Json;
+using Polimi.ShaderEvo.Core.Session;
+
+namespace Polimi.ShaderEvo.Cli
+{
+    /// <summary><c>shaderevo breed DIR [--parents A,B] [settings overrides] [--json]</c>: one steady-state step.</summary>
+    internal static class BreedCommand
+    {
+        public static Command Create()
+        {
+            var folder = ListCommand.SessionFolder();
+            var parents = new Option<string?>("--parents") { Description = "Two member ids, A,B (default: tournament selection on the scores)" };
+            var json = new Option<bool>("--json") { Description = "Print the step as JSON" };
+            var options = new SessionOptions();
+            var command = new Command("breed", "One step: crossover and mutation of two parents; the offspring replace random members that are neither saved nor parents.")
+                { folder, parents };
+            foreach (var option in options.StepOptions) command.Options.Add(option);
+            command.Options.Add(json);
+            command.SetAction(result => SessionOptions.Guard(() =>
+            {
+                var session = EvolutionSession.Open(result.GetValue(folder)!);
+                int[]? chosen = null;
+                if (result.GetValue(parents) is string text)
+                {
+                    var parts = text.Split(',');
+                    if (parts.Length != 2) throw new EvolutionException($"--parents takes two ids, A,B (got '{text}')");
+                    chosen = parts.Select(p => SessionOptions.ParseId(p.Trim())).ToArray();
+                }
+                var outcome = session.Breed(chosen, settings => options.Apply(result, settings));
+                if (result.GetValue(json))
+                {
+                    var added = new JsonArray();
+                    foreach (var id in outcome.Added)
+                    {
+                        var operations = new JsonArray();
+                        foreach (var line in session.Member(id).Operations) operations.Add(new JsonString(line));
+                        added.Add(new JsonObject().Set("id", JsonNumber.FromInteger(id)).Set("file", new JsonString(session.FileOf(id))).Set("operations", operations));
+                    }
+                    var removed = new JsonArray();
+                    foreach (var id in outcome.Removed) removed.Add(JsonNumber.FromInteger(id));
+                    var parentList = new JsonArray();
+                    foreach (var id in outcome.Parents) parentList.Add(JsonNumber.FromInteger(id));
+                    Console.WriteLine(JsonPrinter.Print(new JsonObject()
+                        .Set("step", JsonNumber.FromInteger(outcome.Step))
+                        .Set("parents", parentList)
+                        .Set("selection", new JsonString(outcome.ChosenByUser ? "user" : "tournament"))
+                        .Set("added", added)
+                        .Set("removed", removed), 0, "\n"));
+                    return 0;
+                }
+                Console.WriteLine($"step {outcome.Step}: parents #{outcome.Parents[0]} and #{outcome.Parents[1]} ({(outcome.ChosenByUser ? "chosen" : "tournament")})");
+                foreach (var id in outcome.Added)
+                {
+                    Console.WriteLine($"added #{id}: {session.FileOf(id)}");
+                    foreach (var line in session.Member(id).Operations) Console.WriteLine("  " + line);
+                }
+                Console.WriteLine("removed " + string.Join(", ", outcome.Removed.Select(id => "#" + id)));
+                return 0;
+            }));
+            return command;
+        }
+    }
+}

@@ -1,0 +1,45 @@
+using System;
+using System.CommandLine;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Session;
+
+namespace Polimi.ShaderEvo.Cli
+{
+    /// <summary><c>shaderevo init DIR (--seed FILE... | --random [--unlit] [--target P]) [settings]</c>: starts a session.</summary>
+    internal static class InitCommand
+    {
+        public static Command Create()
+        {
+            var folder = new Argument<string>("DIR") { Description = "The session folder to create (new or empty)" };
+            var seeds = new Option<string[]>("--seed") { Description = "Seed .shadergraph files (only read; legacy graphs are upgraded in memory)", AllowMultipleArgumentsPerToken = true };
+            var random = new Option<bool>("--random") { Description = "Start from random graphs instead of seeds" };
+            var unlit = new Option<bool>("--unlit") { Description = "With --random: unlit graphs (default lit)" };
+            var target = new Option<string>("--target") { Description = "With --random: urp (default), hdrp or builtin", DefaultValueFactory = _ => "urp" };
+            target.AcceptOnlyFromAmong("urp", "hdrp", "builtin");
+            var options = new SessionOptions();
+            var command = new Command("init", "Start an evolution session in a folder, from seed graphs or at random.") { folder, seeds, random, unlit, target };
+            foreach (var option in options.All) command.Options.Add(option);
+            command.SetAction(result => SessionOptions.Guard(() =>
+            {
+                var chosenSeeds = result.GetValue(seeds) ?? Array.Empty<string>();
+                bool isRandom = result.GetValue(random);
+                if (isRandom == (chosenSeeds.Length > 0)) throw new EvolutionException("give either --seed FILE... or --random");
+                if (!isRandom && (result.GetValue(unlit) || result.GetResult(target) is { Implicit: false }))
+                    throw new EvolutionException("--unlit and --target only apply to --random");
+                var settings = new EvolutionSettings
+                {
+                    Start = isRandom ? StartMode.Random : StartMode.Seeded,
+                    Lit = !result.GetValue(unlit),
+                    Pipeline = result.GetValue(target) switch { "hdrp" => RenderPipeline.HighDefinition, "builtin" => RenderPipeline.BuiltIn, _ => RenderPipeline.Universal },
+                };
+                options.Apply(result, settings);
+                var session = EvolutionSession.Create(result.GetValue(folder)!, settings, chosenSeeds);
+                Console.WriteLine($"{session.Folder}: {session.Members.Count} individuals");
+                ListCommand.PrintTable(session);
+                return 0;
+            }));
+            return command;
+        }
+    }
+}

@@ -1,0 +1,84 @@
+using System;
+using System.Collections.Generic;
+using System.CommandLine;
+using System.IO;
+using Polimi.ShaderEvo.Core;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Operators;
+
+namespace Polimi.ShaderEvo.Cli
+{
+    /// <summary>
+    /// The evolution settings as options, shared by <c>init</c> (where they set the session's settings)
+    /// and <c>breed</c> (where they override them for one step); an option not given changes nothing.
+    /// </summary>
+    internal sealed class SessionOptions
+    {
+        public Option<int?> Population { get; } = new Option<int?>("--population") { Description = "Population size (default 12)" };
+        public Option<int?> Rng { get; } = new Option<int?>("--rng") { Description = "Seed of the session's random generator (default 1)" };
+        public Option<string?> Strength { get; } = new Option<string?>("--strength") { Description = "Mutation strength: low, medium (default) or high" };
+        public Option<int?> Mutations { get; } = new Option<int?>("--mutations") { Description = "Mutations per offspring (default 2)" };
+        public Option<int?> Offspring { get; } = new Option<int?>("--offspring") { Description = "Offspring per step (default 2)" };
+        public Option<double?> Expand { get; } = new Option<double?>("--expand") { Description = "Graph expansion on, with this probability (0 to 1; default on at 0.5)" };
+        public Option<bool> NoExpand { get; } = new Option<bool>("--no-expand") { Description = "Graph expansion off" };
+        public Option<int?> Tournament { get; } = new Option<int?>("--tournament") { Description = "Tournament size (default 3)" };
+
+        public SessionOptions() => Strength.AcceptOnlyFromAmong("low", "medium", "high");
+
+        /// <summary>The options a step may override (all but the population size and the seed).</summary>
+        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament };
+
+        /// <summary>Every option, for <c>init</c>.</summary>
+        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament };
+
+        /// <summary>Applies the options given in <paramref name="result"/> to <paramref name="settings"/>.</summary>
+        public void Apply(ParseResult result, EvolutionSettings settings)
+        {
+            if (result.GetValue(NoExpand) && result.GetValue(Expand) != null) throw new EvolutionException("give --expand P or --no-expand, not both");
+            if (result.GetValue(Population) is int population) settings.PopulationSize = population;
+            if (result.GetValue(Rng) is int rng) settings.RngSeed = rng;
+            if (result.GetValue(Strength) is string strength)
+                settings.Strength = strength == "low" ? MutationStrength.Low : strength == "high" ? MutationStrength.High : MutationStrength.Medium;
+            if (result.GetValue(Mutations) is int mutations) settings.MutationsPerOffspring = mutations;
+            if (result.GetValue(Offspring) is int offspring) settings.OffspringPerStep = offspring;
+            if (result.GetValue(Expand) is double probability)
+            {
+                settings.Expansion = true;
+                settings.ExpansionProbability = probability;
+            }
+            if (result.GetValue(NoExpand)) settings.Expansion = false;
+            if (result.GetValue(Tournament) is int tournament) settings.TournamentSize = tournament;
+        }
+
+        /// <summary>An id as the user typed it (<c>7</c> or <c>#7</c>).</summary>
+        public static int ParseId(string text)
+        {
+            string digits = text.StartsWith("#", StringComparison.Ordinal) ? text.Substring(1) : text;
+            if (!int.TryParse(digits, System.Globalization.NumberStyles.None, System.Globalization.CultureInfo.InvariantCulture, out int id) || id < 1)
+                throw new EvolutionException($"'{text}' is not an individual id (ids are whole numbers from 1, as shaderevo list shows them)");
+            return id;
+        }
+
+        /// <summary>Runs a command body, turning every expected failure into one "error:" line and exit code 1.</summary>
+        public static int Guard(Func<int> body)
+        {
+            try
+            {
+                return body();
+            }
+            catch (EvolutionException e)
+            {
+                Console.Error.WriteLine("error: " + e.Message);
+            }
+            catch (ShaderGraphFormatException e)
+            {
+                Console.Error.WriteLine("error: " + e.Message);
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                Console.Error.WriteLine("error: " + e.Message);
+            }
+            return 1;
+        }
+    }
+}
