@@ -1,0 +1,182 @@
+using System;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Json;
+using Polimi.ShaderEvo.Core.Session;
+using Polimi.ShaderEvo.Core.Tests.Support;
+
+namespace Polimi.ShaderEvo.Cli.Tests
+{
+    /// <summary><c>init</c>, <c>list</c>, <c>rate</c>, <c>breed</c>, <c>save</c>, <c>undo</c>, <c>lineage</c> and <c>demo</c>, as a user runs them.</summary>
+    [TestFixture]
+    public sealed class SessionCommandTests
+    {
+        private string folder = "";
+
+        private string Session => Path.Combine(folder, "session");
+
+        [SetUp]
+        public void MakeFolder()
+        {
+            folder = Path.Combine(Path.GetTempPath(), "shaderevo-session-cli-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(folder);
+        }
+
+        [TearDown]
+        public void RemoveFolder() => Directory.Delete(folder, true);
+
+        private static (int Exit, string Out, string Error) Ok(params string[] args)
+        {
+            var result = CliRunner.Run(args);
+            Assert.That(result.Exit, Is.EqualTo(0), $"shaderevo {string.Join(" ", args)}: {result.Error}");
+            return result;
+        }
+
+        private static string Fails(params string[] args)
+        {
+            var (exit, output, error) = CliRunner.Run(args);
+            Assert.That(exit, Is.Not.EqualTo(0), $"shaderevo {string.Join(" ", args)} should fail: {output}");
+            return error;
+        }
+
+        private void Init(params string[] more) => Ok(new[] { "init", Session, "--seed", Corpus.SeedGraph, "--population", "6", "--rng", "4" }.Concat(more).ToArray());
+
+        [Test]
+        public void ASessionFromTheCommandLine()
+        {
+            Init("--strength", "high", "--tournament", "2");
+            var list = JsonParse(Ok("list", Session, "--json").Out);
+            var individuals = (JsonArray)list["individuals"]!;
+            Assert.That(individuals.Count, Is.EqualTo(6));
+            foreach (var member in individuals.Items.Cast<JsonObject>())
+                foreach (var key in new[] { "id", "file", "score", "saved", "parents", "born", "operations" })
+                    Assert.That(member[key], Is.Not.Null, key);
+            Assert.That(((JsonObject)list["settings"]!)["strength"]!.ToString(), Is.EqualTo("\"high\""));
+
+            Assert.That(Ok("rate", Session, "2", "up").Out.Trim(), Is.EqualTo("#2: score 1"));
+            Ok("rate", Session, "#2", "up");
+            Ok("rate", Session, "3", "down");
+            var step = JsonParse(Ok("breed", Session, "--parents", "2,3", "--json").Out);
+            Assert.That(step["selection"]!.ToString(), Is.EqualTo("\"user\""));
+            Assert.That(((JsonArray)step["added"]!).Count, Is.EqualTo(2));
+            var removed = ((JsonArray)step["removed"]!).Items.Select(x => x.ToString()).ToList();
+            Assert.That(removed, Does.Not.Contain("2").And.Not.Contain("3"));
+
+            var text = Ok("breed", Session, "--offspring", "1", "--mutations", "3", "--no-expand").Out;
+            Assert.That(text, Does.StartWith("step 2: parents #"));
+            Assert.That(text, Does.Contain("(tournament)").And.Contain("added #9"));
+            Assert.That(JsonParse(Ok("list", Session, "--json").Out)["individuals"] is JsonArray after && after.Count == 6, Is.True, "the size stays");
+            Assert.That(((JsonObject)JsonParse(Ok("list", Session, "--json").Out)["settings"]!)["offspringPerStep"]!.ToString(), Is.EqualTo("2"), "overrides are for one step");
+
+            string saved = Ok("save", Session, "9", "--to", Path.Combine(folder, "Assets")).Out;
+            Assert.That(saved, Does.Contain("ShaderEvo 0009.shadergraph"));
+            Assert.That(CliRunner.LastLine(Ok("check", Path.Combine(folder, "Assets")).Out), Is.EqualTo("check: 1 files, 1 valid, 0 invalid, 0 unreadable"));
+
+            Assert.That(Fails("undo", Session), Does.Contain("cannot undo step 2").And.Contain("saved elite"));
+            Ok("breed", Session);
+            Assert.That(Ok("undo", Session).Out, Does.StartWith("undid step 3"));
+
+            string lineage = Ok("lineage", Session, "9").Out;
+            Assert.That(lineage, Does.StartWith("#9 (born in step 2, score 0, saved)"));
+            Assert.That(lineage, Does.Contain("crossover of #").And.Contain("#1 (born in step 0"));
+            Assert.That(Ok("list", Session).Out, Does.Contain("population/individual-0009.shadergraph"));
+            Assert.That(CliRunner.LastLine(Ok("check", Path.Combine(Session, "population")).Out), Is.EqualTo("check: 6 files, 6 valid, 0 invalid, 0 unreadable"));
+        }
+
+        [Test]
+        public void ARandomStart()
+        {
+            Ok("init", Session, "--random", "--unlit", "--target", "builtin", "--population", "4");
+            var individuals = (JsonArray)JsonParse(Ok("list", Session, "--json").Out)["individuals"]!;
+            Assert.That(individuals.Items.Cast<JsonObject>().All(i => i["operations"]!.ToString().Contains("random unlit Built-in graph")), Is.True);
+        }
+
+        [Test]
+        public void EveryErrorIsAClearMessageAndANonZeroExit()
+        {
+            string none = Path.Combine(folder, "none");
+            Assert.That(Fails("list", none), Does.Contain("no such session folder"));
+            Assert.That(Fails("init", Session), Does.Contain("give either --seed FILE... or --random"));
+            Assert.That(Fails("init", Session, "--random", "--seed", Corpus.SeedGraph), Does.Contain("give either"));
+            Assert.That(Fails("init", Session, "--seed", Path.Combine(folder, "missing.shadergraph")), Does.Contain("no such file"));
+            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--unlit"), Does.Contain("only apply to --random"));
+            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--population", "2"), Does.Contain("population size must be at least"));
+            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--expand", "1.5"), Does.Contain("expansion probability must be between 0 and 1"));
+            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--expand", "0.5", "--no-expand"), Does.Contain("not both"));
+            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--strength", "huge"), Does.Contain("huge"));
+            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--tournament", "0"), Does.Contain("tournament size must be between 1 and"));
+            Assert.That(Directory.Exists(Session), Is.False, "no refused init leaves a folder");
+
+            Init();
+            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph), Does.Contain("already holds files"));
+            Assert.That(Fails("rate", Session, "42", "up"), Does.Contain("no individual #42"));
+            Assert.That(Fails("rate", Session, "x", "up"), Does.Contain("'x' is not an individual id"));
+            Assert.That(Fails("rate", Session, "2", "sideways"), Does.Contain("sideways"));
+            Assert.That(Fails("breed", Session, "--parents", "2"), Does.Contain("--parents takes two ids"));
+            Assert.That(Fails("breed", Session, "--parents", "2,2"), Does.Contain("two different parents"));
+            Assert.That(Fails("breed", Session, "--parents", "2,77"), Does.Contain("#77 is not in the population"));
+            Assert.That(Fails("breed", Session, "--offspring", "5"), Does.Contain("population size must be at least offspring per step + 2"));
+            Assert.That(Fails("save", Session, "42", "--to", folder), Does.Contain("no individual #42"));
+            Assert.That(Fails("save", Session, "2"), Does.Contain("--to"));
+            File.WriteAllText(Path.Combine(folder, "a-file"), "x");
+            Assert.That(Fails("save", Session, "2", "--to", Path.Combine(folder, "a-file")), Does.Contain("is a file"));
+            Assert.That(Fails("undo", Session), Does.Contain("nothing to undo"));
+            Assert.That(Fails("lineage", Session, "42"), Does.Contain("no individual #42"));
+            Assert.That(Fails("list", folder), Does.Contain("has no population.json"));
+            File.WriteAllText(Path.Combine(Session, "population.json"), "{ \"format\": ");
+            Assert.That(Fails("list", Session), Does.Contain("population.json").And.Contain("damaged"));
+        }
+
+        [Test]
+        public void TheDemoRunsAndSaysWhereTheResultsAre()
+        {
+            string output = Path.Combine(folder, "demo");
+            var (exit, text, error) = CliRunner.Run("demo", "--out", output);
+            Assert.That(exit, Is.EqualTo(0), error);
+            Assert.That(text, Does.Contain("step 12:").And.Contain("undo: step 10 taken back").And.Contain("saved #"));
+            Assert.That(text, Does.Contain("session: " + Path.Combine(output, "session")));
+            var session = EvolutionSession.Open(Path.Combine(output, "session"));
+            Assert.That(session.Step, Is.EqualTo(12));
+            Assert.That(session.Members.Count, Is.EqualTo(8));
+            Assert.That(Directory.GetFiles(Path.Combine(output, "Assets", "ShaderEvo Elites")).Length, Is.EqualTo(1));
+            Assert.That(Fails("demo", "--out", output), Does.Contain("already holds files"));
+        }
+
+        [Test]
+        public void KillingABreedNeverDamagesTheSession()
+        {
+            Init("--mutations", "8");
+            var members = EvolutionSession.Open(Session).Members.Select(m => m.Id).ToList();
+            string cli = typeof(Program).Assembly.Location;
+            int records = 6, killed = 0;
+            // Kills at spread-out moments of a breed (process start, breeding, writing); whatever the
+            // moment, the session opens with its earlier individuals and a full population.
+            foreach (int delay in new[] { 0, 150, 300, 450, 600, 750, 900, 1200 })
+            {
+                var start = new ProcessStartInfo("dotnet") { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+                foreach (var arg in new[] { cli, "breed", Session }) start.ArgumentList.Add(arg);
+                using var process = Process.Start(start)!;
+                if (!process.WaitForExit(delay))
+                {
+                    process.Kill(true);
+                    killed++;
+                }
+                process.WaitForExit(60000);
+                var session = EvolutionSession.Open(Session);
+                Assert.That(session.Members.Count, Is.EqualTo(6), $"after a kill at {delay} ms");
+                Assert.That(session.Records.Count, Is.GreaterThanOrEqualTo(records), "no individual is lost");
+                records = session.Records.Count;
+                foreach (var member in session.Members) Assert.That(File.Exists(session.FileOf(member.Id)), Is.True);
+            }
+            Assert.That(CliRunner.LastLine(Ok("check", Path.Combine(Session, "population")).Out), Is.EqualTo("check: 6 files, 6 valid, 0 invalid, 0 unreadable"));
+            Assert.That(killed, Is.GreaterThan(0), "some breeds were killed");
+            Assert.That(records, Is.GreaterThan(6), "some breeds finished");
+            Assert.That(members, Is.Not.Empty);
+        }
+
+        private static JsonObject JsonParse(string text) =>
+            (JsonObject)JsonParser.ParseValue(new JsonSource(text, "output"), 0, text.Length, "the command's JSON");
+    }
+}
