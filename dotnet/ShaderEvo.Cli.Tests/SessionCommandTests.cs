@@ -172,7 +172,9 @@ namespace Polimi.ShaderEvo.Cli.Tests
             }
             Assert.That(CliRunner.LastLine(Ok("check", Path.Combine(Session, "population")).Out), Is.EqualTo("check: 6 files, 6 valid, 0 invalid, 0 unreadable"));
             Assert.That(killed, Is.GreaterThan(0), "some breeds were killed");
-            Assert.That(records, Is.GreaterThan(6), "some breeds finished");
+            // However many of them finished (that depends on the machine's speed), the session goes on.
+            Ok("breed", Session);
+            Assert.That(EvolutionSession.Open(Session).Records.Count, Is.EqualTo(records + 2));
             Assert.That(members, Is.Not.Empty);
         }
 
