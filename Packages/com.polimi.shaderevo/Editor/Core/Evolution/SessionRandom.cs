@@ -70,7 +70,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
         public override double NextDouble() => Sample();
 
         /// <inheritdoc />
-        public override int Next() => (int)(NextUInt64() >> 33);
+        public override int Next() => Next(int.MaxValue);
 
         /// <inheritdoc />
         public override int Next(int maxValue)

@@ -20,6 +20,7 @@ namespace Polimi.ShaderEvo.Core.Session
     {
         private readonly NodeCatalog catalog;
         private SessionState state;
+        private bool broken;
 
         private EvolutionSession(SessionStore store, SessionState state, NodeCatalog catalog)
         {
@@ -56,7 +57,7 @@ namespace Polimi.ShaderEvo.Core.Session
         public static EvolutionSession Create(string folder, EvolutionSettings settings, IReadOnlyList<string> seedFiles, NodeCatalog? catalog = null)
         {
             catalog ??= NodeCatalog.Default;
-            string full = Path.GetFullPath(folder);
+            string full = SessionStore.FullFolderPath(folder);
             if (File.Exists(full)) throw new EvolutionException($"{full} is a file; a session needs a folder of its own");
             if (Directory.Exists(full) && Directory.EnumerateFileSystemEntries(full).Any())
                 throw new EvolutionException($"{full} already holds files; a session needs a new or empty folder");
@@ -73,8 +74,9 @@ namespace Polimi.ShaderEvo.Core.Session
             var newState = new SessionState(settings.Clone(), random, population, new List<UndoSnapshot>());
 
             // Built beside the target and renamed into place: an interrupted start leaves no half session.
-            string parent = Path.GetDirectoryName(full) ?? ".";
+            string parent = Path.GetDirectoryName(full) ?? throw new EvolutionException($"{full}: a session cannot be a drive's root");
             Directory.CreateDirectory(parent);
+            bool hadEmptyFolder = Directory.Exists(full);
             string building = Path.Combine(parent, "." + Path.GetFileName(full) + "." + Guid.NewGuid().ToString("N").Substring(0, 8) + ".tmp");
             try
             {
@@ -87,6 +89,7 @@ namespace Polimi.ShaderEvo.Core.Session
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
             {
                 if (Directory.Exists(building)) Directory.Delete(building, true);
+                if (hadEmptyFolder && !Directory.Exists(full)) Directory.CreateDirectory(full);
                 throw new EvolutionException($"cannot create the session in {full}: {e.Message}", e);
             }
             return Open(full, catalog);
@@ -144,25 +147,30 @@ namespace Polimi.ShaderEvo.Core.Session
         /// </summary>
         public StepOutcome Breed(IReadOnlyList<int>? parents = null, Action<EvolutionSettings>? overrides = null)
         {
+            RequireUsable();
             var settings = state.Settings.Clone();
             overrides?.Invoke(settings);
             var population = state.Population;
             var snapshot = new UndoSnapshot(population.Step + 1, population.Members.Select(m => m.Id).ToList(),
                 population.Members.ToDictionary(m => m.Id, m => (m.Ups, m.Downs)));
+            StepOutcome outcome;
             try
             {
-                var outcome = new Breeder(catalog).Step(population, settings, parents, state.Random);
+                outcome = new Breeder(catalog).Step(population, settings, parents, state.Random);
                 state.Undo.Add(snapshot);
                 foreach (var id in outcome.Added) Store.WriteIndividual(population.Member(id)!);
                 Store.WriteState(state);
-                foreach (var id in outcome.Removed) Store.Retire(id);
-                return outcome;
             }
             catch
             {
-                state = Read(Store);
+                Recover();
                 throw;
             }
+            Tidy(() =>
+            {
+                foreach (var id in outcome.Removed) Store.Retire(id);
+            });
+            return outcome;
         }
 
         /// <summary>
@@ -172,6 +180,7 @@ namespace Polimi.ShaderEvo.Core.Session
         /// </summary>
         public StepOutcome Undo()
         {
+            RequireUsable();
             if (state.Undo.Count == 0) throw new EvolutionException("nothing to undo: no step has been taken (or every step has been undone)");
             var snapshot = state.Undo[state.Undo.Count - 1];
             var population = state.Population;
@@ -184,22 +193,25 @@ namespace Polimi.ShaderEvo.Core.Session
             try
             {
                 foreach (var id in restored) Store.Restore(id);
+                foreach (var id in restored) population.Record(id)!.Document = GraphDocument.Load(Store.LivingPath(id));
                 population.SetMembers(snapshot.Members);
                 foreach (var member in population.Members) (member.Ups, member.Downs) = snapshot.Votes[member.Id];
                 foreach (var id in offspring) population.Forget(id);
                 population.Step = snapshot.Step - 1;
                 state.Undo.RemoveAt(state.Undo.Count - 1);
                 Store.WriteState(state);
-                foreach (var id in offspring) Store.Forget(id);
-                foreach (var id in restored) Store.DropHistoryCopy(id);
-                foreach (var member in population.Members) member.Document ??= GraphDocument.Load(Store.LivingPath(member.Id));
-                return new StepOutcome(snapshot.Step, Array.Empty<int>(), false, restored, offspring);
             }
             catch
             {
-                state = Read(Store);
+                Recover();
                 throw;
             }
+            Tidy(() =>
+            {
+                foreach (var id in offspring) Store.Forget(id);
+                foreach (var id in restored) Store.DropHistoryCopy(id);
+            });
+            return new StepOutcome(snapshot.Step, Array.Empty<int>(), false, restored, offspring);
         }
 
         /// <summary>
@@ -242,6 +254,7 @@ namespace Polimi.ShaderEvo.Core.Session
 
         private void Commit(Action change)
         {
+            RequireUsable();
             try
             {
                 change();
@@ -249,8 +262,38 @@ namespace Polimi.ShaderEvo.Core.Session
             }
             catch
             {
-                state = Read(Store);
+                Recover();
                 throw;
+            }
+        }
+
+        /// <summary>After a failed action: the state on disk again, or, when even that cannot be read, no state (so nothing half-done is ever committed).</summary>
+        private void Recover()
+        {
+            try
+            {
+                state = Read(Store);
+            }
+            catch (Exception e) when (e is EvolutionException || e is IOException || e is UnauthorizedAccessException)
+            {
+                broken = true;
+            }
+        }
+
+        private void RequireUsable()
+        {
+            if (broken) throw new EvolutionException($"an action on the session in {Folder} failed and its state could not be read back; open the session again");
+        }
+
+        /// <summary>Tidying after a commit: the action has happened, so a failure here is left for the next <see cref="Open"/> to finish.</summary>
+        private static void Tidy(Action tidy)
+        {
+            try
+            {
+                tidy();
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
             }
         }
 

@@ -27,7 +27,7 @@ namespace Polimi.ShaderEvo.Core.Session
 
         public SessionStore(string folder)
         {
-            Folder = Path.GetFullPath(folder);
+            Folder = FullFolderPath(folder);
             LivingFolder = Path.Combine(Folder, "population");
             HistoryFolder = Path.Combine(Folder, ".history");
         }
@@ -42,6 +42,16 @@ namespace Polimi.ShaderEvo.Core.Session
 
         /// <summary>Called before every change on disk, with what it is about to do (tests interrupt sessions here).</summary>
         internal Action<string>? BeforeChange { get; set; }
+
+        /// <summary>The full path of a folder without a trailing separator: "DIR/", as shells complete it, names DIR itself.</summary>
+        public static string FullFolderPath(string folder)
+        {
+            string full = Path.GetFullPath(folder);
+            int root = (Path.GetPathRoot(full) ?? "").Length;
+            while (full.Length > root && (full[full.Length - 1] == Path.DirectorySeparatorChar || full[full.Length - 1] == Path.AltDirectorySeparatorChar))
+                full = full.Substring(0, full.Length - 1);
+            return full;
+        }
 
         public static string FileName(int id) => $"individual-{id:D4}.shadergraph";
 
@@ -76,6 +86,8 @@ namespace Polimi.ShaderEvo.Core.Session
         public void Restore(int id)
         {
             Directory.CreateDirectory(LivingFolder);
+            if (!File.Exists(HistoryPath(id)))
+                throw new EvolutionException($"the session in {Folder} is damaged: the graph of removed individual #{id} ({HistoryPath(id)}) is missing, so it cannot be restored");
             Change("restore " + FileName(id));
             AtomicFile.WriteAllBytes(LivingPath(id), File.ReadAllBytes(HistoryPath(id)));
             if (File.Exists(HistoryPath(id) + ".meta") && !File.Exists(LivingPath(id) + ".meta"))
@@ -175,7 +187,9 @@ namespace Polimi.ShaderEvo.Core.Session
             if (!File.Exists(from)) return;
             Change($"move {Path.GetFileName(from)}");
             File.Move(from, to);
-            if (File.Exists(from + ".meta") && !File.Exists(to + ".meta")) File.Move(from + ".meta", to + ".meta");
+            if (!File.Exists(from + ".meta")) return;
+            if (File.Exists(to + ".meta")) File.Delete(from + ".meta");
+            else File.Move(from + ".meta", to + ".meta");
         }
 
         private void DeleteWithMeta(string path)

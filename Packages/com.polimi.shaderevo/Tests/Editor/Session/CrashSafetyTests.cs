@@ -92,6 +92,23 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         public void ASaveInterruptedAnywhere() => InterruptEverywhere(_ => { }, (session, assets) => session.SaveElite(3, assets));
 
         [Test]
+        public void AFailureWhileTidyingAfterTheCommitIsNotAFailedAction()
+        {
+            using var temp = new TempFolder("crash");
+            var session = EvolutionSession.Create(temp["session"], Settings, new[] { Corpus.SeedGraph });
+            session.Store.BeforeChange = what =>
+            {
+                if (what.StartsWith("move ", StringComparison.Ordinal)) throw new IOException("the file is locked");
+            };
+            var outcome = session.Breed();
+            session.Store.BeforeChange = null;
+            string state = State(session);
+            var reopened = EvolutionSession.Open(session.Folder);
+            Assert.That(State(reopened), Is.EqualTo(state), "the step happened; opening finishes the tidying");
+            Assert.That(outcome.Removed.All(id => File.Exists(Path.Combine(session.Folder, ".history", SessionStore.FileName(id)))), Is.True);
+        }
+
+        [Test]
         public void ARatingInterrupted() => InterruptEverywhere(_ => { }, (session, _) => session.Rate(2, Vote.Up));
     }
 }

@@ -191,6 +191,16 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         }
 
         [Test]
+        public void AFolderWithATrailingSeparatorIsThatFolder()
+        {
+            using var temp = new TempFolder("session");
+            var session = EvolutionSession.Create(temp["session"] + Path.DirectorySeparatorChar, Small(), new[] { Corpus.SeedGraph });
+            Assert.That(session.Folder, Is.EqualTo(temp["session"]));
+            Assert.That(Directory.GetDirectories(temp.Path), Is.EqualTo(new[] { temp["session"] }));
+            Assert.That(EvolutionSession.Open(temp["session"] + "/").Members.Count, Is.EqualTo(6));
+        }
+
+        [Test]
         public void StartingIsRefusedClearly()
         {
             using var temp = new TempFolder("session");
