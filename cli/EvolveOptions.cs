@@ -15,11 +15,7 @@ namespace Polimi.ShaderEvo.Cli
         public static Option<int> Rng() => new Option<int>("--rng") { Description = "Seed of the random generator: the same seed and arguments give the same bytes", DefaultValueFactory = _ => 1 };
 
         /// <summary>Reads a seed graph, upgrading a legacy one in memory (the file is only read).</summary>
-        public static GraphDocument LoadSeed(string path)
-        {
-            var document = GraphDocument.Load(path);
-            return document.Format == DocumentFormat.Legacy ? LegacyUpgrader.UpgradeFile(path) : document;
-        }
+        public static GraphDocument LoadSeed(string path) => LegacyUpgrader.LoadMultiJson(path);
 
         /// <summary>Fails with a clear message when any of the files exists: outputs never overwrite.</summary>
         public static void RequireNew(string[] paths)
@@ -28,12 +24,8 @@ namespace Polimi.ShaderEvo.Cli
                 if (File.Exists(path)) throw new IOException($"{path}: already exists; choose another --out folder");
         }
 
-        public static MutationStrength Strength(string value) => value switch
-        {
-            "low" => MutationStrength.Low,
-            "medium" => MutationStrength.Medium,
-            _ => MutationStrength.High,
-        };
+        /// <summary>A strength option's value (the parser has already limited it to low, medium or high).</summary>
+        public static MutationStrength Strength(string value) => StrengthPolicy.FromName(value) ?? MutationStrength.Medium;
 
         public static string BaseName(string path) => Path.GetFileNameWithoutExtension(path);
     }

@@ -31,7 +31,7 @@ namespace Polimi.ShaderEvo.Cli
                 {
                     Start = isRandom ? StartMode.Random : StartMode.Seeded,
                     Lit = !result.GetValue(unlit),
-                    Pipeline = result.GetValue(target) switch { "hdrp" => RenderPipeline.HighDefinition, "builtin" => RenderPipeline.BuiltIn, _ => RenderPipeline.Universal },
+                    Pipeline = RenderPipelineNames.FromKey(result.GetValue(target)!) ?? RenderPipeline.Universal,
                 };
                 options.Apply(result, settings);
                 var session = EvolutionSession.Create(result.GetValue(folder)!, settings, chosenSeeds);

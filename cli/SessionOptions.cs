@@ -4,7 +4,6 @@ using System.CommandLine;
 using System.IO;
 using Polimi.ShaderEvo.Core;
 using Polimi.ShaderEvo.Core.Evolution;
-using Polimi.ShaderEvo.Core.Operators;
 
 namespace Polimi.ShaderEvo.Cli
 {
@@ -37,8 +36,7 @@ namespace Polimi.ShaderEvo.Cli
             if (result.GetValue(NoExpand) && result.GetValue(Expand) != null) throw new EvolutionException("give --expand P or --no-expand, not both");
             if (result.GetValue(Population) is int population) settings.PopulationSize = population;
             if (result.GetValue(Rng) is int rng) settings.RngSeed = rng;
-            if (result.GetValue(Strength) is string strength)
-                settings.Strength = strength == "low" ? MutationStrength.Low : strength == "high" ? MutationStrength.High : MutationStrength.Medium;
+            if (result.GetValue(Strength) is string strength) settings.Strength = EvolveOptions.Strength(strength);
             if (result.GetValue(Mutations) is int mutations) settings.MutationsPerOffspring = mutations;
             if (result.GetValue(Offspring) is int offspring) settings.OffspringPerStep = offspring;
             if (result.GetValue(Expand) is double probability)

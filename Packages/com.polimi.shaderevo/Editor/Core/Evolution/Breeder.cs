@@ -54,8 +54,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
             int step = population.Step + 1;
             var offspring = new List<Individual>();
-            var mutator = settings.MutationsPerOffspring > 0
-                ? new Mutator(StandardMutations.Create(catalog, settings.Expansion ? settings.ExpansionProbability : 0), catalog) : null;
+            var mutator = settings.MutationsPerOffspring > 0 ? MutatorFor(settings) : null;
             while (offspring.Count < settings.OffspringPerStep)
             {
                 var (first, second, exchanged) = crossover.Cross(parents[0].Document!, parents[1].Document!, random);
@@ -98,7 +97,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
             if (settings.Start == StartMode.Random)
             {
                 var graphs = new RandomGraphs(catalog);
-                string kind = $"random {(settings.Lit ? "lit" : "unlit")} {PipelineName(settings.Pipeline)} graph";
+                string kind = $"random {(settings.Lit ? "lit" : "unlit")} {RenderPipelineNames.Display(settings.Pipeline)} graph";
                 for (int i = 0; i < settings.PopulationSize; i++)
                     population.Add(new Individual(population.TakeId(), graphs.Create(settings.Lit, "Random.shadergraph", random, settings.Pipeline), Array.Empty<int>(), new[] { kind }, 0));
                 return population;
@@ -110,7 +109,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
                 population.Add(new Individual(population.TakeId(), seed.Document, Array.Empty<int>(), new[] { "seed " + seed.Name }, 0));
             var seedMembers = population.Members.ToList();
             // A variant identical to its seed would be a wasted place: at least one mutation.
-            var mutator = new Mutator(StandardMutations.Create(catalog, settings.Expansion ? settings.ExpansionProbability : 0), catalog);
+            var mutator = MutatorFor(settings);
             for (int i = 0; population.Members.Count < settings.PopulationSize; i++)
             {
                 var parent = seedMembers[i % seedMembers.Count];
@@ -122,12 +121,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
             return population;
         }
 
-        /// <summary>URP, HDRP or Built-in.</summary>
-        public static string PipelineName(RenderPipeline pipeline) => pipeline switch
-        {
-            RenderPipeline.HighDefinition => "HDRP",
-            RenderPipeline.BuiltIn => "Built-in",
-            _ => "URP",
-        };
+        private Mutator MutatorFor(EvolutionSettings settings) =>
+            new Mutator(StandardMutations.Create(catalog, settings.Expansion ? settings.ExpansionProbability : 0), catalog);
     }
 }

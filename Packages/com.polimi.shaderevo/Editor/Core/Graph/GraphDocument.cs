@@ -385,13 +385,17 @@ namespace Polimi.ShaderEvo.Core.Graph
         {
             if (source == null) throw new ArgumentNullException(nameof(source));
             var layoutOfThis = RequireMulti("add blackboard inputs");
-            if (properties.Concat(keywords).Concat(dropdowns).Any(i => i.ReferenceName == source.ReferenceName))
+            if (FindInputByReferenceName(source.ReferenceName) != null)
                 throw new InvalidOperationException($"{FilePath} already has a blackboard input named {source.ReferenceName}.");
             var input = layoutOfThis.CopyInput(source);
             Register(input);
             (input.Kind == ShaderInputKind.Keyword ? keywords : input.Kind == ShaderInputKind.Dropdown ? dropdowns : properties).Add(input);
             return input;
         }
+
+        /// <summary>The property, keyword or dropdown whose reference name is <paramref name="referenceName"/>, or null.</summary>
+        public ShaderInput? FindInputByReferenceName(string referenceName) =>
+            properties.Concat(keywords).Concat(dropdowns).FirstOrDefault(i => i.ReferenceName == referenceName);
 
         internal void Register(GraphObject obj)
         {

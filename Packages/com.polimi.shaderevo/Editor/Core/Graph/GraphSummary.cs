@@ -24,12 +24,12 @@ namespace Polimi.ShaderEvo.Core.Graph
             {
                 if (document.Targets.Count == 0) text.AppendLine("targets: none");
                 foreach (var target in document.Targets)
-                    text.Append("target: ").Append(target.ShortTypeName).Append(" (").Append(PipelineName(target.Pipeline)).Append(")")
+                    text.Append("target: ").Append(target.ShortTypeName).Append(" (").Append(RenderPipelineNames.Display(target.Pipeline)).Append(")")
                         .Append(target.SubTarget != null ? ", sub-target " + target.SubTarget.ShortTypeName : "")
                         .Append(", ").AppendLine(ShadingName(target.Shading));
             }
             if (document.MasterNode != null)
-                text.Append("master node: ").Append(document.MasterNode.ShortTypeName).Append(" (").Append(PipelineName(LegacyPipeline(document.MasterNode))).AppendLine(")");
+                text.Append("master node: ").Append(document.MasterNode.ShortTypeName).Append(" (").Append(RenderPipelineNames.Display(LegacyPipeline(document.MasterNode))).AppendLine(")");
             if (!document.IsSubGraph) text.Append("shading: ").AppendLine(ShadingName(document.Shading));
 
             var regular = document.Nodes.Where(n => n.Kind != NodeKind.Block).ToList();
@@ -110,15 +110,6 @@ namespace Polimi.ShaderEvo.Core.Graph
             if (name.StartsWith("Vfx", StringComparison.Ordinal)) return RenderPipeline.VisualEffect;
             return RenderPipeline.Unknown;
         }
-
-        private static string PipelineName(RenderPipeline pipeline) => pipeline switch
-        {
-            RenderPipeline.Universal => "URP",
-            RenderPipeline.HighDefinition => "HDRP",
-            RenderPipeline.BuiltIn => "Built-in",
-            RenderPipeline.VisualEffect => "VFX",
-            _ => "pipeline not fixed by the file",
-        };
 
         private static string ShadingName(ShadingModel shading) => shading switch
         {

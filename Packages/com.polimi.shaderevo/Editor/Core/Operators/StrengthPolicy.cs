@@ -21,6 +21,18 @@ namespace Polimi.ShaderEvo.Core.Operators
             "VertexDescription.Normal", "VertexDescription.Tangent", "VertexDescription.Position",
         };
 
+        /// <summary>low, medium or high, as options and session files spell them.</summary>
+        public static string Name(MutationStrength strength) => strength.ToString().ToLowerInvariant();
+
+        /// <summary>The strength spelled <paramref name="name"/> (low, medium or high), or null.</summary>
+        public static MutationStrength? FromName(string name) => name switch
+        {
+            "low" => MutationStrength.Low,
+            "medium" => MutationStrength.Medium,
+            "high" => MutationStrength.High,
+            _ => (MutationStrength?)null,
+        };
+
         /// <summary>Whether a mutation at <paramref name="strength"/> may change what feeds block <paramref name="descriptor"/>.</summary>
         public static bool MayTouch(MutationStrength strength, string descriptor)
         {

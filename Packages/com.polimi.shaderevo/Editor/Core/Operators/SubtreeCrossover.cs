@@ -67,7 +67,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// <summary>Whether <paramref name="child"/> has an identical keyword, or no input of that reference name.</summary>
         private static bool KeywordFits(ShaderInput keyword, GraphDocument child)
         {
-            var named = child.Properties.Concat(child.Keywords).Concat(child.Dropdowns).FirstOrDefault(i => i.ReferenceName == keyword.ReferenceName);
+            var named = child.FindInputByReferenceName(keyword.ReferenceName);
             return named == null || IsSameKeyword(named, keyword);
         }
 
@@ -134,7 +134,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// </summary>
         private static ShaderInput PropertyIn(GraphDocument child, ShaderInput property)
         {
-            var named = child.Properties.Concat(child.Keywords).Concat(child.Dropdowns).FirstOrDefault(p => p.ReferenceName == property.ReferenceName);
+            var named = child.FindInputByReferenceName(property.ReferenceName);
             if (named != null && named.Kind == ShaderInputKind.Property && named.TypeName == property.TypeName) return named;
             if (named == null) return child.CopyInput(property);
             var spec = new PropertySpec(property.TypeName, property.DisplayName, property.Value?.Clone() ?? new JsonString("")) { Exposed = property.Exposed };

@@ -304,8 +304,7 @@ namespace Polimi.ShaderEvo.Core.Session
             try
             {
                 if (!File.Exists(path)) throw new EvolutionException($"seed {path}: no such file");
-                var document = GraphDocument.Load(path);
-                if (document.Format == DocumentFormat.Legacy) document = LegacyUpgrader.UpgradeFile(path);
+                var document = LegacyUpgrader.LoadMultiJson(path);
                 if (document.Targets.Count == 0 && document.MasterNode == null)
                     throw new EvolutionException($"seed {path}: it is not a shader graph with a master stack (a sub-graph?)");
                 var errors = validator.Validate(document).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();

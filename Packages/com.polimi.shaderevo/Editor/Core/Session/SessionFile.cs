@@ -70,21 +70,14 @@ namespace Polimi.ShaderEvo.Core.Session
             .Set("populationSize", JsonNumber.FromInteger(settings.PopulationSize))
             .Set("offspringPerStep", JsonNumber.FromInteger(settings.OffspringPerStep))
             .Set("mutationsPerOffspring", JsonNumber.FromInteger(settings.MutationsPerOffspring))
-            .Set("strength", new JsonString(StrengthName(settings.Strength)))
+            .Set("strength", new JsonString(StrengthPolicy.Name(settings.Strength)))
             .Set("expansion", JsonLiteral.FromBoolean(settings.Expansion))
             .Set("expansionProbability", JsonNumber.FromDouble(settings.ExpansionProbability))
             .Set("tournamentSize", JsonNumber.FromInteger(settings.TournamentSize))
             .Set("start", new JsonString(settings.Start == StartMode.Random ? "random" : "seeded"))
             .Set("lit", JsonLiteral.FromBoolean(settings.Lit))
-            .Set("pipeline", new JsonString(PipelineName(settings.Pipeline)))
+            .Set("pipeline", new JsonString(RenderPipelineNames.Key(settings.Pipeline)))
             .Set("rngSeed", JsonNumber.FromInteger(settings.RngSeed));
-
-        /// <summary>low, medium or high.</summary>
-        public static string StrengthName(MutationStrength strength) => strength.ToString().ToLowerInvariant();
-
-        /// <summary>urp, hdrp or builtin.</summary>
-        public static string PipelineName(RenderPipeline pipeline) =>
-            pipeline == RenderPipeline.HighDefinition ? "hdrp" : pipeline == RenderPipeline.BuiltIn ? "builtin" : "urp";
 
         /// <summary>The state in <paramref name="text"/>; a located <see cref="EvolutionException"/> when it is not a session file of this version.</summary>
         public static SessionState Read(string text, string path)
@@ -153,13 +146,8 @@ namespace Polimi.ShaderEvo.Core.Session
             PopulationSize = (int)reader.Integer(json, "populationSize", "settings"),
             OffspringPerStep = (int)reader.Integer(json, "offspringPerStep", "settings"),
             MutationsPerOffspring = (int)reader.Integer(json, "mutationsPerOffspring", "settings"),
-            Strength = reader.String(json, "strength", "settings") switch
-            {
-                "low" => MutationStrength.Low,
-                "medium" => MutationStrength.Medium,
-                "high" => MutationStrength.High,
-                var other => throw reader.Fail("settings.strength", $"expected low, medium or high, found {other}"),
-            },
+            Strength = reader.String(json, "strength", "settings") is var strength && StrengthPolicy.FromName(strength) is MutationStrength known
+                ? known : throw reader.Fail("settings.strength", $"expected low, medium or high, found {strength}"),
             Expansion = reader.Boolean(json, "expansion", "settings"),
             ExpansionProbability = reader.Number(json, "expansionProbability", "settings"),
             TournamentSize = (int)reader.Integer(json, "tournamentSize", "settings"),
@@ -170,13 +158,8 @@ namespace Polimi.ShaderEvo.Core.Session
                 var other => throw reader.Fail("settings.start", $"expected seeded or random, found {other}"),
             },
             Lit = reader.Boolean(json, "lit", "settings"),
-            Pipeline = reader.String(json, "pipeline", "settings") switch
-            {
-                "urp" => RenderPipeline.Universal,
-                "hdrp" => RenderPipeline.HighDefinition,
-                "builtin" => RenderPipeline.BuiltIn,
-                var other => throw reader.Fail("settings.pipeline", $"expected urp, hdrp or builtin, found {other}"),
-            },
+            Pipeline = reader.String(json, "pipeline", "settings") is var pipeline && RenderPipelineNames.FromKey(pipeline) is RenderPipeline target
+                ? target : throw reader.Fail("settings.pipeline", $"expected urp, hdrp or builtin, found {pipeline}"),
             RngSeed = (int)reader.Integer(json, "rngSeed", "settings"),
         };
 

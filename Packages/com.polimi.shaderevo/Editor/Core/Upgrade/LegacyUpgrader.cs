@@ -73,8 +73,22 @@ namespace Polimi.ShaderEvo.Core.Upgrade
         public static GraphDocument UpgradeFile(string path, UpgradeTarget target = UpgradeTarget.Universal)
         {
             if (path == null) throw new ArgumentNullException(nameof(path));
-            var legacy = GraphDocument.Load(path);
-            string meta = path + ".meta";
+            return UpgradeLoaded(GraphDocument.Load(path), target);
+        }
+
+        /// <summary>
+        /// Reads <paramref name="path"/> as a multi-JSON graph: a legacy file is upgraded in memory (as
+        /// <see cref="UpgradeFile"/> does), a multi-JSON one returned as read. The file is only read, once.
+        /// </summary>
+        public static GraphDocument LoadMultiJson(string path)
+        {
+            var document = GraphDocument.Load(path);
+            return document.Format == DocumentFormat.Legacy ? UpgradeLoaded(document, UpgradeTarget.Universal) : document;
+        }
+
+        private static GraphDocument UpgradeLoaded(GraphDocument legacy, UpgradeTarget target)
+        {
+            string meta = legacy.FilePath + ".meta";
             return Upgrade(legacy, File.Exists(meta) ? ReadAssetGuid(meta) : null, target);
         }
 
