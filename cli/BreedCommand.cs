@@ -34,22 +34,13 @@ namespace Polimi.ShaderEvo.Cli
                 if (result.GetValue(json))
                 {
                     var added = new JsonArray();
-                    foreach (var id in outcome.Added)
-                    {
-                        var operations = new JsonArray();
-                        foreach (var line in session.Member(id).Operations) operations.Add(new JsonString(line));
-                        added.Add(new JsonObject().Set("id", JsonNumber.FromInteger(id)).Set("file", new JsonString(session.FileOf(id))).Set("operations", operations));
-                    }
-                    var removed = new JsonArray();
-                    foreach (var id in outcome.Removed) removed.Add(JsonNumber.FromInteger(id));
-                    var parentList = new JsonArray();
-                    foreach (var id in outcome.Parents) parentList.Add(JsonNumber.FromInteger(id));
+                    foreach (var id in outcome.Added) added.Add(ListCommand.Json(session, session.Member(id)));
                     Console.WriteLine(JsonPrinter.Print(new JsonObject()
                         .Set("step", JsonNumber.FromInteger(outcome.Step))
-                        .Set("parents", parentList)
+                        .Set("parents", JsonArray.OfIntegers(outcome.Parents))
                         .Set("selection", new JsonString(outcome.ChosenByUser ? "user" : "tournament"))
                         .Set("added", added)
-                        .Set("removed", removed), 0, "\n"));
+                        .Set("removed", JsonArray.OfIntegers(outcome.Removed)), 0, "\n"));
                     return 0;
                 }
                 Console.WriteLine($"step {outcome.Step}: parents #{outcome.Parents[0]} and #{outcome.Parents[1]} ({(outcome.ChosenByUser ? "chosen" : "tournament")})");

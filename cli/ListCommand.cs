@@ -38,26 +38,7 @@ namespace Polimi.ShaderEvo.Cli
         public static JsonObject Json(EvolutionSession session)
         {
             var individuals = new JsonArray();
-            foreach (var member in session.Members)
-            {
-                var operations = new JsonArray();
-                foreach (var line in member.Operations) operations.Add(new JsonString(line));
-                var saved = new JsonArray();
-                foreach (var path in member.SavedTo) saved.Add(new JsonString(path));
-                var parents = new JsonArray();
-                foreach (var parent in member.Parents) parents.Add(JsonNumber.FromInteger(parent));
-                individuals.Add(new JsonObject()
-                    .Set("id", JsonNumber.FromInteger(member.Id))
-                    .Set("file", new JsonString(session.FileOf(member.Id)))
-                    .Set("score", JsonNumber.FromInteger(member.Score))
-                    .Set("ups", JsonNumber.FromInteger(member.Ups))
-                    .Set("downs", JsonNumber.FromInteger(member.Downs))
-                    .Set("saved", JsonLiteral.FromBoolean(member.Saved))
-                    .Set("savedTo", saved)
-                    .Set("parents", parents)
-                    .Set("born", JsonNumber.FromInteger(member.Born))
-                    .Set("operations", operations));
-            }
+            foreach (var member in session.Members) individuals.Add(Json(session, member));
             return new JsonObject()
                 .Set("folder", new JsonString(session.Folder))
                 .Set("step", JsonNumber.FromInteger(session.Step))
@@ -65,6 +46,19 @@ namespace Polimi.ShaderEvo.Cli
                 .Set("settings", SessionFile.WriteSettings(session.Settings))
                 .Set("individuals", individuals);
         }
+
+        /// <summary>A member as <c>list --json</c> and <c>breed --json</c> print it.</summary>
+        public static JsonObject Json(EvolutionSession session, Individual member) => new JsonObject()
+            .Set("id", JsonNumber.FromInteger(member.Id))
+            .Set("file", new JsonString(session.FileOf(member.Id)))
+            .Set("score", JsonNumber.FromInteger(member.Score))
+            .Set("ups", JsonNumber.FromInteger(member.Ups))
+            .Set("downs", JsonNumber.FromInteger(member.Downs))
+            .Set("saved", JsonLiteral.FromBoolean(member.Saved))
+            .Set("savedTo", JsonArray.OfStrings(member.SavedTo))
+            .Set("parents", JsonArray.OfIntegers(member.Parents))
+            .Set("born", JsonNumber.FromInteger(member.Born))
+            .Set("operations", JsonArray.OfStrings(member.Operations));
 
         private static string Parents(Individual member) => member.Parents.Count == 0 ? "-" : string.Join(",", member.Parents);
 

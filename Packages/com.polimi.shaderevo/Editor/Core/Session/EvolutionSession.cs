@@ -92,6 +92,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 if (hadEmptyFolder && !Directory.Exists(full)) Directory.CreateDirectory(full);
                 throw new EvolutionException($"cannot create the session in {full}: {e.Message}", e);
             }
+            // Reopened: the members are then the documents of the session's own files, and the folder is known to open.
             return Open(full, catalog);
         }
 

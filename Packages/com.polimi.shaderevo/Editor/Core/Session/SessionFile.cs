@@ -34,23 +34,17 @@ namespace Polimi.ShaderEvo.Core.Session
                 .Set("rng", new JsonString(state.Random.State))
                 .Set("step", JsonNumber.FromInteger(population.Step))
                 .Set("nextId", JsonNumber.FromInteger(population.NextId))
-                .Set("members", Integers(population.Members.Select(m => m.Id)));
+                .Set("members", JsonArray.OfIntegers(population.Members.Select(m => m.Id)));
             var records = new JsonArray();
             foreach (var record in population.Records)
-            {
-                var operations = new JsonArray();
-                foreach (var line in record.Operations) operations.Add(new JsonString(line));
-                var saved = new JsonArray();
-                foreach (var path in record.SavedTo) saved.Add(new JsonString(path));
                 records.Add(new JsonObject()
                     .Set("id", JsonNumber.FromInteger(record.Id))
-                    .Set("parents", Integers(record.Parents))
+                    .Set("parents", JsonArray.OfIntegers(record.Parents))
                     .Set("born", JsonNumber.FromInteger(record.Born))
-                    .Set("operations", operations)
+                    .Set("operations", JsonArray.OfStrings(record.Operations))
                     .Set("ups", JsonNumber.FromInteger(record.Ups))
                     .Set("downs", JsonNumber.FromInteger(record.Downs))
-                    .Set("savedTo", saved));
-            }
+                    .Set("savedTo", JsonArray.OfStrings(record.SavedTo)));
             root.Set("individuals", records);
             var undo = new JsonArray();
             foreach (var snapshot in state.Undo)
@@ -59,7 +53,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 foreach (var id in snapshot.Members)
                     votes.Add(new JsonObject().Set("id", JsonNumber.FromInteger(id))
                         .Set("ups", JsonNumber.FromInteger(snapshot.Votes[id].Ups)).Set("downs", JsonNumber.FromInteger(snapshot.Votes[id].Downs)));
-                undo.Add(new JsonObject().Set("step", JsonNumber.FromInteger(snapshot.Step)).Set("members", Integers(snapshot.Members)).Set("votes", votes));
+                undo.Add(new JsonObject().Set("step", JsonNumber.FromInteger(snapshot.Step)).Set("members", JsonArray.OfIntegers(snapshot.Members)).Set("votes", votes));
             }
             root.Set("undo", undo);
             return JsonPrinter.Print(root, 0, "\n") + "\n";
@@ -174,13 +168,6 @@ namespace Polimi.ShaderEvo.Core.Session
                 ids.Add(id);
             }
             return ids;
-        }
-
-        private static JsonArray Integers(IEnumerable<int> values)
-        {
-            var array = new JsonArray();
-            foreach (var value in values) array.Add(JsonNumber.FromInteger(value));
-            return array;
         }
 
         /// <summary>Reads members with errors that name the file, the member's path and its line.</summary>
