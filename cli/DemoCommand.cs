@@ -75,9 +75,9 @@ namespace Polimi.ShaderEvo.Cli
         private static string Rate(EvolutionSession session, int id)
         {
             var child = session.Member(id);
-            var parent = session.Record(child.Parents[0]);
+            // Parents are never removed by the step that used them, so the first parent is still a member.
             int nodes = Nodes(child.Document!);
-            int parentNodes = parent.Document != null ? Nodes(parent.Document) : nodes;
+            int parentNodes = Nodes(session.Member(child.Parents[0]).Document!);
             string given = "";
             if (nodes != parentNodes)
             {
