@@ -16,9 +16,10 @@ namespace Polimi.ShaderEvo.Cli
             var parents = new Option<string?>("--parents") { Description = "Two member ids, A,B (default: tournament selection on the scores)" };
             var json = new Option<bool>("--json") { Description = "Print the step as JSON" };
             var options = new SessionOptions();
-            var command = new Command("breed", "One step: crossover and mutation of two parents; the offspring replace random members that are neither saved nor parents.")
+            var command = new Command("breed", "One step: crossover and mutation of two parents; the offspring replace random members that are neither saved nor parents. Options override the settings for this step, except --lock, which is kept.")
                 { folder, parents };
             foreach (var option in options.StepOptions) command.Options.Add(option);
+            command.Options.Add(options.Lock);
             command.Options.Add(json);
             command.SetAction(result => SessionOptions.Guard(() =>
             {
@@ -30,7 +31,7 @@ namespace Polimi.ShaderEvo.Cli
                     if (parts.Length != 2) throw new EvolutionException($"--parents takes two ids, A,B (got '{text}')");
                     chosen = parts.Select(p => SessionOptions.ParseId(p.Trim())).ToArray();
                 }
-                var outcome = session.Breed(chosen, settings => options.Apply(result, settings));
+                var outcome = session.Breed(chosen, settings => options.Apply(result, settings), settings => options.ApplyLocks(result, settings));
                 if (result.GetValue(json))
                 {
                     var added = new JsonArray();
@@ -40,7 +41,8 @@ namespace Polimi.ShaderEvo.Cli
                         .Set("parents", JsonArray.OfIntegers(outcome.Parents))
                         .Set("selection", new JsonString(outcome.ChosenByUser ? "user" : "tournament"))
                         .Set("added", added)
-                        .Set("removed", JsonArray.OfIntegers(outcome.Removed)), 0, "\n"));
+                        .Set("removed", JsonArray.OfIntegers(outcome.Removed))
+                        .Set("discarded", JsonArray.OfStrings(outcome.Discarded)), 0, "\n"));
                     return 0;
                 }
                 Console.WriteLine($"step {outcome.Step}: parents #{outcome.Parents[0]} and #{outcome.Parents[1]} ({(outcome.ChosenByUser ? "chosen" : "tournament")})");
@@ -50,6 +52,9 @@ namespace Polimi.ShaderEvo.Cli
                     foreach (var line in session.Member(id).Operations) Console.WriteLine("  " + line);
                 }
                 Console.WriteLine("removed " + string.Join(", ", outcome.Removed.Select(id => "#" + id)));
+                if (outcome.Discarded.Count > 0)
+                    Console.WriteLine($"discarded {outcome.Discarded.Count} attempt{(outcome.Discarded.Count == 1 ? "" : "s")}: {string.Join("; ", outcome.Discarded)}");
+                if (session.Settings.Locks.Count > 0) Console.WriteLine("locked: " + string.Join(", ", session.Settings.Locks));
                 return 0;
             }));
             return command;

@@ -16,14 +16,14 @@ namespace Polimi.ShaderEvo.Cli
             var second = new Argument<string>("B") { Description = "Second parent graph" };
             var output = EvolveOptions.Out();
             var rng = EvolveOptions.Rng();
-            var command = new Command("cross", "Exchange the subtrees feeding randomly chosen blocks between two graphs; writes both offspring.") { first, second, output, rng };
+            var command = new Command("cross", "Exchange subtrees between two graphs (whole blocks, or inside trees where the types fit); writes both offspring.") { first, second, output, rng };
             command.SetAction(result => Run(result.GetValue(first)!, result.GetValue(second)!, result.GetValue(output)!, result.GetValue(rng)));
             return command;
         }
 
         private static int Run(string a, string b, string folder, int seed)
         {
-            try
+            return SessionOptions.Guard(() =>
             {
                 var parentA = EvolveOptions.LoadSeed(a);
                 var parentB = EvolveOptions.LoadSeed(b);
@@ -42,19 +42,9 @@ namespace Polimi.ShaderEvo.Cli
                     Console.WriteLine(name);
                     foreach (var operation in operations) Console.WriteLine("  " + operation);
                 }
-                if (operations.Count == 0) Console.WriteLine("  (no block could be exchanged: the offspring equal their parents)");
+                if (operations.Count == 0) Console.WriteLine("  (nothing could be exchanged: the offspring equal their parents)");
                 return 0;
-            }
-            catch (ShaderGraphFormatException e)
-            {
-                Console.Error.WriteLine("error: " + e.Message);
-                return 1;
-            }
-            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is ArgumentException)
-            {
-                Console.Error.WriteLine("error: " + e.Message);
-                return 1;
-            }
+            });
         }
     }
 }

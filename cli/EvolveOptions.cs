@@ -3,7 +3,9 @@ using System.CommandLine;
 using System.IO;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Operators;
-using Polimi.ShaderEvo.Core.Upgrade;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Session;
+using Polimi.ShaderEvo.Core.Validation;
 
 namespace Polimi.ShaderEvo.Cli
 {
@@ -14,8 +16,8 @@ namespace Polimi.ShaderEvo.Cli
 
         public static Option<int> Rng() => new Option<int>("--rng") { Description = "Seed of the random generator: the same seed and arguments give the same bytes", DefaultValueFactory = _ => 1 };
 
-        /// <summary>Reads a seed graph, upgrading a legacy one in memory (the file is only read).</summary>
-        public static GraphDocument LoadSeed(string path) => LegacyUpgrader.LoadMultiJson(path);
+        /// <summary>Reads a graph to breed from (upgraded in memory if legacy; the file is only read), refusing an invalid one with its errors.</summary>
+        public static GraphDocument LoadSeed(string path) => SeedLoader.Load(path, new GraphValidator(NodeCatalog.Default));
 
         /// <summary>Fails with a clear message when any of the files exists: outputs never overwrite.</summary>
         public static void RequireNew(string[] paths)

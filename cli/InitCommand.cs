@@ -34,9 +34,13 @@ namespace Polimi.ShaderEvo.Cli
                     Pipeline = RenderPipelineNames.FromKey(result.GetValue(target)!) ?? RenderPipeline.Universal,
                 };
                 options.Apply(result, settings);
+                options.ApplyLocks(result, settings);
                 var session = EvolutionSession.Create(result.GetValue(folder)!, settings, chosenSeeds);
                 Console.WriteLine($"{session.Folder}: {session.Members.Count} individuals");
                 ListCommand.PrintTable(session);
+                var start = session.Steps[0];
+                if (start.Discarded.Count > 0) Console.WriteLine($"discarded {start.Discarded.Count} copies while making the variants");
+                if (session.Settings.Locks.Count > 0) Console.WriteLine("locked: " + string.Join(", ", session.Settings.Locks));
                 return 0;
             }));
             return command;

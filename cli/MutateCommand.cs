@@ -39,7 +39,7 @@ namespace Polimi.ShaderEvo.Cli
                 Console.Error.WriteLine("error: " + wrong);
                 return 1;
             }
-            try
+            return SessionOptions.Guard(() =>
             {
                 var parent = EvolveOptions.LoadSeed(seedPath);
                 var names = Enumerable.Range(1, count).Select(i => Path.Combine(folder, $"{EvolveOptions.BaseName(seedPath)} Variant {i:000}.shadergraph")).ToArray();
@@ -55,17 +55,7 @@ namespace Polimi.ShaderEvo.Cli
                     foreach (var operation in operations) Console.WriteLine("  " + operation);
                 }
                 return 0;
-            }
-            catch (ShaderGraphFormatException e)
-            {
-                Console.Error.WriteLine("error: " + e.Message);
-                return 1;
-            }
-            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
-            {
-                Console.Error.WriteLine("error: " + e.Message);
-                return 1;
-            }
+            });
         }
     }
 }

@@ -4,6 +4,7 @@ using System.CommandLine;
 using System.IO;
 using Polimi.ShaderEvo.Core;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Genome;
 
 namespace Polimi.ShaderEvo.Cli
 {
@@ -21,6 +22,10 @@ namespace Polimi.ShaderEvo.Cli
         public Option<double?> Expand { get; } = new Option<double?>("--expand") { Description = "Graph expansion on, with this probability (0 to 1; default on at 0.5)" };
         public Option<bool> NoExpand { get; } = new Option<bool>("--no-expand") { Description = "Graph expansion off" };
         public Option<int?> Tournament { get; } = new Option<int?>("--tournament") { Description = "Tournament size (default 3)" };
+        public Option<string?> Lock { get; } = new Option<string?>("--lock")
+        {
+            Description = "Blocks whose inputs must not change, as shaderevo info names them (BaseColor,NormalTS), or none; kept in the session's settings",
+        };
 
         public SessionOptions() => Strength.AcceptOnlyFromAmong("low", "medium", "high");
 
@@ -28,7 +33,7 @@ namespace Polimi.ShaderEvo.Cli
         public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament };
 
         /// <summary>Every option, for <c>init</c>.</summary>
-        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament };
+        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, Lock };
 
         /// <summary>Applies the options given in <paramref name="result"/> to <paramref name="settings"/>.</summary>
         public void Apply(ParseResult result, EvolutionSettings settings)
@@ -46,6 +51,12 @@ namespace Polimi.ShaderEvo.Cli
             }
             if (result.GetValue(NoExpand)) settings.Expansion = false;
             if (result.GetValue(Tournament) is int tournament) settings.TournamentSize = tournament;
+        }
+
+        /// <summary>Sets the locks given with <c>--lock</c>, if any (the session checks the names against its graphs).</summary>
+        public void ApplyLocks(ParseResult result, EvolutionSettings settings)
+        {
+            if (result.GetValue(Lock) is string locks) settings.Locks = BlockLocks.Split(locks);
         }
 
         /// <summary>An id as the user typed it (<c>7</c> or <c>#7</c>).</summary>

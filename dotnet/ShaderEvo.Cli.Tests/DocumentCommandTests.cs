@@ -61,7 +61,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
             var (exit, output, _) = CliRunner.Run("info", Path.Combine(Corpus.FilesDirectory, "github-Christoffr-Unity_Shaders_Collection", "Hologram.shadergraph"));
             Assert.That(exit, Is.EqualTo(0));
             Assert.That(output, Does.Contain("format: multi-JSON").And.Contain("target: UniversalTarget (URP), sub-target UniversalLitSubTarget, lit")
-                .And.Contain("fragment SurfaceDescription.BaseColor  <- connected").And.Contain("properties: 8"));
+                .And.Contain("fragment BaseColor  <- connected").And.Contain("properties: 8"));
         }
 
         [Test]

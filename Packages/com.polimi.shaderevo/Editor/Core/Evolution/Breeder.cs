@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Operators;
 
@@ -11,10 +12,15 @@ namespace Polimi.ShaderEvo.Core.Evolution
     /// <summary>
     /// One steady-state step: two parents (the user's, or by tournament), crossover and mutation make
     /// the offspring, which take the places of individuals removed at random among those neither
-    /// saved, nor parents of this step, nor new. Every draw comes from the one random generator given.
+    /// saved, nor parents of this step, nor new. An offspring that computes the same as a parent, a
+    /// sibling or any member (<see cref="GraphFingerprint"/>) would waste a tile: it is discarded and
+    /// bred again, up to <see cref="AttemptsPerOffspring"/> times. Every draw comes from the one random generator given.
     /// </summary>
     public sealed class Breeder
     {
+        /// <summary>How many copies may be discarded per offspring wanted before the step gives up with an error.</summary>
+        public const int AttemptsPerOffspring = 16;
+
         private readonly NodeCatalog catalog;
         private readonly SubtreeCrossover crossover;
         private readonly IReplacement replacement;
@@ -31,7 +37,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// Breeds one step into <paramref name="population"/> with <paramref name="settings"/>; parents
         /// are <paramref name="chosenParents"/> (two distinct members) or, when null, picked by tournament.
         /// </summary>
-        /// <exception cref="EvolutionException">The parents are not two distinct members, or there is no room.</exception>
+        /// <exception cref="EvolutionException">
+        /// The parents are not two distinct members, there is no room, every block is locked, or only copies could be bred.
+        /// </exception>
         public StepOutcome Step(Population population, EvolutionSettings settings, IReadOnlyList<int>? chosenParents, Random random)
         {
             var problems = settings.Problems();
@@ -47,20 +55,27 @@ namespace Polimi.ShaderEvo.Core.Evolution
             }
             else
                 parents = new TournamentSelection(Math.Min(settings.TournamentSize, population.Members.Count)).Select(population.Members, 2, random);
+            var locks = new BlockLocks(settings.Locks);
+            RequireUnlockedBlock(parents, locks, "breed");
 
             // Choose who leaves first, so a step that cannot make room changes nothing.
             var keep = new HashSet<int>(parents.Select(p => p.Id));
             var removed = replacement.ChooseRemoved(population.Members, keep, settings.OffspringPerStep, random);
 
             int step = population.Step + 1;
+            var taken = new Dictionary<string, string>(StringComparer.Ordinal);
+            foreach (var member in population.Members) taken[member.Fingerprint] = (keep.Contains(member.Id) ? "parent " : "member ") + member;
             var offspring = new List<Individual>();
+            var discarded = new List<string>();
             var mutator = settings.MutationsPerOffspring > 0 ? MutatorFor(settings) : null;
+            int budget = AttemptsPerOffspring * settings.OffspringPerStep;
             while (offspring.Count < settings.OffspringPerStep)
             {
-                var (first, second, exchanged) = crossover.Cross(parents[0].Document!, parents[1].Document!, random);
+                var (first, second, exchanged) = crossover.Cross(parents[0].Document!, parents[1].Document!, random, locks);
                 foreach (var (child, own, other) in new[] { (first, parents[0], parents[1]), (second, parents[1], parents[0]) })
                 {
                     if (offspring.Count == settings.OffspringPerStep) break;
+                    if (budget-- == 0) throw OnlyCopies(discarded, $"{parents[0]} and {parents[1]}", settings);
                     var operations = new List<string>
                     {
                         exchanged.Count == 0 ? $"crossover of {own} with {other}: no subtree could be exchanged" : $"crossover of {own} with {other} (keeps {own}'s target)",
@@ -69,56 +84,117 @@ namespace Polimi.ShaderEvo.Core.Evolution
                     var document = child;
                     if (mutator != null)
                     {
-                        var (mutated, lines) = mutator.Mutate(child, settings.MutationsPerOffspring, settings.Strength, random);
+                        var (mutated, lines) = mutator.Mutate(child, settings.MutationsPerOffspring, settings.Strength, random, locks);
                         document = mutated;
                         operations.AddRange(lines);
                     }
-                    offspring.Add(new Individual(population.TakeId(), document, new[] { own.Id, other.Id }, operations, step));
+                    string print = GraphFingerprint.Of(document);
+                    if (taken.TryGetValue(print, out var copied))
+                    {
+                        discarded.Add($"offspring {offspring.Count + 1} of {own}: a copy of {copied}");
+                        continue;
+                    }
+                    var individual = new Individual(population.TakeId(), document, new[] { own.Id, other.Id }, operations, step) { Fingerprint = print };
+                    taken[print] = "sibling " + individual;
+                    offspring.Add(individual);
                 }
             }
             for (int i = 0; i < offspring.Count; i++) population.Replace(removed[i], offspring[i]);
             foreach (var gone in removed) gone.Document = null;
             population.Step = step;
-            return new StepOutcome(step, parents.Select(p => p.Id).ToList(), chosenParents != null, offspring.Select(o => o.Id).ToList(), removed.Select(r => r.Id).ToList());
+            return new StepOutcome(step, parents.Select(p => p.Id).ToList(), chosenParents != null, offspring.Select(o => o.Id).ToList(), removed.Select(r => r.Id).ToList(), discarded);
         }
 
         /// <summary>
         /// The first population: each seed unchanged, then mutated variants of the seeds in turn until
-        /// <see cref="EvolutionSettings.PopulationSize"/>; or, for a random start, random graphs.
+        /// <see cref="EvolutionSettings.PopulationSize"/>, each different from every member before it;
+        /// or, for a random start, distinct random graphs. The outcome is step 0, with its discarded attempts.
         /// </summary>
-        /// <param name="settings">Population size, start mode, mutation settings.</param>
+        /// <param name="settings">Population size, start mode, mutation settings and locks.</param>
         /// <param name="seeds">The seed graphs (multi-JSON: upgrade legacy seeds first) with the names to record.</param>
         /// <param name="random">The session's random generator.</param>
-        public Population Start(EvolutionSettings settings, IReadOnlyList<(GraphDocument Document, string Name)> seeds, Random random)
+        /// <exception cref="EvolutionException">Bad settings or seeds, every block locked, or only copies could be bred.</exception>
+        public (Population Population, StepOutcome Outcome) Start(EvolutionSettings settings, IReadOnlyList<(GraphDocument Document, string Name)> seeds, Random random)
         {
             var problems = settings.Problems();
             if (problems.Count > 0) throw new EvolutionException("cannot start: " + string.Join("; ", problems));
             var population = new Population();
+            var taken = new Dictionary<string, string>(StringComparer.Ordinal);
+            var discarded = new List<string>();
             if (settings.Start == StartMode.Random)
             {
                 var graphs = new RandomGraphs(catalog);
                 string kind = $"random {(settings.Lit ? "lit" : "unlit")} {RenderPipelineNames.Display(settings.Pipeline)} graph";
-                for (int i = 0; i < settings.PopulationSize; i++)
-                    population.Add(new Individual(population.TakeId(), graphs.Create(settings.Lit, "Random.shadergraph", random, settings.Pipeline), Array.Empty<int>(), new[] { kind }, 0));
-                return population;
+                int budget = AttemptsPerOffspring * settings.PopulationSize;
+                while (population.Members.Count < settings.PopulationSize)
+                {
+                    if (budget-- == 0) throw OnlyCopies(discarded, "random graphs", settings);
+                    var graph = graphs.Create(settings.Lit, "Random.shadergraph", random, settings.Pipeline);
+                    if (Discard(taken, graph, $"random graph {population.Members.Count + 1}", discarded, out string randomPrint)) continue;
+                    var individual = new Individual(population.TakeId(), graph, Array.Empty<int>(), new[] { kind }, 0) { Fingerprint = randomPrint };
+                    taken[randomPrint] = "member " + individual;
+                    population.Add(individual);
+                }
+                return (population, Outcome(population, discarded));
             }
             if (seeds.Count == 0) throw new EvolutionException("cannot start: a seeded start needs at least one seed graph");
             if (seeds.Count > settings.PopulationSize)
                 throw new EvolutionException($"cannot start: {seeds.Count} seeds do not fit in a population of {settings.PopulationSize}");
             foreach (var seed in seeds)
-                population.Add(new Individual(population.TakeId(), seed.Document, Array.Empty<int>(), new[] { "seed " + seed.Name }, 0));
+            {
+                var individual = new Individual(population.TakeId(), seed.Document, Array.Empty<int>(), new[] { "seed " + seed.Name }, 0);
+                // Two seeds may be the same graph: the user chose them.
+                if (!taken.ContainsKey(individual.Fingerprint)) taken[individual.Fingerprint] = "seed " + individual;
+                population.Add(individual);
+            }
             var seedMembers = population.Members.ToList();
-            // A variant identical to its seed would be a wasted place: at least one mutation.
+            var locks = new BlockLocks(settings.Locks);
+            if (population.Members.Count < settings.PopulationSize) RequireUnlockedBlock(seedMembers, locks, "vary the seeds");
+            // A variant identical to its seed, or to any member, would be a wasted place: at least one mutation, and no copies.
             var mutator = MutatorFor(settings);
+            int attempts = AttemptsPerOffspring * (settings.PopulationSize - seedMembers.Count);
             for (int i = 0; population.Members.Count < settings.PopulationSize; i++)
             {
+                if (attempts-- == 0) throw OnlyCopies(discarded, seedMembers.Count == 1 ? $"the seed {seedMembers[0]}" : "the seeds", settings);
                 var parent = seedMembers[i % seedMembers.Count];
-                var (child, lines) = mutator.Mutate(parent.Document!, Math.Max(1, settings.MutationsPerOffspring), settings.Strength, random);
+                var (child, lines) = mutator.Mutate(parent.Document!, Math.Max(1, settings.MutationsPerOffspring), settings.Strength, random, locks);
+                if (Discard(taken, child, $"variant of {parent}", discarded, out string print)) continue;
                 var operations = new List<string> { $"variant of {parent}" };
                 operations.AddRange(lines);
-                population.Add(new Individual(population.TakeId(), child, new[] { parent.Id }, operations, 0));
+                var variant = new Individual(population.TakeId(), child, new[] { parent.Id }, operations, 0) { Fingerprint = print };
+                taken[print] = "member " + variant;
+                population.Add(variant);
             }
-            return population;
+            return (population, Outcome(population, discarded));
+        }
+
+        private static StepOutcome Outcome(Population population, List<string> discarded) =>
+            new StepOutcome(0, Array.Empty<int>(), false, population.Members.Select(m => m.Id).ToList(), Array.Empty<int>(), discarded);
+
+        /// <summary>Whether <paramref name="graph"/> copies a graph in <paramref name="taken"/>; if so, the reason joins <paramref name="discarded"/>.</summary>
+        private static bool Discard(Dictionary<string, string> taken, GraphDocument graph, string what, List<string> discarded, out string print)
+        {
+            print = GraphFingerprint.Of(graph);
+            if (!taken.TryGetValue(print, out var copied)) return false;
+            discarded.Add($"{what}: a copy of {copied}");
+            return true;
+        }
+
+        private static void RequireUnlockedBlock(IEnumerable<Individual> parents, BlockLocks locks, string action)
+        {
+            foreach (var parent in parents)
+                if (parent.Document!.OutputBlocks.Any(b => !locks.IsLocked(b))) return;
+            throw new EvolutionException($"cannot {action}: every block is locked ({string.Join(", ", locks.Names)}), so nothing can change; unlock a block");
+        }
+
+        private static EvolutionException OnlyCopies(List<string> discarded, string parents, EvolutionSettings settings)
+        {
+            string locked = settings.Locks.Count == 0 ? "" : $" with {string.Join(", ", settings.Locks)} locked";
+            string expansion = settings.Expansion ? "" : ", turn graph expansion on";
+            return new EvolutionException(
+                $"cannot breed a new graph: {discarded.Count} attempts from {parents} all gave copies of the parents, their siblings or members "
+                + $"({string.Join("; ", discarded.Distinct().Take(3))}); there is too little to change at {StrengthPolicy.Name(settings.Strength)} strength{locked}. "
+                + $"Raise the strength{(settings.Locks.Count == 0 ? "" : ", unlock blocks")}{expansion} or add mutations per offspring");
         }
 
         private Mutator MutatorFor(EvolutionSettings settings) =>

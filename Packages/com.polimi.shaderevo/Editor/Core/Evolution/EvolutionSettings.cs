@@ -17,7 +17,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>Mutations applied to each offspring after crossover.</summary>
         public int MutationsPerOffspring { get; set; } = 2;
 
-        /// <summary>Which blocks mutations may touch and how far values move.</summary>
+        /// <summary>How much the look may change (<see cref="StrengthPolicy"/>).</summary>
         public MutationStrength Strength { get; set; } = MutationStrength.Medium;
 
         /// <summary>Whether mutations may grow the graph.</summary>
@@ -37,6 +37,12 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
         /// <summary>For a random start: the render pipeline of the new graphs.</summary>
         public RenderPipeline Pipeline { get; set; } = RenderPipeline.Universal;
+
+        /// <summary>
+        /// The locked blocks, named as <c>shaderevo info</c> prints them (<c>BaseColor</c>, <c>NormalTS</c>):
+        /// no mutation or crossover changes what feeds them. Replace the list to change it.
+        /// </summary>
+        public IReadOnlyList<string> Locks { get; set; } = System.Array.Empty<string>();
 
         /// <summary>The seed of the session's one random generator.</summary>
         public int RngSeed { get; set; } = 1;

@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 
 namespace Polimi.ShaderEvo.Core.Evolution
@@ -13,6 +14,8 @@ namespace Polimi.ShaderEvo.Core.Evolution
     public sealed class Individual
     {
         private readonly List<string> savedTo = new List<string>();
+        private GraphDocument? document;
+        private string? fingerprint;
 
         /// <summary>Creates an individual (its votes start at zero).</summary>
         public Individual(int id, GraphDocument? document, IReadOnlyList<int> parents, IReadOnlyList<string> operations, int born)
@@ -29,7 +32,22 @@ namespace Polimi.ShaderEvo.Core.Evolution
         public int Id { get; }
 
         /// <summary>The graph; null for a record whose individual is no longer in the population.</summary>
-        public GraphDocument? Document { get; internal set; }
+        public GraphDocument? Document
+        {
+            get => document;
+            internal set
+            {
+                document = value;
+                fingerprint = null;
+            }
+        }
+
+        /// <summary>What the graph computes (<see cref="GraphFingerprint"/>), computed once; offspring must differ from every member's.</summary>
+        internal string Fingerprint
+        {
+            get => fingerprint ??= GraphFingerprint.Of(Document ?? throw new InvalidOperationException($"{this} is no longer in the population"));
+            set => fingerprint = value;
+        }
 
         /// <summary>The ids of the parents (none for seeds and random individuals, one for a seed's variant, two for offspring).</summary>
         public IReadOnlyList<int> Parents { get; }

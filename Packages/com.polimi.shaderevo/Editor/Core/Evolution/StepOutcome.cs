@@ -3,12 +3,17 @@ using System.Collections.Generic;
 
 namespace Polimi.ShaderEvo.Core.Evolution
 {
-    /// <summary>What one step did: its parents (and how they were chosen), the offspring added and the individuals removed.</summary>
+    /// <summary>
+    /// What one step did: its parents (and how they were chosen), the offspring added, the individuals
+    /// removed, and the attempts discarded on the way because they copied a parent, a sibling or a member.
+    /// Step 0 is the first population (its variants are bred by the same rule).
+    /// </summary>
     public sealed class StepOutcome
     {
         /// <summary>Describes a step.</summary>
-        public StepOutcome(int step, IReadOnlyList<int> parents, bool chosenByUser, IReadOnlyList<int> added, IReadOnlyList<int> removed)
+        public StepOutcome(int step, IReadOnlyList<int> parents, bool chosenByUser, IReadOnlyList<int> added, IReadOnlyList<int> removed, IReadOnlyList<string>? discarded = null)
         {
+            Discarded = discarded ?? System.Array.Empty<string>();
             Step = step;
             Parents = parents;
             ChosenByUser = chosenByUser;
@@ -27,6 +32,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
         /// <summary>The offspring's ids.</summary>
         public IReadOnlyList<int> Added { get; }
+
+        /// <summary>Why each discarded attempt was discarded, one line each (<c>a copy of parent #3</c>).</summary>
+        public IReadOnlyList<string> Discarded { get; }
 
         /// <summary>The ids removed to make room.</summary>
         public IReadOnlyList<int> Removed { get; }

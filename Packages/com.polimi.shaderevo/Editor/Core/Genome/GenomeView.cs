@@ -103,7 +103,7 @@ namespace Polimi.ShaderEvo.Core.Genome
                 foreach (var slot in node.Slots)
                     if (slot.Direction == SlotDirection.Input && !slot.Hidden && !IsFed(slot) && !IsBound(slot))
                         AddSlot(leaves, node, slot, $"{node.ShortTypeName} {node.Id} {slot.DisplayName}", false);
-                if (node.ShortTypeName == "ColorNode" && node.GetSetting("m_Color") is JsonObject color && color["color"] is JsonObject)
+                if (node.ShortTypeName == "ColorNode" && node.GetSetting("m_Color") is JsonObject color && IsConstant(color["color"]))
                     leaves.Add(new Leaf(node, color, "color", $"Color {node.Id}", 0, (color["mode"] as JsonNumber)?.Lexeme == "1" ? 4 : 1, false));
                 if (node.Kind == NodeKind.Property && document.FindInput(node.PropertyId ?? "") is ShaderInput property)
                 {
@@ -113,20 +113,23 @@ namespace Polimi.ShaderEvo.Core.Genome
                         leaves.Add(new Leaf(node, property.Json, "m_Value", what, low.ToSingle(), high.ToSingle(), false));
                     else if (property.Value is JsonNumber)
                         leaves.Add(new Leaf(node, property.Json, "m_Value", what, 0, 0, true));
-                    else if (property.ShortTypeName == "ColorShaderProperty" && property.Value is JsonObject)
+                    else if (property.ShortTypeName == "ColorShaderProperty" && IsConstant(property.Value))
                         leaves.Add(new Leaf(node, property.Json, "m_Value", what, 0, (property.Json["m_ColorMode"] as JsonNumber)?.Lexeme == "1" ? 4 : 1, false));
                 }
             }
             return leaves;
         }
 
+        /// <summary>A number, or a vector or color of up to four numbers: a value a mutation can move (files may hold anything).</summary>
+        private static bool IsConstant(JsonNode? value) =>
+            value is JsonNumber || (value is JsonObject obj && obj.Count > 0 && obj.Count <= 4 && obj.Members.All(m => m.Value is JsonNumber));
+
         /// <summary>Whether <paramref name="slot"/>'s class reads mesh data when unconnected, so its value is unused.</summary>
         public static bool IsBound(GraphSlot slot) => Array.IndexOf(BoundSlots, slot.ShortTypeName) >= 0;
 
         private static void AddSlot(List<Leaf> leaves, GraphNode node, GraphSlot slot, string what, bool unit)
         {
-            var value = slot.Value;
-            if (value == null || !(value is JsonNumber || (value is JsonObject obj && obj.Count > 0 && obj.Count <= 4 && obj.Members.All(m => m.Value is JsonNumber)))) return;
+            if (!IsConstant(slot.Value)) return;
             bool color = slot.ShortTypeName.StartsWith("ColorRGB", StringComparison.Ordinal);
             bool hdr = color && (slot.Json["m_ColorMode"] as JsonNumber)?.Lexeme == "1";
             leaves.Add(unit || color ? new Leaf(node, slot.Json, "m_Value", what, 0, hdr ? 4 : 1, false) : new Leaf(node, slot.Json, "m_Value", what, 0, 0, true));

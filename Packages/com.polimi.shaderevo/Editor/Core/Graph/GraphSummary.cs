@@ -46,7 +46,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             {
                 text.Append("blocks: ").Append(blocks.Count(b => Connected(document, b))).Append(" of ").Append(blocks.Count).AppendLine(" connected");
                 foreach (var block in blocks)
-                    text.Append("  ").Append(block.Stage == ShaderStage.Vertex ? "vertex   " : "fragment ").Append(block.Name)
+                    text.Append("  ").Append(block.Stage == ShaderStage.Vertex ? "vertex   " : "fragment ").Append(block.ShortName)
                         .AppendLine(Connected(document, block) ? "  <- connected" : "");
             }
             if (document.Groups.Count > 0 || document.StickyNotes.Count > 0)

@@ -21,6 +21,12 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>The block's descriptor (<c>SurfaceDescription.BaseColor</c>), or for a legacy master node slot its shader output name (<c>Albedo</c>).</summary>
         public string Name { get; }
 
+        /// <summary>
+        /// The name without its context (<c>BaseColor</c>, <c>Position</c>, <c>NormalTS</c>): what
+        /// <c>shaderevo info</c> prints and block locks name.
+        /// </summary>
+        public string ShortName => Name.Substring(Name.LastIndexOf('.') + 1);
+
         /// <summary>The block node, or the legacy master node.</summary>
         public GraphNode Node { get; }
 

@@ -20,9 +20,9 @@ namespace Polimi.ShaderEvo.Core.Operators
         public string? Apply(MutationContext context)
         {
             var targets = new List<GraphSlot>();
-            foreach (var block in context.TouchableBlocks)
+            foreach (var block in context.Blocks(MutationKind.Animate))
                 if (!context.Genome.IsFed(block.Slot) && block.Slot.Value is JsonNumber) targets.Add(block.Slot);
-            foreach (var node in context.TouchableNodes)
+            foreach (var node in context.Nodes(MutationKind.Animate))
                 foreach (var slot in node.Slots)
                     if (slot.Direction == SlotDirection.Input && !slot.Hidden && !context.Genome.IsFed(slot)
                         && (slot.ShortTypeName == "Vector1MaterialSlot" || slot.ShortTypeName == "DynamicVectorMaterialSlot"))

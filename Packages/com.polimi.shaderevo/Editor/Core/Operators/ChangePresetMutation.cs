@@ -15,7 +15,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         public string? Apply(MutationContext context)
         {
             var candidates = new List<(GraphNode Node, NodeDefinition Definition, SettingDefinition Setting)>();
-            foreach (var node in context.TouchableNodes)
+            foreach (var node in context.Nodes(MutationKind.Preset))
             {
                 var definition = context.Catalog.Find(node.TypeName);
                 if (definition == null) continue;

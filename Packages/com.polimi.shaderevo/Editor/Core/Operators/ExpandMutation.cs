@@ -1,4 +1,5 @@
 #nullable enable
+using System.Collections.Generic;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Validation;
@@ -32,8 +33,8 @@ namespace Polimi.ShaderEvo.Core.Operators
             var document = context.Document;
             if (context.Random.Next(2) == 0)
             {
-                var open = context.TouchableBlocks.Where(b => !context.Genome.IsFed(b.Slot)).Select(b => b.Slot)
-                    .Concat(context.TouchableNodes.SelectMany(n => n.Slots).Where(s => s.Direction == SlotDirection.Input && !s.Hidden && !context.Genome.IsFed(s)))
+                var open = context.Blocks(MutationKind.Grow).Where(b => !context.Genome.IsFed(b.Slot)).Select(b => b.Slot)
+                    .Concat(context.Nodes(MutationKind.Grow).SelectMany(n => n.Slots).Where(s => s.Direction == SlotDirection.Input && !s.Hidden && !context.Genome.IsFed(s)))
                     .ToList();
                 var input = context.Pick(open);
                 if (input == null) return null;
@@ -42,8 +43,8 @@ namespace Polimi.ShaderEvo.Core.Operators
                 return $"{Name}: grew {string.Join(" ", added.Select(n => n.ShortTypeName))} into {Where(input)}";
             }
             // Wrap: source -> new node -> target, where an edge ran straight before.
-            var edges = document.Edges.Where(e => document.FindNode(e.Input.NodeId) is GraphNode consumer
-                && (context.TouchableNodes.Contains(consumer) || context.TouchableBlocks.Any(b => b.Node == consumer))).ToList();
+            var growable = new HashSet<GraphNode>(context.Nodes(MutationKind.Grow).Concat(context.Blocks(MutationKind.Grow).Select(b => b.Node)));
+            var edges = document.Edges.Where(e => document.FindNode(e.Input.NodeId) is GraphNode consumer && growable.Contains(consumer)).ToList();
             var edge = context.Pick(edges);
             if (edge == null) return null;
             var source = document.FindSlot(edge.Output)!;

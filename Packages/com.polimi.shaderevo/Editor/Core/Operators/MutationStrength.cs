@@ -1,14 +1,14 @@
 #nullable enable
 namespace Polimi.ShaderEvo.Core.Operators
 {
-    /// <summary>How far a mutation may reach: which blocks it may touch and how large its steps are.</summary>
+    /// <summary>How much the look may change; <see cref="StrengthPolicy"/> says what each level allows where.</summary>
     public enum MutationStrength
     {
-        /// <summary>Smoothness, Metallic, Occlusion and Alpha only; small steps.</summary>
+        /// <summary>Constants and presets move by small steps everywhere; the low-impact blocks change more.</summary>
         Low,
-        /// <summary>Adds Emission; medium steps.</summary>
+        /// <summary>Adds node replacement, noise swaps and animation everywhere, and structural changes on Emission and the low-impact blocks; moderate steps.</summary>
         Medium,
-        /// <summary>Adds Base Color, the normals and vertex Position; large steps.</summary>
+        /// <summary>Every mutation on every block, growing and shrinking subtrees included; large steps.</summary>
         High,
     }
 }

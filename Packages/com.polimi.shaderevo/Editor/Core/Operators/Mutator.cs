@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Validation;
 
@@ -29,10 +30,11 @@ namespace Polimi.ShaderEvo.Core.Operators
         }
 
         /// <summary>
-        /// <paramref name="count"/> mutations of a copy of <paramref name="parent"/> (which is not changed);
-        /// the operations list says what each did. Fewer are applied when the graph offers nothing more.
+        /// <paramref name="count"/> mutations of a copy of <paramref name="parent"/> (which is not changed),
+        /// none changing what feeds a block of <paramref name="locks"/>; the operations list says what
+        /// each did. Fewer are applied when the graph offers nothing more.
         /// </summary>
-        public (GraphDocument Child, IReadOnlyList<string> Operations) Mutate(GraphDocument parent, int count, MutationStrength strength, Random random)
+        public (GraphDocument Child, IReadOnlyList<string> Operations) Mutate(GraphDocument parent, int count, MutationStrength strength, Random random, BlockLocks? locks = null)
         {
             var operations = new List<string>();
             var current = GraphEdits.Copy(parent, random);
@@ -42,7 +44,7 @@ namespace Polimi.ShaderEvo.Core.Operators
                 {
                     var trial = GraphEdits.Copy(current, random);
                     var mutation = mutations[random.Next(mutations.Count)];
-                    string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random));
+                    string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random, locks));
                     if (record == null) continue;
                     var reread = GraphDocument.Parse(trial.ToText(), trial.FilePath);
                     if (!validator.IsValid(reread)) continue;

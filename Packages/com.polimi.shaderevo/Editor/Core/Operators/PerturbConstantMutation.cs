@@ -21,10 +21,14 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// <inheritdoc />
         public string? Apply(MutationContext context)
         {
-            // The leaves of the blocks the strength allows, owned by nodes that feed only such blocks.
-            var touchable = new HashSet<GraphNode>(context.TouchableNodes);
-            var candidates = context.TouchableBlocks.SelectMany(b => context.Genome.Leaves(b))
+            // The leaves of the blocks the policy and the locks allow, owned by nodes that feed only such
+            // blocks; a property default only when every node reading the property may change too.
+            var touchable = new HashSet<GraphNode>(context.Nodes(MutationKind.Constant));
+            var readers = context.Document.Nodes.Where(n => n.Kind == NodeKind.Property && context.Genome.BlocksFedBy(n).Count > 0)
+                .ToLookup(n => n.PropertyId ?? "", StringComparer.Ordinal);
+            var candidates = context.Blocks(MutationKind.Constant).SelectMany(b => context.Genome.Leaves(b))
                 .Where(l => l.Node.Kind == NodeKind.Block || touchable.Contains(l.Node))
+                .Where(l => l.Node.Kind != NodeKind.Property || readers[l.Node.PropertyId ?? ""].All(touchable.Contains))
                 .GroupBy(l => (l.Owner, l.Key)).Select(g => g.First()).ToList();
             if (candidates.Count == 0) return null;
             var leaf = candidates[context.Random.Next(candidates.Count)];
@@ -34,7 +38,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             bool relative = leaf.Relative;
             var value = owner[key]!;
             string before = Describe(value);
-            owner.Set(key, Perturb(value, low, high, relative, StrengthPolicy.StepFraction(context.Strength), context.Random));
+            owner.Set(key, Perturb(value, low, high, relative, context.StepFraction(leaf.Node), context.Random));
             return $"{Name}: {what} {before} -> {Describe(owner[key]!)}";
         }
 

@@ -22,7 +22,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         public string? Apply(MutationContext context)
         {
             var groups = Groups(context.Catalog);
-            var candidates = context.TouchableNodes.Where(n => groups.ContainsKey(n.TypeName)).ToList();
+            var candidates = context.Nodes(MutationKind.Replace).Where(n => groups.ContainsKey(n.TypeName)).ToList();
             var node = context.Pick(candidates);
             if (node == null) return null;
             var others = groups[node.TypeName].Where(d => d.TypeName != node.TypeName).ToList();

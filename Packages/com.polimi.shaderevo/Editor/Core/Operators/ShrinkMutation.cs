@@ -20,7 +20,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         public string? Apply(MutationContext context)
         {
             var document = context.Document;
-            var node = context.Pick(context.TouchableNodes.Where(n => n.Kind != NodeKind.Block).ToList());
+            var node = context.Pick(context.Nodes(MutationKind.Shrink).Where(n => n.Kind != NodeKind.Block).ToList());
             if (node == null) return null;
             var fed = node.Slots.Where(s => s.Direction == SlotDirection.Input && context.Genome.IsFed(s)).ToList();
             // Only what fed the changed spot may be cleaned up, never unrelated unused nodes of the user's.

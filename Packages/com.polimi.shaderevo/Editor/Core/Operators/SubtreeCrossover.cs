@@ -5,85 +5,98 @@ using System.Linq;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
-using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Validation;
 
 namespace Polimi.ShaderEvo.Core.Operators
 {
     /// <summary>
-    /// Crossover of two graphs: for blocks chosen at random, the whole subtrees that feed them are
-    /// exchanged, copied with fresh ids (nodes a subtree shares with other blocks are copied, the
-    /// originals stay where they are still used). Each offspring keeps its own parent's target; a block
-    /// its target does not use is not exchanged. Property nodes bring their property along (a
-    /// property of the same reference name and type already on the blackboard is reused), and keyword
-    /// nodes their keyword (an identical keyword already there is reused; a subtree whose keyword
-    /// clashes with a different one of the same reference name stays home). Dropdowns exist only in
-    /// sub-graphs, which are not crossed.
+    /// Crossover of two graphs, in one of two ways. Whole blocks: the subtrees feeding some of the
+    /// blocks in which the parents differ (never all of them, so each child takes after both) are
+    /// exchanged. Inside trees, the subtree crossover of genetic programming: a subtree rooted at an
+    /// inner node of one parent takes the place of one of the other's, within a block or between
+    /// blocks, where the types fit both ways. Copies get fresh ids and bring the properties and
+    /// keywords they read (<see cref="SubtreeCopier"/>); each child keeps its own parent's target, and
+    /// a block its target does not use is not exchanged. Nothing feeding a locked block changes.
+    /// Children must validate and differ from both parents; when nothing found does, the parents are
+    /// returned as they are with no operation.
     /// </summary>
     public sealed class SubtreeCrossover
     {
+        private const int PointAttempts = 12;
+        private readonly NodeCatalog catalog;
         private readonly GraphValidator validator;
 
         /// <summary>A crossover validating offspring with <paramref name="catalog"/>.</summary>
-        public SubtreeCrossover(NodeCatalog catalog) => validator = new GraphValidator(catalog);
+        public SubtreeCrossover(NodeCatalog catalog)
+        {
+            this.catalog = catalog ?? throw new ArgumentNullException(nameof(catalog));
+            validator = new GraphValidator(catalog);
+        }
 
         /// <summary>Two offspring of <paramref name="a"/> and <paramref name="b"/> (which are not changed), and what was exchanged.</summary>
-        public (GraphDocument First, GraphDocument Second, IReadOnlyList<string> Operations) Cross(GraphDocument a, GraphDocument b, Random random)
+        public (GraphDocument First, GraphDocument Second, IReadOnlyList<string> Operations) Cross(GraphDocument a, GraphDocument b, Random random, BlockLocks? locks = null)
         {
-            var genomeA = new GenomeView(a);
-            var genomeB = new GenomeView(b);
-            var blocks = genomeA.Blocks.Select(x => x.Name).Intersect(genomeB.Blocks.Select(x => x.Name))
-                .Where(name => BlockDescriptors.IsUsed(a, name) != false && BlockDescriptors.IsUsed(b, name) != false)
-                .Where(name => Movable(genomeA, name, b) && Movable(genomeB, name, a))
-                .Where(name => genomeA.Subtree(genomeA.Block(name)!).Count + genomeB.Subtree(genomeB.Block(name)!).Count > 0)
+            locks ??= BlockLocks.None;
+            var parentA = new Parent(a);
+            var parentB = new Parent(b);
+            var blocks = ExchangeableBlocks(parentA, parentB, locks);
+            if (blocks.Count >= 2 && random.Next(2) == 0 && WholeBlocks(parentA, parentB, blocks, random) is var whole && whole.Operations.Count > 0)
+                return whole;
+            var inner = InsideTrees(parentA, parentB, locks, random);
+            if (inner != null) return inner.Value;
+            if (blocks.Count >= 1 && WholeBlocks(parentA, parentB, blocks, random) is var fallback && fallback.Operations.Count > 0) return fallback;
+            return (GraphEdits.Copy(a, random), GraphEdits.Copy(b, random), Array.Empty<string>());
+        }
+
+        /// <summary>A parent with its genome and fingerprints, computed once.</summary>
+        private sealed class Parent
+        {
+            public Parent(GraphDocument document)
+            {
+                Document = document;
+                Genome = new GenomeView(document);
+                Fingerprint = new GraphFingerprint(document);
+            }
+
+            public GraphDocument Document { get; }
+
+            public GenomeView Genome { get; }
+
+            public GraphFingerprint Fingerprint { get; }
+        }
+
+        /// <summary>Blocks both parents have and use, unlocked, whose subtrees can move both ways and differ.</summary>
+        private static List<string> ExchangeableBlocks(Parent a, Parent b, BlockLocks locks) =>
+            a.Genome.Blocks.Where(x => !locks.IsLocked(x)).Select(x => x.Name).Intersect(b.Genome.Blocks.Select(x => x.Name))
+                .Where(name => BlockDescriptors.IsUsed(a.Document, name) != false && BlockDescriptors.IsUsed(b.Document, name) != false)
+                .Where(name => SubtreeCopier.CanCopy(a.Genome.Subtree(a.Genome.Block(name)!), a.Document, b.Document)
+                    && SubtreeCopier.CanCopy(b.Genome.Subtree(b.Genome.Block(name)!), b.Document, a.Document))
+                .Where(name => a.Fingerprint.Input(a.Genome.Block(name)!.Slot) != b.Fingerprint.Input(b.Genome.Block(name)!.Slot))
                 .ToList();
+
+        private (GraphDocument First, GraphDocument Second, IReadOnlyList<string> Operations) WholeBlocks(Parent a, Parent b, List<string> blocks, Random random)
+        {
+            // A proper subset when there is a choice, so that each child takes after both parents.
             var chosen = blocks.Where(_ => random.Next(2) == 0).ToList();
-            if (chosen.Count == 0 && blocks.Count > 0) chosen.Add(blocks[random.Next(blocks.Count)]);
-            var first = GraphEdits.Copy(a, random);
-            var second = GraphEdits.Copy(b, random);
+            if (chosen.Count == 0) chosen.Add(blocks[random.Next(blocks.Count)]);
+            if (chosen.Count == blocks.Count && blocks.Count > 1) chosen.RemoveAt(random.Next(chosen.Count));
+            var first = GraphEdits.Copy(a.Document, random);
+            var second = GraphEdits.Copy(b.Document, random);
             var operations = new List<string>();
             foreach (var name in chosen)
             {
                 var trialFirst = GraphEdits.Copy(first, random);
                 var trialSecond = GraphEdits.Copy(second, random);
-                Exchange(trialFirst, b, name);
-                Exchange(trialSecond, a, name);
+                Exchange(trialFirst, b.Document, name);
+                Exchange(trialSecond, a.Document, name);
                 var rereadFirst = GraphDocument.Parse(trialFirst.ToText(), trialFirst.FilePath);
                 var rereadSecond = GraphDocument.Parse(trialSecond.ToText(), trialSecond.FilePath);
                 if (!validator.IsValid(rereadFirst) || !validator.IsValid(rereadSecond)) continue;
                 first = rereadFirst;
                 second = rereadSecond;
-                operations.Add($"crossover: exchanged the subtrees feeding {name} ({genomeA.Subtree(genomeA.Block(name)!).Count} and {genomeB.Subtree(genomeB.Block(name)!).Count} nodes)");
+                operations.Add($"crossover: exchanged the subtrees feeding {name} ({a.Genome.Subtree(a.Genome.Block(name)!).Count} and {b.Genome.Subtree(b.Genome.Block(name)!).Count} nodes)");
             }
             return (first, second, operations);
-        }
-
-        /// <summary>Whether the subtree feeding <paramref name="block"/> in <paramref name="donor"/> can be copied into <paramref name="child"/>.</summary>
-        private static bool Movable(GenomeView donor, string block, GraphDocument child) =>
-            donor.Subtree(donor.Block(block)!).All(n =>
-                n.Kind == NodeKind.Regular || n.Kind == NodeKind.SubGraph || n.Kind == NodeKind.Property
-                || (n.Kind == NodeKind.Keyword && donor.Document.FindInput(n.KeywordId ?? "") is ShaderInput keyword && KeywordFits(keyword, child)));
-
-        /// <summary>Whether <paramref name="child"/> has an identical keyword, or no input of that reference name.</summary>
-        private static bool KeywordFits(ShaderInput keyword, GraphDocument child)
-        {
-            var named = child.FindInputByReferenceName(keyword.ReferenceName);
-            return named == null || IsSameKeyword(named, keyword);
-        }
-
-        /// <summary>Same type and definition (entries, scope, default, ...): everything but the ids.</summary>
-        private static bool IsSameKeyword(ShaderInput x, ShaderInput y)
-        {
-            if (x.Kind != ShaderInputKind.Keyword || x.TypeName != y.TypeName) return false;
-            return Definition(x) == Definition(y);
-        }
-
-        private static string Definition(ShaderInput input)
-        {
-            var json = (JsonObject)input.Json.Clone();
-            json.Remove("m_ObjectId");
-            json.Remove("m_Guid");
-            return JsonPrinter.Print(json, 0, "\n");
         }
 
         /// <summary>Replaces what feeds block <paramref name="name"/> in <paramref name="child"/> by a copy of what feeds it in <paramref name="donor"/>.</summary>
@@ -103,48 +116,101 @@ namespace Polimi.ShaderEvo.Core.Operators
                 block.Slot.SetValue(donorBlock.Slot.Value!.Clone());
                 return;
             }
-            // Place the copy below everything the child has, keeping the donor's arrangement.
-            float bottom = child.Nodes.Where(n => n.Kind != NodeKind.Block).Select(n => n.Position.Y).DefaultIfEmpty(0).Max() + 400;
-            float top = subtree.Min(n => n.Position.Y);
-            var copies = new Dictionary<string, GraphNode>(StringComparer.Ordinal);
-            foreach (var node in subtree)
-            {
-                var copy = NodeCopier.Copy(node, child, node.Position.X, node.Position.Y - top + bottom);
-                if (node.Kind == NodeKind.Property && donor.FindInput(node.PropertyId ?? "") is ShaderInput property)
-                    copy.SetSetting("m_Property", MultiJsonObjects.Reference(PropertyIn(child, property).Id));
-                if (node.Kind == NodeKind.Keyword && donor.FindInput(node.KeywordId ?? "") is ShaderInput keyword)
-                    copy.SetSetting("m_Keyword", MultiJsonObjects.Reference(KeywordIn(child, keyword).Id));
-                copies[node.Id] = copy;
-            }
-            foreach (var edge in donor.Edges)
-            {
-                if (!copies.TryGetValue(edge.Output.NodeId, out var from)) continue;
-                if (copies.TryGetValue(edge.Input.NodeId, out var to)) child.Connect(from.FindSlot(edge.Output.SlotId)!, to.FindSlot(edge.Input.SlotId)!);
-                else if (edge.Input.NodeId == donorBlock.Node.Id) child.Connect(from.FindSlot(edge.Output.SlotId)!, block.Slot);
-            }
+            var copies = SubtreeCopier.Copy(child, donor, subtree, 0, Below(child) - subtree.Min(n => n.Position.Y));
+            var root = donor.EdgeInto(donorBlock.Slot.Reference)!;
+            child.Connect(copies[root.Output.NodeId].FindSlot(root.Output.SlotId)!, block.Slot);
         }
-
-        /// <summary>The child's keyword identical to <paramref name="keyword"/>, copied over when there is none (<see cref="KeywordFits"/> holds).</summary>
-        private static ShaderInput KeywordIn(GraphDocument child, ShaderInput keyword) =>
-            child.Keywords.FirstOrDefault(k => IsSameKeyword(k, keyword)) ?? child.CopyInput(keyword);
 
         /// <summary>
-        /// The child's property matching <paramref name="property"/> (same reference name and type);
-        /// else a copy of it, renamed from its display name when its reference name is taken.
+        /// Subtree crossover at inner points: an edge of each parent into a node or block they may
+        /// change; each child has the other parent's subtree (the edge's source and everything
+        /// upstream of it) in place of its own. Null when no pair of points gives two valid children
+        /// that differ from both parents.
         /// </summary>
-        private static ShaderInput PropertyIn(GraphDocument child, ShaderInput property)
+        private (GraphDocument, GraphDocument, IReadOnlyList<string>)? InsideTrees(Parent a, Parent b, BlockLocks locks, Random random)
         {
-            var named = child.FindInputByReferenceName(property.ReferenceName);
-            if (named != null && named.Kind == ShaderInputKind.Property && named.TypeName == property.TypeName) return named;
-            if (named == null) return child.CopyInput(property);
-            var spec = new PropertySpec(property.TypeName, property.DisplayName, property.Value?.Clone() ?? new JsonString("")) { Exposed = property.Exposed };
-            bool own = false;
-            foreach (var member in property.Json.Members)
+            var pointsA = Points(a, b.Document, locks);
+            var pointsB = Points(b, a.Document, locks);
+            if (pointsA.Count == 0 || pointsB.Count == 0) return null;
+            var contextA = new ValidationContext(a.Document, catalog);
+            var contextB = new ValidationContext(b.Document, catalog);
+            string graphA = a.Fingerprint.Graph, graphB = b.Fingerprint.Graph;
+            for (int attempt = 0; attempt < PointAttempts; attempt++)
             {
-                if (own) spec.Fields.Add(new KeyValuePair<string, JsonNode>(member.Key, member.Value.Clone()));
-                own |= member.Key == "m_Value";
+                var (sourceA, placeA) = pointsA[random.Next(pointsA.Count)];
+                var carriedA = a.Fingerprint.Output(sourceA);
+                var typeA = TypeResolution.OutputType(contextA, sourceA);
+                var fits = pointsB.Where(p => b.Fingerprint.Output(p.Source) != carriedA
+                    && SlotTypes.Accepts(SlotTypes.ValueTypeOf(placeA.TypeName), TypeResolution.OutputType(contextB, p.Source))
+                    && SlotTypes.Accepts(SlotTypes.ValueTypeOf(p.Place.TypeName), typeA)).ToList();
+                if (fits.Count == 0) continue;
+                var (sourceB, placeB) = fits[random.Next(fits.Count)];
+                var first = Graft(a, placeA, b, sourceB, random);
+                var second = Graft(b, placeB, a, sourceA, random);
+                if (first == null || second == null) continue;
+                string firstPrint = GraphFingerprint.Of(first), secondPrint = GraphFingerprint.Of(second);
+                if (firstPrint == graphA || firstPrint == graphB || secondPrint == graphA || secondPrint == graphB) continue;
+                return (first, second, new[]
+                {
+                    $"crossover: exchanged the subtree of {Describe(sourceA)} feeding {Describe(placeA)} ({a.Genome.Upstream(sourceA.Node).Count + 1} nodes) "
+                        + $"with the subtree of {Describe(sourceB)} feeding {Describe(placeB)} ({b.Genome.Upstream(sourceB.Node).Count + 1} nodes)",
+                });
             }
-            return child.AddProperty(spec);
+            return null;
         }
+
+        /// <summary>
+        /// The crossover points of <paramref name="parent"/>: edges of its genome whose consumer feeds
+        /// only unlocked blocks (or is one), whose source is an inner node, and whose subtree can be copied into <paramref name="other"/>.
+        /// </summary>
+        private static List<(GraphSlot Source, GraphSlot Place)> Points(Parent parent, GraphDocument other, BlockLocks locks)
+        {
+            var document = parent.Document;
+            var genome = parent.Genome;
+            var inGenome = new HashSet<GraphNode>(genome.Blocks.SelectMany(genome.Subtree));
+            var points = new List<(GraphSlot, GraphSlot)>();
+            // Only keyword nodes (and kinds a shader graph does not hold) can keep a subtree home: skip the walk without them.
+            bool plain = document.Nodes.All(n => n.Kind == NodeKind.Regular || n.Kind == NodeKind.SubGraph || n.Kind == NodeKind.Property || n.Kind == NodeKind.Block);
+            foreach (var edge in document.Edges)
+            {
+                if (!(document.FindSlot(edge.Output) is GraphSlot source) || !(document.FindSlot(edge.Input) is GraphSlot place)) continue;
+                var consumer = place.Node;
+                bool changeable = consumer.Kind == NodeKind.Block
+                    ? genome.Blocks.Any(x => x.Node == consumer && !locks.IsLocked(x) && BlockDescriptors.IsUsed(document, x.Name) != false)
+                    : inGenome.Contains(consumer) && genome.BlocksFedBy(consumer).All(x => !locks.IsLocked(x));
+                if (!changeable || source.Node.Kind == NodeKind.Block) continue;
+                if (!plain && !SubtreeCopier.CanCopy(genome.Upstream(source.Node).Append(source.Node), document, other)) continue;
+                points.Add((source, place));
+            }
+            return points;
+        }
+
+        /// <summary>A copy of <paramref name="child"/> in which <paramref name="donorSource"/>'s subtree feeds <paramref name="place"/>; null when the result does not validate.</summary>
+        private GraphDocument? Graft(Parent child, GraphSlot place, Parent donor, GraphSlot donorSource, Random random)
+        {
+            var result = GraphEdits.Copy(child.Document, random);
+            var target = result.FindSlot(place.Reference)!;
+            var old = new HashSet<string>(new GenomeView(result).Upstream(target.Node).Select(n => n.Id));
+            result.Disconnect(target);
+            GraphEdits.RemoveOrphans(result, old);
+            var subtree = donor.Genome.Upstream(donorSource.Node).Append(donorSource.Node).ToList();
+            // The copy keeps the donor's arrangement, its root just left of the place it feeds, below everything else.
+            float dx = target.Node.Position.X - 260 - donorSource.Node.Position.X;
+            float dy = Below(result) - subtree.Min(n => n.Position.Y);
+            var copies = SubtreeCopier.Copy(result, donor.Document, subtree, dx, dy);
+            var root = copies[donorSource.Node.Id].FindSlot(donorSource.SlotId)!;
+            if (ConnectionRules.WhyNot(result, root, target) != null) return null;
+            result.Connect(root, target);
+            var reread = GraphDocument.Parse(result.ToText(), result.FilePath);
+            return validator.IsValid(reread) ? reread : null;
+        }
+
+        /// <summary>The height below every node of <paramref name="document"/>, where copied subtrees go.</summary>
+        private static float Below(GraphDocument document) =>
+            document.Nodes.Where(n => n.Kind != NodeKind.Block).Select(n => n.Position.Y).DefaultIfEmpty(0).Max() + 400;
+
+        private static string Describe(GraphSlot slot) => slot.Node.Kind == NodeKind.Block
+            ? $"block {slot.Node.BlockDescriptor}"
+            : $"{slot.Node.ShortTypeName} {slot.Node.Id}.{slot.DisplayName}";
     }
 }

@@ -32,7 +32,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         public string? Apply(MutationContext context)
         {
             var document = context.Document;
-            var touchable = context.TouchableNodes.Where(n => Noises.ContainsKey(n.TypeName)).ToList();
+            var touchable = context.Nodes(MutationKind.SwapNoise).Where(n => Noises.ContainsKey(n.TypeName)).ToList();
             var chosen = context.Pick(touchable);
             if (chosen == null) return null;
             var group = Linked(document, chosen, touchable);

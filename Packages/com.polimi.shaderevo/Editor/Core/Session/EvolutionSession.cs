@@ -5,6 +5,7 @@ using System.IO;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Upgrade;
 using Polimi.ShaderEvo.Core.Validation;
@@ -46,6 +47,9 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>Every individual the session has had, removed ones included, by id.</summary>
         public IReadOnlyCollection<Individual> Records => state.Population.Records;
 
+        /// <summary>What each step did, oldest first: step 0 is the first population; undone steps are gone.</summary>
+        public IReadOnlyList<StepOutcome> Steps => state.Steps;
+
         /// <summary>Whether there is a step to undo.</summary>
         public bool CanUndo => state.Undo.Count > 0;
 
@@ -68,10 +72,13 @@ namespace Polimi.ShaderEvo.Core.Session
 
             var validator = new GraphValidator(catalog);
             // Seeds are recorded by the path as given: the same commands give the same session file.
-            var seeds = seedFiles.Select(path => (LoadSeed(path, validator), path.Replace('\\', '/'))).ToList();
+            var seeds = seedFiles.Select(path => (SeedLoader.Load(path, validator), path.Replace('\\', '/'))).ToList();
+            settings = settings.Clone();
+            if (settings.Start == StartMode.Seeded) settings.Locks = ResolveLocks(settings.Locks, seeds.Select(s => s.Item1));
             var random = new SessionRandom(settings.RngSeed);
-            var population = new Breeder(catalog).Start(settings.Clone(), seeds, random);
-            var newState = new SessionState(settings.Clone(), random, population, new List<UndoSnapshot>());
+            var (population, start) = new Breeder(catalog).Start(settings.Clone(), seeds, random);
+            if (settings.Start == StartMode.Random) settings.Locks = ResolveLocks(settings.Locks, population.Members.Select(m => m.Document!));
+            var newState = new SessionState(settings, random, population, new List<UndoSnapshot>(), new List<StepOutcome> { start });
 
             // Built beside the target and renamed into place: an interrupted start leaves no half session.
             string parent = Path.GetDirectoryName(full) ?? throw new EvolutionException($"{full}: a session cannot be a drive's root");
@@ -134,22 +141,21 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>Changes the settings from now on (the window's settings panel).</summary>
         public void ChangeSettings(Action<EvolutionSettings> change)
         {
-            var changed = state.Settings.Clone();
-            change(changed);
-            var problems = changed.Problems();
-            if (problems.Count > 0) throw new EvolutionException("bad settings: " + string.Join("; ", problems));
+            var changed = Changed(state.Settings, change);
             Commit(() => state.Settings = changed);
         }
 
         /// <summary>
         /// One step: parents <paramref name="parents"/> (two member ids) or by tournament, offspring by
         /// crossover and mutation replacing random non-elite members. <paramref name="overrides"/> change
-        /// the settings for this step only.
+        /// the settings for this step only; <paramref name="lasting"/> changes them from this step on,
+        /// committed with it (a step that fails changes neither).
         /// </summary>
-        public StepOutcome Breed(IReadOnlyList<int>? parents = null, Action<EvolutionSettings>? overrides = null)
+        public StepOutcome Breed(IReadOnlyList<int>? parents = null, Action<EvolutionSettings>? overrides = null, Action<EvolutionSettings>? lasting = null)
         {
             RequireUsable();
-            var settings = state.Settings.Clone();
+            var kept = lasting == null ? state.Settings : Changed(state.Settings, lasting);
+            var settings = kept.Clone();
             overrides?.Invoke(settings);
             var population = state.Population;
             var snapshot = new UndoSnapshot(population.Step + 1, population.Members.Select(m => m.Id).ToList(),
@@ -158,7 +164,9 @@ namespace Polimi.ShaderEvo.Core.Session
             try
             {
                 outcome = new Breeder(catalog).Step(population, settings, parents, state.Random);
+                state.Settings = kept;
                 state.Undo.Add(snapshot);
+                state.Steps.Add(outcome);
                 foreach (var id in outcome.Added) Store.WriteIndividual(population.Member(id)!);
                 Store.WriteState(state);
             }
@@ -200,6 +208,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 foreach (var id in offspring) population.Forget(id);
                 population.Step = snapshot.Step - 1;
                 state.Undo.RemoveAt(state.Undo.Count - 1);
+                state.Steps.RemoveAll(s => s.Step == snapshot.Step);
                 Store.WriteState(state);
             }
             catch
@@ -300,22 +309,26 @@ namespace Polimi.ShaderEvo.Core.Session
 
         private static SessionState Read(SessionStore store) => store.Read();
 
-        private static GraphDocument LoadSeed(string path, GraphValidator validator)
+        /// <summary>A copy of <paramref name="settings"/> with <paramref name="change"/> applied, checked, its locks spelled as the members' blocks.</summary>
+        private EvolutionSettings Changed(EvolutionSettings settings, Action<EvolutionSettings> change)
+        {
+            var changed = settings.Clone();
+            change(changed);
+            var problems = changed.Problems();
+            if (problems.Count > 0) throw new EvolutionException("bad settings: " + string.Join("; ", problems));
+            changed.Locks = ResolveLocks(changed.Locks, Members.Select(m => m.Document!));
+            return changed;
+        }
+
+        private static IReadOnlyList<string> ResolveLocks(IReadOnlyList<string> locks, IEnumerable<GraphDocument> graphs)
         {
             try
             {
-                if (!File.Exists(path)) throw new EvolutionException($"seed {path}: no such file");
-                var document = LegacyUpgrader.LoadMultiJson(path);
-                if (document.Targets.Count == 0 && document.MasterNode == null)
-                    throw new EvolutionException($"seed {path}: it is not a shader graph with a master stack (a sub-graph?)");
-                var errors = validator.Validate(document).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
-                if (errors.Count > 0)
-                    throw new EvolutionException($"seed {path} is not a valid shader graph, so its offspring could not be: {string.Join("; ", errors.Take(5))}");
-                return document;
+                return BlockLocks.Resolve(locks, graphs);
             }
-            catch (ShaderGraphFormatException e)
+            catch (ArgumentException e)
             {
-                throw new EvolutionException($"seed {e.Message}", e);
+                throw new EvolutionException("bad lock: " + e.Message, e);
             }
         }
 

@@ -20,8 +20,8 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>The value of the <c>format</c> member.</summary>
         public const string Format = "ShaderEvo session";
 
-        /// <summary>The layout version this code writes and reads.</summary>
-        public const int Version = 1;
+        /// <summary>The layout version this code writes. Version 1 (no block locks, no step log) is read too.</summary>
+        public const int Version = 2;
 
         /// <summary>The file's text.</summary>
         public static string Write(SessionState state)
@@ -56,6 +56,16 @@ namespace Polimi.ShaderEvo.Core.Session
                 undo.Add(new JsonObject().Set("step", JsonNumber.FromInteger(snapshot.Step)).Set("members", JsonArray.OfIntegers(snapshot.Members)).Set("votes", votes));
             }
             root.Set("undo", undo);
+            var steps = new JsonArray();
+            foreach (var step in state.Steps)
+                steps.Add(new JsonObject()
+                    .Set("step", JsonNumber.FromInteger(step.Step))
+                    .Set("parents", JsonArray.OfIntegers(step.Parents))
+                    .Set("selection", new JsonString(step.Step == 0 ? "start" : step.ChosenByUser ? "user" : "tournament"))
+                    .Set("added", JsonArray.OfIntegers(step.Added))
+                    .Set("removed", JsonArray.OfIntegers(step.Removed))
+                    .Set("discarded", JsonArray.OfStrings(step.Discarded)));
+            root.Set("steps", steps);
             return JsonPrinter.Print(root, 0, "\n") + "\n";
         }
 
@@ -68,6 +78,7 @@ namespace Polimi.ShaderEvo.Core.Session
             .Set("expansion", JsonLiteral.FromBoolean(settings.Expansion))
             .Set("expansionProbability", JsonNumber.FromDouble(settings.ExpansionProbability))
             .Set("tournamentSize", JsonNumber.FromInteger(settings.TournamentSize))
+            .Set("locks", JsonArray.OfStrings(settings.Locks))
             .Set("start", new JsonString(settings.Start == StartMode.Random ? "random" : "seeded"))
             .Set("lit", JsonLiteral.FromBoolean(settings.Lit))
             .Set("pipeline", new JsonString(RenderPipelineNames.Key(settings.Pipeline)))
@@ -89,8 +100,8 @@ namespace Polimi.ShaderEvo.Core.Session
             var root = reader.Object(parsed, "the file");
             if (reader.String(root, "format") != Format) throw reader.Fail("format", $"expected \"{Format}\"");
             long version = reader.Integer(root, "version");
-            if (version != Version) throw reader.Fail("version", $"expected {Version} (this ShaderEvo reads version {Version}), found {version}");
-            var settings = ReadSettings(reader, reader.Object(root["settings"], "settings"));
+            if (version != 1 && version != Version) throw reader.Fail("version", $"expected 1 or {Version} (the versions this ShaderEvo reads), found {version}");
+            var settings = ReadSettings(reader, reader.Object(root["settings"], "settings"), version);
             var random = SessionRandom.FromState(reader.String(root, "rng")) ?? throw reader.Fail("rng", "expected 64 hexadecimal digits, not all zero");
             var population = new Population((int)reader.Integer(root, "step"), (int)reader.Integer(root, "nextId"));
             var records = reader.Array(root, "individuals");
@@ -100,7 +111,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 var json = reader.Object(records[i], where);
                 int id = (int)reader.Integer(json, "id", where);
                 if (id < 1 || population.Record(id) != null) throw reader.Fail(where + ".id", $"expected a new id of at least 1, found {id}");
-                var parents = reader.Array(json, "parents", where).Items.Select((p, j) => (int)reader.Integer(p, $"{where}.parents[{j}]")).ToList();
+                var parents = Integers(reader, json, "parents", where);
                 var operations = reader.Array(json, "operations", where).Items.Select((o, j) => reader.StringValue(o, $"{where}.operations[{j}]")).ToList();
                 var individual = new Individual(id, null, parents, operations, (int)reader.Integer(json, "born", where))
                 {
@@ -130,13 +141,34 @@ namespace Polimi.ShaderEvo.Core.Session
                     if (!votes.ContainsKey(id)) throw reader.Fail(where + ".votes", $"expected the votes of #{id}");
                 undo.Add(new UndoSnapshot((int)reader.Integer(json, "step", where), members, votes));
             }
+            var steps = new List<StepOutcome>();
+            if (version >= 2)
+            {
+                var list = reader.Array(root, "steps");
+                for (int i = 0; i < list.Count; i++)
+                {
+                    string where = $"steps[{i}]";
+                    var json = reader.Object(list[i], where);
+                    string selection = reader.String(json, "selection", where);
+                    if (selection != "start" && selection != "user" && selection != "tournament")
+                        throw reader.Fail(where + ".selection", $"expected start, user or tournament, found {selection}");
+                    steps.Add(new StepOutcome((int)reader.Integer(json, "step", where), Integers(reader, json, "parents", where), selection == "user",
+                        Integers(reader, json, "added", where), Integers(reader, json, "removed", where),
+                        reader.Array(json, "discarded", where).Items.Select((d, j) => reader.StringValue(d, $"{where}.discarded[{j}]")).ToList()));
+                }
+            }
             var problems = settings.Problems();
             if (problems.Count > 0) throw reader.Fail("settings", string.Join("; ", problems));
-            return new SessionState(settings, random, population, undo);
+            return new SessionState(settings, random, population, undo, steps);
         }
 
-        private static EvolutionSettings ReadSettings(Reader reader, JsonObject json) => new EvolutionSettings
+        private static List<int> Integers(Reader reader, JsonObject json, string name, string where) =>
+            reader.Array(json, name, where).Items.Select((p, j) => (int)reader.Integer(p, $"{where}.{name}[{j}]")).ToList();
+
+        private static EvolutionSettings ReadSettings(Reader reader, JsonObject json, long version) => new EvolutionSettings
         {
+            Locks = version < 2 ? System.Array.Empty<string>()
+                : (IReadOnlyList<string>)reader.Array(json, "locks", "settings").Items.Select((l, j) => reader.StringValue(l, $"settings.locks[{j}]")).ToList(),
             PopulationSize = (int)reader.Integer(json, "populationSize", "settings"),
             OffspringPerStep = (int)reader.Integer(json, "offspringPerStep", "settings"),
             MutationsPerOffspring = (int)reader.Integer(json, "mutationsPerOffspring", "settings"),

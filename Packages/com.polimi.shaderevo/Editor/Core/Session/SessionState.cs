@@ -8,8 +8,9 @@ namespace Polimi.ShaderEvo.Core.Session
     public sealed class SessionState
     {
         /// <summary>Bundles a session's state.</summary>
-        public SessionState(EvolutionSettings settings, SessionRandom random, Population population, List<UndoSnapshot> undo)
+        public SessionState(EvolutionSettings settings, SessionRandom random, Population population, List<UndoSnapshot> undo, List<StepOutcome> steps)
         {
+            Steps = steps;
             Settings = settings;
             Random = random;
             Population = population;
@@ -24,6 +25,9 @@ namespace Polimi.ShaderEvo.Core.Session
 
         /// <summary>The members and every record.</summary>
         public Population Population { get; }
+
+        /// <summary>What each step did (step 0 is the first population), oldest first; undoing a step removes its record.</summary>
+        public List<StepOutcome> Steps { get; }
 
         /// <summary>Snapshots for undo, oldest first.</summary>
         public List<UndoSnapshot> Undo { get; }

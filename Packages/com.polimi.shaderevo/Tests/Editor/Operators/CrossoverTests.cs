@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Collections.Generic;
 using System.IO;
 using System.Linq;
 using NUnit.Framework;
@@ -25,32 +26,60 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
             return found == null ? "" : string.Join(",", genome.Subtree(found).Select(n => n.ShortTypeName).OrderBy(t => t, StringComparer.Ordinal));
         }
 
-        [TestCase("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph")]
-        [TestCase("github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph")]
-        public void OffspringAreValidKeepTheirTargetAndExchangeWholeSubtrees(string other)
+        /// <summary>What each node of <paramref name="document"/> computes (fingerprints of its outputs).</summary>
+        private static HashSet<string> Computes(GraphDocument document)
+        {
+            var fingerprint = new GraphFingerprint(document);
+            return new HashSet<string>(document.Nodes.Where(n => n.Kind != NodeKind.Block)
+                .SelectMany(n => n.Slots.Where(s => s.Direction == SlotDirection.Output)).Select(fingerprint.Output));
+        }
+
+        // Hologram is lit like the seed, with several blocks to exchange; IntersectionGlow is unlit, and
+        // shares only Base Color with it, so its crossovers all happen inside trees.
+        [TestCase("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph", true)]
+        [TestCase("github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph", false)]
+        public void OffspringAreValidKeepTheirTargetAndTakeAfterBothParents(string other, bool severalBlocks)
         {
             var a = Seed();
             var b = GraphDocument.Load(Corpus.PathOf(other));
             var crossover = new SubtreeCrossover(NodeCatalog.Default);
             var validator = new GraphValidator(NodeCatalog.Default);
-            int exchanges = 0;
-            for (int i = 0; i < 12; i++)
+            var (fromA, fromB) = (Computes(a), Computes(b));
+            int wholeBlocks = 0, insideTrees = 0;
+            for (int i = 0; i < 16; i++)
             {
                 var (first, second, operations) = crossover.Cross(a, b, new Random(i));
+                Assert.That(operations, Is.Not.Empty, $"#{i}: these parents differ, so something is exchanged");
                 Assert.That(validator.Validate(first).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty, string.Join("; ", operations));
                 Assert.That(validator.Validate(second).Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty, string.Join("; ", operations));
                 Assert.That(first.Targets.Single().SubTarget!.TypeName, Is.EqualTo(a.Targets.Single().SubTarget!.TypeName), "each offspring keeps its own parent's target");
                 Assert.That(second.Targets.Single().SubTarget!.TypeName, Is.EqualTo(b.Targets.Single().SubTarget!.TypeName));
-                foreach (var block in new GenomeView(a).Blocks.Select(x => x.Name))
+                foreach (var child in new[] { first, second })
                 {
-                    bool exchanged = operations.Any(o => o.Contains(" " + block + " "));
-                    Assert.That(Shape(first, block), Is.EqualTo(exchanged ? Shape(b, block) : Shape(a, block)), $"#{i} {block} of the first offspring");
-                    if (new GenomeView(b).Block(block) != null)
-                        Assert.That(Shape(second, block), Is.EqualTo(exchanged ? Shape(a, block) : Shape(b, block)), $"#{i} {block} of the second offspring");
+                    string print = GraphFingerprint.Of(child);
+                    Assert.That(print, Is.Not.EqualTo(GraphFingerprint.Of(a)).And.Not.EqualTo(GraphFingerprint.Of(b)), $"#{i}: a child is neither parent; {string.Join("; ", operations)}");
+                    var computes = Computes(child);
+                    Assert.That(computes.Overlaps(fromB.Except(fromA)) || computes.Overlaps(fromA.Except(fromB)), Is.True, $"#{i}: the child holds a subtree of the other parent");
                 }
-                exchanges += operations.Count;
+                if (operations[0].Contains("exchanged the subtrees feeding"))
+                {
+                    wholeBlocks++;
+                    foreach (var block in new GenomeView(a).Blocks.Select(x => x.Name))
+                    {
+                        bool exchanged = operations.Any(o => o.Contains(" " + block + " "));
+                        Assert.That(Shape(first, block), Is.EqualTo(exchanged ? Shape(b, block) : Shape(a, block)), $"#{i} {block} of the first offspring");
+                        if (new GenomeView(b).Block(block) != null)
+                            Assert.That(Shape(second, block), Is.EqualTo(exchanged ? Shape(a, block) : Shape(b, block)), $"#{i} {block} of the second offspring");
+                    }
+                }
+                else
+                {
+                    insideTrees++;
+                    Assert.That(operations.Single(), Does.StartWith("crossover: exchanged the subtree of "));
+                }
             }
-            Assert.That(exchanges, Is.GreaterThan(5), "subtrees are exchanged");
+            Assert.That(wholeBlocks, severalBlocks ? Is.GreaterThan(0) : Is.EqualTo(0), "whole blocks are exchanged when the parents share more than one that differs");
+            Assert.That(insideTrees, Is.GreaterThan(0), "subtrees inside blocks are exchanged");
             var again = crossover.Cross(a, b, new Random(3));
             var once = crossover.Cross(a, b, new Random(3));
             Assert.That(again.First.ToText(), Is.EqualTo(once.First.ToText()), "the same seed gives the same bytes");

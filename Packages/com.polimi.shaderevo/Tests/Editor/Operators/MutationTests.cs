@@ -41,18 +41,19 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
             return document.Format == DocumentFormat.Legacy ? LegacyUpgrader.Upgrade(document, null) : document;
         }
 
-        /// <summary>The text of everything feeding the blocks a strength may not touch.</summary>
-        private static string Untouchable(GraphDocument document, MutationStrength strength)
+        /// <summary>
+        /// The shape (node ids and types, edges) of what feeds the blocks on which <paramref name="strength"/>
+        /// allows only constants and presets: it must not change, only values and settings may.
+        /// </summary>
+        private static string GentleShape(GraphDocument document, MutationStrength strength)
         {
             var genome = new GenomeView(document);
             var parts = new List<string>();
-            foreach (var block in genome.Blocks.Where(b => !StrengthPolicy.MayTouch(strength, b.Name)))
+            foreach (var block in genome.Blocks.Where(b => !StrengthPolicy.Allows(strength, MutationKind.Replace, b)))
             {
-                parts.Add(block.Slot.Json.ToString());
-                var edge = document.EdgeInto(block.Slot.Reference);
-                parts.Add(edge?.ToString() ?? "");
+                parts.Add(block.Name + " <- " + (document.EdgeInto(block.Slot.Reference)?.ToString() ?? "its value"));
                 foreach (var node in genome.Subtree(block).OrderBy(n => n.Id, StringComparer.Ordinal))
-                    parts.Add(node.Json.ToString() + string.Join("", node.Slots.Select(s => s.Json.ToString())));
+                    parts.Add(node.Id + " " + node.TypeName + " " + string.Join(" ", node.Slots.Select(s => document.EdgeInto(s.Reference)?.ToString() ?? "")));
             }
             return string.Join("\n", parts);
         }
@@ -72,7 +73,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
                 Assert.That(parent.ToText(), Is.EqualTo(parentText), "the parent is not changed");
                 var errors = validator.Validate(child).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
                 Assert.That(errors, Is.Empty, $"{seed} #{i}: " + string.Join(" | ", errors) + " after " + string.Join("; ", operations));
-                Assert.That(Untouchable(child, strength), Is.EqualTo(Untouchable(parent, strength)), $"{seed} #{i} ({strength}) touched a block it may not: " + string.Join("; ", operations));
+                Assert.That(GentleShape(child, strength), Is.EqualTo(GentleShape(parent, strength)), $"{seed} #{i} ({strength}) changed the shape of a block it may only tune: " + string.Join("; ", operations));
                 if (operations.Count == 0) continue;
                 changed++;
                 // Each single mutation changes the graph (a later one may undo an earlier one, so check one alone).

@@ -1,7 +1,9 @@
 #nullable enable
 using System.IO;
+using System.Linq;
 using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Session;
 using Polimi.ShaderEvo.Core.Tests.Support;
 
@@ -28,7 +30,9 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         }
 
         [TestCase("\"step\": 1,", "\"step\": 1", "population.json:", "expected ',' or '}'")]
-        [TestCase("\"version\": 1,", "\"version\": 7,", "version: expected 1", "found 7")]
+        [TestCase("\"version\": 2,", "\"version\": 7,", "version: expected 1 or 2", "found 7")]
+        [TestCase("\"locks\": []", "\"locks\": 3", "settings.locks: expected an array", "")]
+        [TestCase("\"selection\": \"start\"", "\"selection\": \"luck\"", "steps[0].selection: expected start, user or tournament", "luck")]
         [TestCase("\"strength\": \"medium\"", "\"strength\": \"huge\"", "settings.strength: expected low, medium or high", "huge")]
         [TestCase("\"rng\": \"", "\"rng\": \"zz", "rng: expected 64 hexadecimal digits", "")]
         [TestCase("\"populationSize\": 4", "\"populationSize\": 2", "settings: population size must be at least", "")]
@@ -71,6 +75,25 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
             File.WriteAllText(session.FileOf(session.Members[0].Id), "{ \"m_SGVersion\": ");
             var e = Assert.Throws<EvolutionException>(() => EvolutionSession.Open(folder))!;
             Assert.That(e.Message, Does.Contain("damaged").And.Contain(SessionStore.FileName(session.Members[0].Id)));
+        }
+
+        [Test]
+        public void AVersion1FileOpensWithNoLocksAndNoStepLog()
+        {
+            using var temp = new TempFolder("session");
+            string folder = MakeSession(temp);
+            string path = Path.Combine(folder, SessionStore.PopulationFileName);
+            var json = (JsonObject)JsonParser.ParseValue(new JsonSource(File.ReadAllText(path), path), 0, File.ReadAllText(path).Length, "a session");
+            json.Set("version", JsonNumber.FromInteger(1));
+            json.Remove("steps");
+            ((JsonObject)json["settings"]!).Remove("locks");
+            File.WriteAllText(path, JsonPrinter.Print(json, 0, "\n") + "\n");
+            var session = EvolutionSession.Open(folder);
+            Assert.That(session.Settings.Locks, Is.Empty);
+            Assert.That(session.Steps, Is.Empty);
+            session.Breed();
+            Assert.That(File.ReadAllText(path), Does.Contain("\"version\": 2,"), "written back in the current version");
+            Assert.That(EvolutionSession.Open(folder).Steps.Single().Step, Is.EqualTo(2), "the log starts with the first step after the upgrade");
         }
 
         [Test]
