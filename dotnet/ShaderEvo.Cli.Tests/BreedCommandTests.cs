@@ -2,6 +2,8 @@ using System;
 using System.IO;
 using System.Linq;
 using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Tests.Support;
 
 namespace Polimi.ShaderEvo.Cli.Tests
@@ -55,7 +57,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(CliRunner.LastLine(CliRunner.Run("check", folder).Out), Is.EqualTo("check: 2 files, 2 valid, 0 invalid, 0 unreadable"));
             Assert.That(CliRunner.Run("mutate", Seed, "--count", "0", "--out", folder).Error, Does.Contain("--count must be at least 1"));
             Assert.That(CliRunner.Run("mutate", Seed, "--expand", "2", "--out", folder).Error, Does.Contain("--expand must be between 0 and 1"));
-            Assert.That(CliRunner.Run("mutate", Path.Combine(folder, "none.shadergraph"), "--out", folder).Error, Does.Contain("cannot be read"));
+            Assert.That(CliRunner.Run("mutate", Path.Combine(folder, "none.shadergraph"), "--out", folder).Error, Does.Contain("none.shadergraph: no such file"));
         }
 
         [Test]
@@ -64,9 +66,55 @@ namespace Polimi.ShaderEvo.Cli.Tests
             string other = Corpus.PathOf("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph");
             var (exit, output, error) = CliRunner.Run("cross", Seed, other, "--out", folder, "--rng", "3");
             Assert.That(exit, Is.EqualTo(0), error);
-            Assert.That(output, Does.Contain("crossover: exchanged the subtrees feeding"));
+            Assert.That(output, Does.Contain("crossover: exchanged the subtree"));
             Assert.That(Directory.GetFiles(folder).Length, Is.EqualTo(2));
             Assert.That(CliRunner.LastLine(CliRunner.Run("check", folder).Out), Is.EqualTo("check: 2 files, 2 valid, 0 invalid, 0 unreadable"));
+        }
+
+        /// <summary>Hologram with one change made in its text, written into the test folder.</summary>
+        private string Altered(string name, Action<GraphDocument> change)
+        {
+            var document = GraphDocument.Load(Corpus.PathOf("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph"));
+            change(document);
+            string path = Path.Combine(folder, name);
+            File.WriteAllText(path, document.ToText());
+            return path;
+        }
+
+        [Test]
+        public void AColorPropertyWithAStringChannelIsLeftAloneByMutations()
+        {
+            // Valid to check (Unity reads such a channel as 0), and it once crashed perturb constant.
+            string odd = Altered("Odd Color.shadergraph", d => ((JsonObject)d.Properties.First(p => p.ShortTypeName == "ColorShaderProperty").Value!).Set("r", new JsonString("")));
+            Assert.That(CliRunner.Run("check", odd).Exit, Is.EqualTo(0));
+            var (exit, _, error) = CliRunner.Run("mutate", odd, "--count", "12", "--strength", "high", "--mutations", "3", "--out", Path.Combine(folder, "out"));
+            Assert.That(exit, Is.EqualTo(0), error);
+        }
+
+        [Test]
+        public void InvalidGraphsAreRefusedWithTheirDiagnostics()
+        {
+            string fromInput = Altered("From Input.shadergraph", d =>
+            {
+                // The first edge now starts at its own input slot.
+                var edge = (JsonObject)((JsonArray)d.Root.Json["m_Edges"]!)[0];
+                ((JsonObject)edge["m_OutputSlot"]!).Set("m_SlotId", ((JsonObject)edge["m_InputSlot"]!)["m_SlotId"]!.Clone())
+                    .Set("m_Node", ((JsonObject)edge["m_InputSlot"]!)["m_Node"]!.Clone());
+            });
+            string broken = Altered("Broken Reference.shadergraph", d => ((JsonArray)d.Root.Json["m_Nodes"]!).Add(new JsonObject().Set("m_Id", new JsonString("0123456789abcdef0123456789abcdef"))));
+            string other = Corpus.PathOf("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph");
+            foreach (var bad in new[] { fromInput, broken })
+            {
+                Assert.That(CliRunner.Run("check", bad).Exit, Is.EqualTo(1), "check calls it invalid");
+                foreach (var args in new[] { new[] { "cross", bad, other }, new[] { "cross", other, bad }, new[] { "mutate", bad } })
+                {
+                    var (exit, _, error) = CliRunner.Run(args.Concat(new[] { "--out", Path.Combine(folder, "out") }).ToArray());
+                    Assert.That(exit, Is.EqualTo(1), string.Join(" ", args));
+                    Assert.That(error, Does.StartWith("error: seed " + bad + " is not a valid shader graph, so its offspring could not be: "));
+                    Assert.That(error.TrimEnd().Split('\n').Length, Is.EqualTo(1), "one error line");
+                }
+            }
+            Assert.That(Directory.Exists(Path.Combine(folder, "out")), Is.False, "nothing is written");
         }
     }
 }

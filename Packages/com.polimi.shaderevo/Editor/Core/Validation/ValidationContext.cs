@@ -42,11 +42,14 @@ namespace Polimi.ShaderEvo.Core.Validation
         public IEnumerable<GraphSlot> SlotsUpstreamOf(GraphSlot start)
         {
             var seen = new HashSet<string>(System.StringComparer.Ordinal);
+            var seenInputs = new HashSet<GraphSlot>();
             var pending = new Stack<GraphSlot>();
             pending.Push(start);
             while (pending.Count > 0)
             {
                 var slot = pending.Pop();
+                // An edge from an input slot (only in broken files) could lead back to an input already walked.
+                if (slot.Direction == SlotDirection.Input && !seenInputs.Add(slot)) continue;
                 yield return slot;
                 if (slot.Direction == SlotDirection.Input)
                 {

@@ -1,0 +1,173 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+using Polimi.ShaderEvo.Core.Tests.Support;
+
+namespace Polimi.ShaderEvo.Cli.Tests
+{
+    /// <summary>
+    /// Real corpus files altered inside valid JSON (a value of another kind, an extreme number, a
+    /// member removed, a reference or an edge's end pointed elsewhere), each run through every command that reads a
+    /// graph: each ends with a result or one clear error line, never an unhandled exception. The
+    /// alterations are seeded by their index, so every run tries the same files.
+    /// </summary>
+    [TestFixture]
+    public sealed class FuzzTests
+    {
+        private const int Files = 2000;
+
+        private string folder = "";
+
+        [SetUp]
+        public void MakeFolder()
+        {
+            folder = Path.Combine(Path.GetTempPath(), "shaderevo-fuzz-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(folder);
+        }
+
+        [TearDown]
+        public void RemoveFolder() => Directory.Delete(folder, true);
+
+        [Test]
+        public void AlteredCorpusFilesGiveAResultOrOneErrorLine()
+        {
+            // Small graphs of both formats, sub-graphs included, so that thousands of runs stay quick.
+            var sources = Corpus.Manifest().Where(r => int.Parse(r.Value["byte_size"]) < 32000)
+                .Select(r => r.Key).OrderBy(k => k, StringComparer.Ordinal).ToList();
+            Assert.That(sources.Count, Is.GreaterThan(50));
+            var tally = new Dictionary<string, int>(StringComparer.Ordinal);
+            int breeds = 0;
+            for (int index = 0; index < Files; index++)
+            {
+                var random = new Random(unchecked(index * 7919 + 2026));
+                string source = Corpus.PathOf(sources[random.Next(sources.Count)]);
+                var document = GraphDocument.Load(source);
+                string change = Alter(document, random);
+                string where = Path.Combine(folder, index.ToString("D4"));
+                Directory.CreateDirectory(where);
+                string file = Path.Combine(where, Path.GetFileName(source));
+                File.WriteAllText(file, document.ToText());
+                string context = $"#{index} {source} ({change})";
+
+                Expect(context, "check", file);
+                Expect(context, "info", file);
+                Expect(context, "mutate", file, "--count", "1", "--mutations", "1", "--out", Path.Combine(where, "mutate"));
+                Expect(context, "cross", file, source, "--out", Path.Combine(where, "cross"));
+                string session = Path.Combine(where, "session");
+                if (Expect(context, "init", session, "--seed", file, "--population", "4") == 0)
+                {
+                    Expect(context, "breed", session);
+                    breeds++;
+                }
+                string kind = change.Substring(0, change.IndexOf(':'));
+                tally[kind] = tally.TryGetValue(kind, out int n) ? n + 1 : 1;
+                Directory.Delete(where, true);
+            }
+            TestContext.WriteLine($"{Files} altered files ({string.Join(", ", tally.Select(t => $"{t.Value} {t.Key}"))}), {breeds} sessions bred");
+            Assert.That(tally.Count, Is.EqualTo(5), "every kind of alteration was tried");
+            Assert.That(breeds, Is.GreaterThan(Files / 10), "many altered files are still valid seeds, so init and breed run on them too");
+        }
+
+        /// <summary>Runs a command; it must exit 0, or 1 with exactly one <c>error:</c> line on standard error.</summary>
+        private static int Expect(string context, params string[] args)
+        {
+            var (exit, _, error) = CliRunner.Run(args);
+            string message = error.TrimEnd('\n', '\r');
+            if (exit == 0 && message.Length == 0) return 0;
+            Assert.That(exit, Is.EqualTo(1), $"{context}: shaderevo {string.Join(" ", args)} exited {exit}: {error}");
+            if (message.Length > 0)
+            {
+                Assert.That(message, Does.StartWith("error: "), $"{context}: shaderevo {string.Join(" ", args)}");
+                Assert.That(message, Does.Not.Contain("\n"), $"{context}: shaderevo {string.Join(" ", args)} printed more than one error line");
+            }
+            return exit;
+        }
+
+        /// <summary>Alters one value of <paramref name="document"/> in place; says what it did.</summary>
+        private static string Alter(GraphDocument document, Random random)
+        {
+            if (random.Next(5) == 0 && document.Format == DocumentFormat.MultiJson && document.Root.Json["m_Edges"] is JsonArray edges && edges.Count > 0)
+            {
+                // An edge end moved to any slot of any node: an input, its own consumer, a slot id the node lacks.
+                var edge = (JsonObject)edges[random.Next(edges.Count)];
+                string end = random.Next(2) == 0 ? "m_OutputSlot" : "m_InputSlot";
+                var node = document.Nodes[random.Next(document.Nodes.Count)];
+                int slotId = node.Slots.Count > 0 && random.Next(4) > 0 ? node.Slots[random.Next(node.Slots.Count)].SlotId : 999;
+                edge.Set(end, new JsonObject().Set("m_Node", new JsonObject().Set("m_Id", new JsonString(node.Id))).Set("m_SlotId", JsonNumber.FromInteger(slotId)));
+                return $"edge: {end} -> {node.ShortTypeName}.{slotId}";
+            }
+            var objects = document.AllObjects.Prepend(document.Root).ToList();
+            var owner = objects[random.Next(objects.Count)];
+            // A member somewhere inside the object: descend a few levels at random.
+            JsonNode container = owner.Json;
+            var path = new List<string> { owner.ShortTypeName };
+            for (int depth = 0; depth < 4; depth++)
+            {
+                var children = Children(container);
+                if (children.Count == 0) break;
+                var (key, child) = children[random.Next(children.Count)];
+                if (!(child is JsonObject || child is JsonArray) || Children(child).Count == 0 || random.Next(3) == 0) break;
+                container = child;
+                path.Add(key);
+            }
+            var members = Children(container);
+            if (members.Count == 0) return "kind: nothing to alter in " + string.Join(".", path);
+            var (name, value) = members[random.Next(members.Count)];
+            path.Add(name);
+            int kind = random.Next(4);
+            JsonNode replacement;
+            switch (kind)
+            {
+                case 0:
+                    replacement = OtherKind(value, random);
+                    break;
+                case 1:
+                    replacement = new[] { JsonNumber.FromDouble(1e30), JsonNumber.FromDouble(-1e30), JsonNumber.FromInteger(-1), JsonNumber.FromInteger(int.MaxValue), JsonNumber.FromDouble(1e-30) }[random.Next(5)];
+                    break;
+                case 2:
+                    if (container is JsonObject obj)
+                    {
+                        obj.Remove(name);
+                        return "remove: " + string.Join(".", path);
+                    }
+                    ((JsonArray)container).RemoveAt(int.Parse(name));
+                    return "remove: " + string.Join(".", path);
+                default:
+                    var ids = document.AllObjects.Select(o => o.Id).ToList();
+                    string id = random.Next(3) == 0 ? "0123456789abcdef0123456789abcdef" : ids[random.Next(ids.Count)];
+                    replacement = random.Next(2) == 0 ? new JsonObject().Set("m_Id", new JsonString(id)) : (JsonNode)new JsonString(id);
+                    break;
+            }
+            if (container is JsonObject target) target.Set(name, replacement);
+            else
+            {
+                var array = (JsonArray)container;
+                int at = int.Parse(name);
+                array.RemoveAt(at);
+                array.Insert(at, replacement);
+            }
+            return (kind == 0 ? "kind" : kind == 1 ? "number" : "reference") + ": " + string.Join(".", path);
+        }
+
+        private static List<(string Key, JsonNode Value)> Children(JsonNode node) => node switch
+        {
+            JsonObject obj => obj.Members.Select(m => (m.Key, m.Value)).ToList(),
+            JsonArray array => array.Items.Select((item, i) => (i.ToString(), item)).ToList(),
+            _ => new List<(string, JsonNode)>(),
+        };
+
+        private static JsonNode OtherKind(JsonNode value, Random random)
+        {
+            var choices = new JsonNode[]
+            {
+                new JsonString(""), new JsonString("x"), JsonNumber.FromInteger(0), JsonLiteral.FromBoolean(true), JsonLiteral.Null(),
+                new JsonArray(), new JsonObject(), new JsonObject().Set("x", new JsonString("")),
+            }.Where(c => c.Kind != value.Kind).ToList();
+            return choices[random.Next(choices.Count)];
+        }
+    }
+}
