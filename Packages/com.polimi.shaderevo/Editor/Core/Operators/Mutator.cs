@@ -40,12 +40,20 @@ namespace Polimi.ShaderEvo.Core.Operators
             var current = GraphEdits.Copy(parent, random);
             for (int i = 0; i < count; i++)
             {
-                for (int attempt = 0; attempt < AttemptsPerMutation; attempt++)
+                // A mutation that finds nothing to change is not drawn again for this one, and costs no attempt,
+                // so a graph with little to change (a low strength, locks) still gets what it has.
+                var open = new List<IMutation>(mutations);
+                for (int attempt = 0; attempt < AttemptsPerMutation && open.Count > 0;)
                 {
                     var trial = GraphEdits.Copy(current, random);
-                    var mutation = mutations[random.Next(mutations.Count)];
+                    var mutation = open[random.Next(open.Count)];
                     string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random, locks));
-                    if (record == null) continue;
+                    if (record == null)
+                    {
+                        open.Remove(mutation);
+                        continue;
+                    }
+                    attempt++;
                     var reread = GraphDocument.Parse(trial.ToText(), trial.FilePath);
                     if (!validator.IsValid(reread)) continue;
                     current = reread;
