@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.Linq;
 using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Operators;
 using Polimi.ShaderEvo.Core.Tests.Support;
@@ -13,8 +14,9 @@ using Polimi.ShaderEvo.Core.Validation;
 namespace Polimi.ShaderEvo.Operators.PropertyTests
 {
     /// <summary>
-    /// Ten thousand random operator applications (every mutation, every strength, crossover) on corpus
-    /// seeds, legacy (upgraded) and multi-JSON: each result validates clean, uses only stock nodes
+    /// Ten thousand random operator applications (every mutation, every strength, crossover, a quarter
+    /// of them with a block locked) on corpus seeds, legacy (upgraded) and multi-JSON, single-block
+    /// unlit ones among them: each result validates clean, leaves a locked block as it was, uses only stock nodes
     /// (plus what its parents already had), re-reads to the same text, grows boundedly, and is the
     /// same when made again from the same seed.
     /// </summary>
@@ -52,6 +54,8 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
             Assert.That(seeds.Select(s => s.Shading).Distinct().Count(), Is.EqualTo(2), "lit and unlit seeds");
             Assert.That(seeds.SelectMany(s => s.Targets).Select(t => t.Pipeline).Distinct().Count(), Is.EqualTo(3), "URP, HDRP and Built-in seeds");
             Assert.That(seeds.Count(s => s.Keywords.Count > 0), Is.GreaterThan(2), "seeds with keywords");
+            Assert.That(seeds.Count(s => s.Shading == ShadingModel.Unlit && s.OutputBlocks.Count(b => s.EdgeInto(b.Slot.Reference) != null) == 1), Is.GreaterThan(10),
+                "single-block unlit seeds, whose only look is Base Color");
             var catalog = NodeCatalog.Default;
             var validator = new GraphValidator(catalog);
             var crossover = new SubtreeCrossover(catalog);
@@ -63,11 +67,16 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                     var draw = new Random(unchecked(index * 7919 + 20261214));
                     int first = draw.Next(seeds.Count), second = draw.Next(seeds.Count), seed = draw.Next(), kind = draw.Next(4);
                     var parent = seeds[first];
+                    // A quarter of the cases lock one of the parent's blocks, which must then stay as it was.
+                    var blocks = parent.OutputBlocks;
+                    var locks = draw.Next(4) == 0 ? new BlockLocks(new[] { blocks[draw.Next(blocks.Count)].ShortName }) : BlockLocks.None;
                     GraphDocument child;
                     if (kind == 3)
-                        child = crossover.Cross(parent, seeds[second], new Random(seed)).First;
+                        child = crossover.Cross(parent, seeds[second], new Random(seed), locks).First;
                     else
-                        child = new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed)).Child;
+                        child = new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed), locks).Child;
+                    foreach (var name in locks.Names)
+                        if (Locked(child, name) != Locked(parent, name)) throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): the locked block {name} changed");
                     var errors = validator.Validate(child).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
                     if (errors.Count > 0) throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): {string.Join(" | ", errors)}");
                     var known = new HashSet<string>(parent.Nodes.Concat(seeds[second].Nodes).Select(n => n.TypeName));
@@ -79,13 +88,24 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                     if (seed % 16 == 0)
                     {
                         var again = kind == 3
-                            ? crossover.Cross(parent, seeds[second], new Random(seed)).First
-                            : new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed)).Child;
+                            ? crossover.Cross(parent, seeds[second], new Random(seed), locks).First
+                            : new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed), locks).Child;
                         if (again.ToText() != text) throw new AssertionException("the same seed gave other bytes");
                     }
                     System.Threading.Interlocked.Increment(ref applied);
                 });
             Assert.That(applied, Is.EqualTo(Applications));
+        }
+
+        /// <summary>The text of what feeds block <paramref name="name"/>: every node and slot by id, and the edges.</summary>
+        private static string Locked(GraphDocument document, string name)
+        {
+            var genome = new GenomeView(document);
+            var block = genome.Blocks.Single(b => b.ShortName == name);
+            var parts = new List<string> { block.Slot.Json.ToString(), document.EdgeInto(block.Slot.Reference)?.ToString() ?? "" };
+            foreach (var node in genome.Subtree(block).OrderBy(n => n.Id, StringComparer.Ordinal))
+                parts.Add(node.Json + string.Concat(node.Slots.Select(s => s.Json + (document.EdgeInto(s.Reference)?.ToString() ?? ""))));
+            return string.Join("\n", parts);
         }
     }
 }
