@@ -51,7 +51,7 @@ namespace Polimi.ShaderEvo.Bench
         [Benchmark]
         public int Write() => document.ToBytes().Length;
 
-        private static string FindCorpus()
+        internal static string FindCorpus()
         {
             for (var dir = new DirectoryInfo(AppContext.BaseDirectory); dir != null; dir = dir.Parent)
             {

@@ -43,10 +43,11 @@ namespace Polimi.ShaderEvo.Core.Evolution
         }
 
         /// <summary>What the graph computes (<see cref="GraphFingerprint"/>), computed once; offspring must differ from every member's.</summary>
-        internal string Fingerprint
+        /// <exception cref="InvalidOperationException">The individual is no longer in the population (its graph is not loaded).</exception>
+        public string Fingerprint
         {
             get => fingerprint ??= GraphFingerprint.Of(Document ?? throw new InvalidOperationException($"{this} is no longer in the population"));
-            set => fingerprint = value;
+            internal set => fingerprint = value;
         }
 
         /// <summary>The ids of the parents (none for seeds and random individuals, one for a seed's variant, two for offspring).</summary>

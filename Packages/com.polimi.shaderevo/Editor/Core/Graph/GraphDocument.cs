@@ -36,6 +36,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         private readonly DocumentLayout layout;
         private readonly bool byteOrderMark;
         private IIdSource? ids;
+        private readonly HashSet<string> issued = new HashSet<string>(StringComparer.Ordinal);
 
         private GraphDocument(string path, bool byteOrderMark, DocumentFormat format, Func<GraphDocument, DocumentLayout> makeLayout)
         {
@@ -396,6 +397,20 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>The property, keyword or dropdown whose reference name is <paramref name="referenceName"/>, or null.</summary>
         public ShaderInput? FindInputByReferenceName(string referenceName) =>
             properties.Concat(keywords).Concat(dropdowns).FirstOrDefault(i => i.ReferenceName == referenceName);
+
+        /// <summary>
+        /// A new object id from <see cref="Ids"/> that no object of this document has or was given: an id
+        /// source seeded as the one that made an object here would otherwise repeat its ids (breeding an
+        /// offspring again with the seed that made it).
+        /// </summary>
+        internal string NewObjectId()
+        {
+            while (true)
+            {
+                string id = Ids.NewObjectId();
+                if (!objects.ContainsKey(id) && issued.Add(id)) return id;
+            }
+        }
 
         internal void Register(GraphObject obj)
         {

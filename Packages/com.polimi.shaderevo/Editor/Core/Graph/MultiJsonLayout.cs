@@ -259,12 +259,12 @@ namespace Polimi.ShaderEvo.Core.Graph
             if (spec.BlockStage is ShaderStage blockStage)
                 context = (blockStage == ShaderStage.Vertex ? document.VertexContext : document.FragmentContext)
                     ?? throw new InvalidOperationException($"{document.FilePath} has no {blockStage} context to add the block to.");
-            string id = document.Ids.NewObjectId();
+            string id = document.NewObjectId();
             var slotRefs = new JsonArray();
             var slotJsons = new List<(JsonObject Json, string Id, SlotSpec Spec)>();
             foreach (var slot in spec.Slots)
             {
-                string slotId = document.Ids.NewObjectId();
+                string slotId = document.NewObjectId();
                 slotRefs.Add(MultiJsonObjects.Reference(slotId));
                 slotJsons.Add((SlotJson(slot, slotId), slotId, slot));
             }
@@ -332,7 +332,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                     result.Add(existing);
                     continue;
                 }
-                string slotId = document.Ids.NewObjectId();
+                string slotId = document.NewObjectId();
                 var json = SlotJson(spec, slotId);
                 if (existing?.Value != null && json["m_Value"] is JsonNode fresh && SameShape(existing.Value, fresh))
                     json.Set("m_Value", existing.Value.Clone());
@@ -375,7 +375,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         public ShaderInput AddProperty(PropertySpec spec, string referenceName)
         {
             var document = Document;
-            string id = document.Ids.NewObjectId();
+            string id = document.NewObjectId();
             var json = MultiJsonObjects.Header(spec.TypeName, id, SgVersions.Latest(spec.TypeName));
             json.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(document.Ids.NewGuid())));
             json.Set("m_Name", new JsonString(spec.DisplayName));
@@ -403,7 +403,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         public ShaderInput CopyInput(ShaderInput source)
         {
             var document = Document;
-            string id = document.Ids.NewObjectId();
+            string id = document.NewObjectId();
             var json = (JsonObject)source.Json.Clone();
             json.Set("m_ObjectId", new JsonString(id));
             if (json["m_Guid"] is JsonObject)
@@ -423,7 +423,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 var category = document.categories.Find(c => c.Name.Length == 0);
                 if (category == null)
                 {
-                    string categoryId = document.Ids.NewObjectId();
+                    string categoryId = document.NewObjectId();
                     const string categoryType = "UnityEditor.ShaderGraph.CategoryData";
                     var categoryJson = MultiJsonObjects.Header(categoryType, categoryId, 0)
                         .Set("m_Name", new JsonString(""))

@@ -172,6 +172,30 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
         }
 
         [Test]
+        public void BreedingWithTheSeedThatMadeAParentGivesFreshIds()
+        {
+            // The variants were made with generator seed 7; step 7 draws the same ids again, which once
+            // gave a copied node the id of one of the child's slots.
+            string path = Corpus.PathOf("github-Christoffr-Unity_Shaders_Collection/Simple Force Field Random Noise.shadergraph");
+            var settings = new EvolutionSettings { PopulationSize = 8 };
+            var breeder = new Breeder(NodeCatalog.Default);
+            var (start, _) = breeder.Start(settings, new[] { (GraphDocument.Load(path), "seed") }, new Random(7));
+            var validator = new GraphValidator(NodeCatalog.Default);
+            for (int round = 6; round <= 8; round++)
+            {
+                var population = new Population();
+                foreach (var m in start.Members) population.Add(new Individual(m.Id, m.Document, m.Parents, m.Operations, m.Born));
+                var outcome = breeder.Step(population, settings, null, new Random(round));
+                foreach (var id in outcome.Added)
+                {
+                    var reread = GraphDocument.Parse(population.Member(id)!.Document!.ToText(), path);
+                    Assert.That(reread.Diagnostics, Is.Empty, $"round {round}");
+                    Assert.That(validator.IsValid(reread), Is.True);
+                }
+            }
+        }
+
+        [Test]
         public void ASeedWithNothingToChangeIsAClearError()
         {
             using var temp = new TempFolder("nothing");

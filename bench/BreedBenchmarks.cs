@@ -1,0 +1,80 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using BenchmarkDotNet.Attributes;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Graph;
+
+namespace Polimi.ShaderEvo.Bench
+{
+    /// <summary>
+    /// One breed step in process, as the editor window takes it on an open session of 8: tournament
+    /// selection, crossover, mutation with its validation, the no-copies check, and writing the two
+    /// offspring to files; against reading two parents of that size from bytes, in the same run.
+    /// Seeds: a small, the median and the largest corpus shader graph.
+    /// </summary>
+    [MemoryDiagnoser]
+    public class BreedBenchmarks
+    {
+        private byte[] bytes = Array.Empty<byte>();
+        private readonly List<Individual> members = new List<Individual>();
+        private readonly EvolutionSettings settings = new EvolutionSettings { PopulationSize = 8 };
+        private readonly Breeder breeder = new Breeder(NodeCatalog.Default);
+        private Population population = new Population();
+        private Random random = new Random(1);
+        private string folder = "";
+        private int round;
+
+        /// <summary>Corpus seed, relative to <c>shared/corpus/files</c>.</summary>
+        [Params(
+            "github-daniel-ilett-shader-graph-basics-2022-3/FresnelHighlight.shadergraph",
+            "github-Christoffr-Unity_Shaders_Collection/Simple Force Field Random Noise.shadergraph",
+            "github-KhronosGroup-UnityGLTF/PBRGraph.shadergraph")]
+        public string Seed { get; set; } = "";
+
+        /// <summary>The first population of the seed (its graphs and fingerprints ready, as in an open session).</summary>
+        [GlobalSetup]
+        public void Setup()
+        {
+            string path = Path.Combine(DocumentBenchmarks.FindCorpus(), Seed);
+            bytes = File.ReadAllBytes(path);
+            var (start, _) = breeder.Start(settings, new[] { (GraphDocument.FromBytes(bytes, path), Seed) }, new Random(7));
+            foreach (var member in start.Members)
+            {
+                _ = member.Fingerprint;
+                members.Add(member);
+            }
+            folder = Path.Combine(Path.GetTempPath(), "shaderevo-bench-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(folder);
+        }
+
+        /// <summary>Removes the offspring written.</summary>
+        [GlobalCleanup]
+        public void Cleanup() => Directory.Delete(folder, true);
+
+        /// <summary>Every step starts from the same population, with another random draw.</summary>
+        [IterationSetup(Target = nameof(Step))]
+        public void Restore()
+        {
+            population = new Population();
+            foreach (var member in members)
+                population.Add(new Individual(member.Id, member.Document, member.Parents, member.Operations, member.Born));
+            foreach (var member in population.Members) _ = member.Fingerprint;
+            random = new Random(++round);
+        }
+
+        /// <summary>The floor: reading the two parents.</summary>
+        [Benchmark(Baseline = true)]
+        public int ReadTwoParents() => GraphDocument.FromBytes(bytes, Seed).Nodes.Count + GraphDocument.FromBytes(bytes, Seed).Nodes.Count;
+
+        /// <summary>One steady-state step, offspring written atomically.</summary>
+        [Benchmark]
+        public int Step()
+        {
+            var outcome = breeder.Step(population, settings, null, random);
+            foreach (var id in outcome.Added) population.Member(id)!.Document!.Save(Path.Combine(folder, $"individual-{id}.shadergraph"));
+            return outcome.Added.Count;
+        }
+    }
+}
