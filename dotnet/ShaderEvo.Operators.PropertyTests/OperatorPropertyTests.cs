@@ -77,13 +77,15 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                         child = new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed), locks).Child;
                     foreach (var name in locks.Names)
                         if (Locked(child, name) != Locked(parent, name)) throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): the locked block {name} changed");
-                    var errors = validator.Validate(child).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
+                    // What is written is what counts: the child as its text reads back.
+                    string text = child.ToText();
+                    var reread = GraphDocument.Parse(text, child.FilePath);
+                    if (reread.ToText() != text) throw new AssertionException("the child does not re-read to the same text");
+                    var errors = validator.Validate(reread).Where(d => d.Severity == DiagnosticSeverity.Error).ToList();
                     if (errors.Count > 0) throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): {string.Join(" | ", errors)}");
                     var known = new HashSet<string>(parent.Nodes.Concat(seeds[second].Nodes).Select(n => n.TypeName));
                     var foreign = child.Nodes.Where(n => n.Kind != NodeKind.Block && catalog.Find(n.TypeName) == null && !known.Contains(n.TypeName)).ToList();
                     if (foreign.Count > 0) throw new AssertionException($"non-stock node {foreign[0].TypeName}");
-                    string text = child.ToText();
-                    if (GraphDocument.Parse(text, child.FilePath).ToText() != text) throw new AssertionException("the child does not re-read to the same text");
                     if (child.Nodes.Count > parent.Nodes.Count + seeds[second].Nodes.Count + 40) throw new AssertionException("unbounded growth");
                     if (seed % 16 == 0)
                     {

@@ -256,6 +256,19 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         private static string Printable(char c) => c < ' ' ? $"U+{(int)c:X4}" : c.ToString();
 
+        /// <summary>
+        /// A copy that is what reading this document's text again would give (same text, ids and
+        /// diagnostics), made without reading: objects are cloned, their unchanged text kept. The
+        /// copy has its own id source (set <see cref="Ids"/> for reproducible edits).
+        /// </summary>
+        public GraphDocument Copy()
+        {
+            if (!(layout is MultiJsonLayout multi)) return FromBytes(ToBytes(), FilePath);
+            var copy = new GraphDocument(FilePath, byteOrderMark, Format, d => multi.CopyFor(d));
+            copy.layout.Build();
+            return copy;
+        }
+
         // ---- writing ----
 
         /// <summary>The document's text: identical to what was read for an unchanged document.</summary>

@@ -64,6 +64,21 @@ namespace Polimi.ShaderEvo.Core.Graph
             suffix = gap.ToString();
         }
 
+        /// <summary>A layout for <paramref name="document"/> holding deep copies of <paramref name="original"/>'s objects, text spans kept.</summary>
+        private MultiJsonLayout(GraphDocument document, MultiJsonLayout original)
+            : base(document)
+        {
+            prefix = original.prefix;
+            newline = original.newline;
+            separator = original.separator;
+            suffix = original.suffix;
+            reordered = original.reordered;
+            foreach (var chunk in original.chunks) chunks.Add(new Chunk((JsonObject)chunk.Json.Clone()) { Separator = chunk.Separator });
+        }
+
+        /// <summary>The same objects for another document (see <see cref="GraphDocument.Copy"/>); call <see cref="Build"/> on it.</summary>
+        public MultiJsonLayout CopyFor(GraphDocument document) => new MultiJsonLayout(document, this);
+
         private static bool HasBlankLine(StringBuilder gap)
         {
             for (int i = 0; i + 1 < gap.Length; i++)

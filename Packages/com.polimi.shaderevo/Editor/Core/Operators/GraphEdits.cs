@@ -34,7 +34,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// <summary>A working copy of <paramref name="document"/> whose new ids come from <paramref name="random"/>.</summary>
         public static GraphDocument Copy(GraphDocument document, Random random)
         {
-            var copy = GraphDocument.Parse(document.ToText(), document.FilePath);
+            var copy = document.Copy();
             copy.Ids = new SeededIdSource(random);
             return copy;
         }

@@ -7,7 +7,10 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// <summary>A short name (<c>change preset</c>).</summary>
         string Name { get; }
 
-        /// <summary>Applies the mutation once; returns a line a person can read, or null when the graph offers nothing to mutate.</summary>
+        /// <summary>
+        /// Applies the mutation once; returns a line a person can read, or null, having changed
+        /// nothing, when the graph offers nothing to mutate.
+        /// </summary>
         string? Apply(MutationContext context);
     }
 }

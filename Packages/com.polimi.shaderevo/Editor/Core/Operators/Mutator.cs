@@ -37,15 +37,18 @@ namespace Polimi.ShaderEvo.Core.Operators
         public (GraphDocument Child, IReadOnlyList<string> Operations) Mutate(GraphDocument parent, int count, MutationStrength strength, Random random, BlockLocks? locks = null)
         {
             var operations = new List<string>();
-            var current = GraphEdits.Copy(parent, random);
+            // Working copies are made as needed; the parent itself is never edited.
+            var current = parent;
             for (int i = 0; i < count; i++)
             {
-                // A mutation that finds nothing to change is not drawn again for this one, and costs no attempt,
-                // so a graph with little to change (a low strength, locks) still gets what it has.
+                // A mutation that finds nothing to change is not drawn again for this one and costs no
+                // attempt, so a graph with little to change (a low strength, locks) still gets what it has.
+                // It changed nothing (IMutation's contract), so the same working copy serves the next draw.
                 var open = new List<IMutation>(mutations);
+                GraphDocument? trial = null;
                 for (int attempt = 0; attempt < AttemptsPerMutation && open.Count > 0;)
                 {
-                    var trial = GraphEdits.Copy(current, random);
+                    trial ??= GraphEdits.Copy(current, random);
                     var mutation = open[random.Next(open.Count)];
                     string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random, locks));
                     if (record == null)
@@ -54,14 +57,17 @@ namespace Polimi.ShaderEvo.Core.Operators
                         continue;
                     }
                     attempt++;
-                    var reread = GraphDocument.Parse(trial.ToText(), trial.FilePath);
-                    if (!validator.IsValid(reread)) continue;
-                    current = reread;
+                    if (!validator.IsValid(trial))
+                    {
+                        trial = null;
+                        continue;
+                    }
+                    current = trial;
                     operations.Add(record);
                     break;
                 }
             }
-            return (current, operations);
+            return (ReferenceEquals(current, parent) ? GraphEdits.Copy(parent, random) : current, operations);
         }
     }
 }

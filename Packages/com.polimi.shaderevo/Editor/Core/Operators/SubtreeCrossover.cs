@@ -89,11 +89,9 @@ namespace Polimi.ShaderEvo.Core.Operators
                 var trialSecond = GraphEdits.Copy(second, random);
                 Exchange(trialFirst, b.Document, name);
                 Exchange(trialSecond, a.Document, name);
-                var rereadFirst = GraphDocument.Parse(trialFirst.ToText(), trialFirst.FilePath);
-                var rereadSecond = GraphDocument.Parse(trialSecond.ToText(), trialSecond.FilePath);
-                if (!validator.IsValid(rereadFirst) || !validator.IsValid(rereadSecond)) continue;
-                first = rereadFirst;
-                second = rereadSecond;
+                if (!validator.IsValid(trialFirst) || !validator.IsValid(trialSecond)) continue;
+                first = trialFirst;
+                second = trialSecond;
                 operations.Add($"crossover: exchanged the subtrees feeding {name} ({a.Genome.Subtree(a.Genome.Block(name)!).Count} and {b.Genome.Subtree(b.Genome.Block(name)!).Count} nodes)");
             }
             return (first, second, operations);
@@ -201,8 +199,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             var root = copies[donorSource.Node.Id].FindSlot(donorSource.SlotId)!;
             if (ConnectionRules.WhyNot(result, root, target) != null) return null;
             result.Connect(root, target);
-            var reread = GraphDocument.Parse(result.ToText(), result.FilePath);
-            return validator.IsValid(reread) ? reread : null;
+            return validator.IsValid(result) ? result : null;
         }
 
         /// <summary>The height below every node of <paramref name="document"/>, where copied subtrees go.</summary>
