@@ -54,7 +54,7 @@ namespace Polimi.ShaderEvo.Bench
         public void Cleanup() => Directory.Delete(folder, true);
 
         /// <summary>Every step starts from the same population, with another random draw.</summary>
-        [IterationSetup(Target = nameof(Step))]
+        [IterationSetup(Targets = new[] { nameof(Step), nameof(StepAndWrite) })]
         public void Restore()
         {
             population = new Population();
@@ -68,9 +68,22 @@ namespace Polimi.ShaderEvo.Bench
         [Benchmark(Baseline = true)]
         public int ReadTwoParents() => GraphDocument.FromBytes(bytes, Seed).Nodes.Count + GraphDocument.FromBytes(bytes, Seed).Nodes.Count;
 
-        /// <summary>One steady-state step, offspring written atomically.</summary>
+        /// <summary>Writing two graphs of the seed's size as the session does: atomically, flushed to disk.</summary>
         [Benchmark]
-        public int Step()
+        public int WriteTwoOffspring()
+        {
+            members[1].Document!.Save(Path.Combine(folder, "first.shadergraph"));
+            members[2].Document!.Save(Path.Combine(folder, "second.shadergraph"));
+            return 2;
+        }
+
+        /// <summary>One steady-state step in memory: selection, crossover, mutation with validation, the no-copies check.</summary>
+        [Benchmark]
+        public int Step() => breeder.Step(population, settings, null, random).Added.Count;
+
+        /// <summary>One step with its two offspring written as the session writes them.</summary>
+        [Benchmark]
+        public int StepAndWrite()
         {
             var outcome = breeder.Step(population, settings, null, random);
             foreach (var id in outcome.Added) population.Member(id)!.Document!.Save(Path.Combine(folder, $"individual-{id}.shadergraph"));

@@ -2,8 +2,6 @@
 using System;
 using System.Collections.Generic;
 using System.Globalization;
-using System.Security.Cryptography;
-using System.Text;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
 
@@ -42,7 +40,7 @@ namespace Polimi.ShaderEvo.Core.Genome
 
         private readonly GraphDocument document;
         private readonly Dictionary<SlotReference, GraphEdge> into = new Dictionary<SlotReference, GraphEdge>();
-        private readonly Dictionary<string, string> nodeHashes = new Dictionary<string, string>(StringComparer.Ordinal);
+        private readonly Dictionary<string, Hash128> nodeHashes = new Dictionary<string, Hash128>(StringComparer.Ordinal);
         private string? graph;
 
         /// <summary>The fingerprints of <paramref name="document"/> (a view: make a new one after editing it).</summary>
@@ -59,28 +57,48 @@ namespace Polimi.ShaderEvo.Core.Genome
         public static string Of(GraphDocument document) => new GraphFingerprint(document).Graph;
 
         /// <summary>The fingerprint of what output slot <paramref name="output"/> carries: its node and everything upstream.</summary>
-        public string Output(GraphSlot output) => NodeHash(output.Node) + ":" + output.SlotId.ToString(CultureInfo.InvariantCulture);
+        public string Output(GraphSlot output)
+        {
+            var hash = new Hasher();
+            hash.Add(NodeHash(output.Node));
+            hash.Add(output.SlotId);
+            return hash.Result.ToString();
+        }
 
         /// <summary>The fingerprint of what input slot <paramref name="input"/> receives: its edge's source, or its own value.</summary>
         public string Input(GraphSlot input)
         {
-            if (into.TryGetValue(input.Reference, out var edge) && document.FindSlot(edge.Output) is GraphSlot source) return "<-" + Output(source);
-            var text = new StringBuilder();
-            Write(text, input.Json, SlotNoise, 0);
-            return text.ToString();
+            var hash = new Hasher();
+            AddInput(ref hash, input);
+            return hash.Result.ToString();
+        }
+
+        private void AddInput(ref Hasher hash, GraphSlot input)
+        {
+            if (into.TryGetValue(input.Reference, out var edge) && document.FindNode(edge.Output.NodeId) is GraphNode source)
+            {
+                hash.Add("<-");
+                hash.Add(NodeHash(source));
+                hash.Add(edge.Output.SlotId);
+            }
+            else Add(ref hash, input.Json, SlotNoise, 0);
         }
 
         private string ComputeGraph()
         {
-            var text = new StringBuilder();
-            foreach (var block in new GenomeView(document).Blocks) text.Append(block.Name).Append('=').Append(Input(block.Slot)).Append('\n');
-            if (document.Root.Json["m_GraphPrecision"] is JsonNode precision) Write(text.Append("precision "), precision, ObjectNoise, 0);
-            foreach (var target in document.Targets) Write(text.Append("\ntarget "), target.Json, ObjectNoise, 0);
-            return Hash(text.ToString());
+            var hash = new Hasher();
+            foreach (var block in new GenomeView(document).Blocks)
+            {
+                hash.Add(block.Name);
+                AddInput(ref hash, block.Slot);
+            }
+            if (document.Root.Json["m_GraphPrecision"] is JsonNode precision) Add(ref hash, precision, ObjectNoise, 0);
+            foreach (var target in document.Targets) Add(ref hash, target.Json, ObjectNoise, 0);
+            return hash.Result.ToString();
         }
 
         /// <summary>The hash of a node with everything upstream of it, computed sources first without recursion (graphs can be deep).</summary>
-        private string NodeHash(GraphNode start)
+        private Hash128 NodeHash(GraphNode start)
         {
             if (nodeHashes.TryGetValue(start.Id, out var known)) return known;
             var pending = new Stack<(GraphNode Node, bool Ready)>();
@@ -92,7 +110,7 @@ namespace Polimi.ShaderEvo.Core.Genome
                 if (nodeHashes.ContainsKey(node.Id)) continue;
                 if (ready)
                 {
-                    nodeHashes[node.Id] = Hash(NodeText(node));
+                    nodeHashes[node.Id] = HashOwn(node);
                     continue;
                 }
                 // A cycle (only in invalid graphs) is cut where it closes, so this always ends.
@@ -103,81 +121,145 @@ namespace Polimi.ShaderEvo.Core.Genome
                         && document.FindNode(edge.Output.NodeId) is GraphNode source && !nodeHashes.ContainsKey(source.Id) && !entered.Contains(source.Id))
                         pending.Push((source, false));
             }
-            return nodeHashes.TryGetValue(start.Id, out var hash) ? hash : "cycle";
+            return nodeHashes.TryGetValue(start.Id, out var hash) ? hash : default;
         }
 
-        private string NodeText(GraphNode node)
+        /// <summary>A node's own content with its slots by id, and for each connected input the hash of its source (already computed).</summary>
+        private Hash128 HashOwn(GraphNode node)
         {
-            var text = new StringBuilder();
-            Write(text, node.Json, NodeNoise, 0);
+            var hash = new Hasher();
+            Add(ref hash, node.Json, NodeNoise, 0);
             var slots = new List<GraphSlot>(node.Slots);
             slots.Sort((a, b) => a.SlotId.CompareTo(b.SlotId));
-            GraphEdge? feed = null;
             foreach (var slot in slots)
             {
-                text.Append("\nslot ").Append(slot.SlotId.ToString(CultureInfo.InvariantCulture)).Append(' ');
-                bool connected = slot.Direction == SlotDirection.Input && into.TryGetValue(slot.Reference, out feed);
-                Write(text, slot.Json, connected ? ConnectedSlotNoise : SlotNoise, 0);
-                if (connected)
-                    text.Append(" <- ").Append(nodeHashes.TryGetValue(feed!.Output.NodeId, out var source) ? source : "cycle")
-                        .Append(':').Append(feed.Output.SlotId.ToString(CultureInfo.InvariantCulture));
+                hash.Add(slot.SlotId);
+                if (slot.Direction == SlotDirection.Input && into.TryGetValue(slot.Reference, out var feed))
+                {
+                    Add(ref hash, slot.Json, ConnectedSlotNoise, 0);
+                    hash.Add(nodeHashes.TryGetValue(feed.Output.NodeId, out var source) ? source : default);
+                    hash.Add(feed.Output.SlotId);
+                }
+                else Add(ref hash, slot.Json, SlotNoise, 0);
             }
-            return text.ToString();
+            return hash.Result;
         }
 
-        /// <summary>Canonical text of a JSON value, leaving out <paramref name="noise"/> at its top level and following object references.</summary>
-        private void Write(StringBuilder text, JsonNode value, HashSet<string> noise, int depth)
+        /// <summary>Adds a JSON value, leaving out <paramref name="noise"/> at its top level and following object references.</summary>
+        private void Add(ref Hasher hash, JsonNode value, HashSet<string> noise, int depth)
         {
             switch (value)
             {
                 case JsonObject obj when obj.Count == 1 && obj["m_Id"] is JsonString reference:
                     // A reference to another object: what that object is, not its id.
                     var target = depth < 8 ? document.FindObject(reference.Value) : null;
-                    if (target == null || target is GraphNode || target is GraphSlot) text.Append("ref");
-                    else Write(text, target.Json, target is ShaderInput ? InputNoise : ObjectNoise, depth + 1);
+                    if (target == null || target is GraphNode || target is GraphSlot) hash.Add("ref");
+                    else Add(ref hash, target.Json, target is ShaderInput ? InputNoise : ObjectNoise, depth + 1);
                     break;
                 case JsonObject obj:
-                    text.Append('{');
+                    hash.Add('{');
                     foreach (var member in obj.Members)
                     {
                         if (noise.Contains(member.Key)) continue;
-                        text.Append(member.Key).Append(':');
-                        Write(text, member.Value, ObjectNoise, depth + 1);
-                        text.Append(',');
+                        hash.Add(member.Key);
+                        Add(ref hash, member.Value, ObjectNoise, depth + 1);
                     }
-                    text.Append('}');
+                    hash.Add('}');
                     break;
                 case JsonArray array:
-                    text.Append('[');
-                    foreach (var item in array.Items)
-                    {
-                        Write(text, item, ObjectNoise, depth + 1);
-                        text.Append(',');
-                    }
-                    text.Append(']');
+                    hash.Add('[');
+                    foreach (var item in array.Items) Add(ref hash, item, ObjectNoise, depth + 1);
+                    hash.Add(']');
                     break;
-                case JsonString str:
-                    text.Append('"').Append(str.Value.Replace("\\", "\\\\").Replace("\"", "\\\"")).Append('"');
+                case JsonString text:
+                    hash.Add('"');
+                    hash.Add(text.Value);
                     break;
                 case JsonNumber number:
-                    // By value: 0.5 and 0.50 are the same constant.
-                    text.Append(number.ToDouble().ToString("R", CultureInfo.InvariantCulture));
+                    // As written: Unity and ShaderEvo print each float one way, so the same value has the same lexeme.
+                    hash.Add('#');
+                    hash.Add(number.Lexeme);
                     break;
                 default:
-                    text.Append(value.Kind.ToString());
+                    hash.Add((int)value.Kind);
                     break;
             }
         }
 
-        [ThreadStatic] private static SHA256? sha;
-
-        private static string Hash(string text)
+        /// <summary>A 128-bit hash value, printed as 32 hex digits.</summary>
+        private readonly struct Hash128
         {
-            sha ??= SHA256.Create();
-            byte[] digest = sha.ComputeHash(Encoding.UTF8.GetBytes(text));
-            var hex = new StringBuilder(32);
-            for (int i = 0; i < 16; i++) hex.Append(digest[i].ToString("x2", CultureInfo.InvariantCulture));
-            return hex.ToString();
+            public Hash128(ulong high, ulong low)
+            {
+                High = high;
+                Low = low;
+            }
+
+            public ulong High { get; }
+
+            public ulong Low { get; }
+
+            public override string ToString() => High.ToString("x16", CultureInfo.InvariantCulture) + Low.ToString("x16", CultureInfo.InvariantCulture);
+        }
+
+        /// <summary>
+        /// Two independent 64-bit lanes (FNV-1a steps, finished with SplitMix64): fast, allocation-free
+        /// and, at 128 bits, with no collision to expect among the graphs one session sees.
+        /// </summary>
+        private struct Hasher
+        {
+            private ulong a, b;
+            private bool started;
+
+            public void Add(char c)
+            {
+                Start();
+                a = (a ^ c) * 0x100000001b3UL;
+                b = (b ^ c) * 0x00000100000001b3UL ^ (b >> 29);
+            }
+
+            public void Add(string text)
+            {
+                foreach (char c in text) Add(c);
+                Add('\0');
+            }
+
+            public void Add(long value)
+            {
+                for (int i = 0; i < 64; i += 16) Add((char)((value >> i) & 0xffff));
+            }
+
+            public void Add(int value) => Add((long)value);
+
+            public void Add(Hash128 value)
+            {
+                Add((long)value.High);
+                Add((long)value.Low);
+            }
+
+            public Hash128 Result
+            {
+                get
+                {
+                    Start();
+                    return new Hash128(Mix(a), Mix(b ^ 0x9e3779b97f4a7c15UL));
+                }
+            }
+
+            private void Start()
+            {
+                if (started) return;
+                a = 0xcbf29ce484222325UL;
+                b = 0x84222325cbf29ce4UL;
+                started = true;
+            }
+
+            private static ulong Mix(ulong z)
+            {
+                z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9UL;
+                z = (z ^ (z >> 27)) * 0x94d049bb133111ebUL;
+                return z ^ (z >> 31);
+            }
         }
     }
 }

@@ -23,6 +23,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         private readonly string separator;
         private string suffix = "";
         private bool reordered;
+        private bool edgesSorted;
 
         public MultiJsonLayout(GraphDocument document, List<JsonSource> pieces, NameTable names, string prefix, JsonObject root, int afterRoot)
             : base(document)
@@ -73,6 +74,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             separator = original.separator;
             suffix = original.suffix;
             reordered = original.reordered;
+            edgesSorted = original.edgesSorted;
             foreach (var chunk in original.chunks) chunks.Add(new Chunk((JsonObject)chunk.Json.Clone()) { Separator = chunk.Separator });
         }
 
@@ -477,10 +479,30 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         public override void SortEdges(List<GraphEdge> edges)
         {
+            // After a first full sort only the edge just added (the last of both lists) is out of place.
+            var list = RootList("m_Edges");
+            if (edgesSorted && edges.Count > 0 && list.Count == edges.Count && ReferenceEquals(list[list.Count - 1], edges[edges.Count - 1].Json))
+            {
+                var added = edges[edges.Count - 1];
+                int low = 0, high = edges.Count - 1;
+                while (low < high)
+                {
+                    int middle = (low + high) / 2;
+                    if (CompareEdges(edges[middle], added) <= 0) low = middle + 1;
+                    else high = middle;
+                }
+                if (low == edges.Count - 1) return;
+                edges.RemoveAt(edges.Count - 1);
+                edges.Insert(low, added);
+                list.RemoveAt(list.Count - 1);
+                list.Insert(low, added.Json);
+                return;
+            }
+            edgesSorted = true;
             edges.Sort(CompareEdges);
             var position = new Dictionary<JsonObject, int>();
             for (int i = 0; i < edges.Count; i++) position[edges[i].Json] = i;
-            RootList("m_Edges").Sort((a, b) =>
+            list.Sort((a, b) =>
                 position.TryGetValue((JsonObject)a, out int x) && position.TryGetValue((JsonObject)b, out int y) ? x.CompareTo(y) : 0);
         }
 

@@ -22,12 +22,12 @@ namespace Polimi.ShaderEvo.Core.Operators
             int removed = 0;
             while (true)
             {
-                var orphan = document.Nodes.FirstOrDefault(n => candidates.Contains(n.Id) && n.Kind != NodeKind.Block
-                    && n.Slots.Any(s => s.Direction == SlotDirection.Output)
-                    && n.Slots.Where(s => s.Direction == SlotDirection.Output).All(s => document.EdgesFrom(s.Reference).Count == 0));
-                if (orphan == null) return removed;
-                document.RemoveNode(orphan);
-                removed++;
+                var feeding = new HashSet<string>(document.Edges.Select(e => e.Output.NodeId), StringComparer.Ordinal);
+                var orphans = document.Nodes.Where(n => candidates.Contains(n.Id) && n.Kind != NodeKind.Block && !feeding.Contains(n.Id)
+                    && n.Slots.Any(s => s.Direction == SlotDirection.Output)).ToList();
+                if (orphans.Count == 0) return removed;
+                foreach (var orphan in orphans) document.RemoveNode(orphan);
+                removed += orphans.Count;
             }
         }
 
