@@ -76,7 +76,7 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                     else
                         child = new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed), locks).Child;
                     foreach (var name in locks.Names)
-                        if (Locked(child, name) != Locked(parent, name)) throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): the locked block {name} changed");
+                        if (BlockText.Of(child, name) != BlockText.Of(parent, name)) throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): the locked block {name} changed");
                     // What is written is what counts: the child as its text reads back.
                     string text = child.ToText();
                     var reread = GraphDocument.Parse(text, child.FilePath);
@@ -97,17 +97,6 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                     System.Threading.Interlocked.Increment(ref applied);
                 });
             Assert.That(applied, Is.EqualTo(Applications));
-        }
-
-        /// <summary>The text of what feeds block <paramref name="name"/>: every node and slot by id, and the edges.</summary>
-        private static string Locked(GraphDocument document, string name)
-        {
-            var genome = new GenomeView(document);
-            var block = genome.Blocks.Single(b => b.ShortName == name);
-            var parts = new List<string> { block.Slot.Json.ToString(), document.EdgeInto(block.Slot.Reference)?.ToString() ?? "" };
-            foreach (var node in genome.Subtree(block).OrderBy(n => n.Id, StringComparer.Ordinal))
-                parts.Add(node.Json + string.Concat(node.Slots.Select(s => s.Json + (document.EdgeInto(s.Reference)?.ToString() ?? ""))));
-            return string.Join("\n", parts);
         }
     }
 }

@@ -105,21 +105,6 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
             Assert.That(start.Discarded.All(d => d.Contains("a copy of")), Is.True);
         }
 
-        /// <summary>The text of every node and edge feeding <paramref name="block"/>, by id: what a lock keeps byte for byte.</summary>
-        private static string LockedText(GraphDocument document, string block)
-        {
-            var genome = new GenomeView(document);
-            var found = genome.Blocks.Single(b => b.ShortName == block);
-            var parts = new List<string> { found.Slot.Json.ToString(), document.EdgeInto(found.Slot.Reference)?.ToString() ?? "" };
-            foreach (var node in genome.Subtree(found).OrderBy(n => n.Id, StringComparer.Ordinal))
-            {
-                parts.Add(node.Json.ToString());
-                foreach (var slot in node.Slots)
-                    parts.Add(slot.Json.ToString() + " <- " + (document.EdgeInto(slot.Reference)?.ToString() ?? ""));
-            }
-            return string.Join("\n", parts);
-        }
-
         [Test]
         public void LockedBlocksStayByteIdenticalInEveryOffspring()
         {
@@ -130,7 +115,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
             int checkedOffspring = 0;
             foreach (var variant in session.Members.Where(m => m.Parents.Count == 1))
                 foreach (var block in new[] { "BaseColor", "Emission" })
-                    Assert.That(LockedText(variant.Document!, block), Is.EqualTo(LockedText(session.Record(variant.Parents[0]).Document!, block)), $"{variant} {block}");
+                    Assert.That(BlockText.Of(variant.Document!, block), Is.EqualTo(BlockText.Of(session.Record(variant.Parents[0]).Document!, block)), $"{variant} {block}");
             for (int step = 0; step < 12; step++)
             {
                 var members = session.Members.ToDictionary(m => m.Id, m => m.Document!);
@@ -139,7 +124,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
                 {
                     var child = session.Member(id);
                     foreach (var block in new[] { "BaseColor", "Emission" })
-                        Assert.That(LockedText(child.Document!, block), Is.EqualTo(LockedText(members[child.Parents[0]], block)),
+                        Assert.That(BlockText.Of(child.Document!, block), Is.EqualTo(BlockText.Of(members[child.Parents[0]], block)),
                             $"step {outcome.Step}: {child}'s {block} differs from its parent {child.Parents[0]}'s: {string.Join("; ", child.Operations)}");
                     checkedOffspring++;
                 }
