@@ -8,8 +8,9 @@ namespace Polimi.ShaderEvo.Core.Operators
         string Name { get; }
 
         /// <summary>
-        /// Applies the mutation once; returns a line a person can read, or null, having changed
-        /// nothing, when the graph offers nothing to mutate.
+        /// Applies the mutation once; returns a line a person can read, or null when the graph offers
+        /// nothing to mutate, leaving it computing what it did (an attempt may leave the file's object
+        /// or edge order as Unity would save it, nothing more).
         /// </summary>
         string? Apply(MutationContext context);
     }

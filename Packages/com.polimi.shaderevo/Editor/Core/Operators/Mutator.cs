@@ -43,7 +43,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             {
                 // A mutation that finds nothing to change is not drawn again for this one and costs no
                 // attempt, so a graph with little to change (a low strength, locks) still gets what it has.
-                // It changed nothing (IMutation's contract), so the same working copy serves the next draw.
+                // It left the graph as it was (IMutation's contract), so the same working copy serves the next draw.
                 var open = new List<IMutation>(mutations);
                 GraphDocument? trial = null;
                 for (int attempt = 0; attempt < AttemptsPerMutation && open.Count > 0;)
