@@ -83,8 +83,9 @@ namespace Polimi.ShaderEvo.Cli
             {
                 Console.Error.WriteLine("error: " + e.Message);
             }
-            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is ArgumentException || e is NotSupportedException)
             {
+                // The last two are what the file system says of a path it cannot take (empty, bad characters).
                 Console.Error.WriteLine("error: " + e.Message);
             }
             return 1;

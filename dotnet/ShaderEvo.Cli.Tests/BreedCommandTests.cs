@@ -71,6 +71,18 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(CliRunner.LastLine(CliRunner.Run("check", folder).Out), Is.EqualTo("check: 2 files, 2 valid, 0 invalid, 0 unreadable"));
         }
 
+        [Test]
+        public void AnEmptyOutputFolderIsOneErrorLine()
+        {
+            foreach (var args in new[] { new[] { "cross", Seed, Seed, "--out", "" }, new[] { "mutate", Seed, "--out", "" }, new[] { "init", "", "--seed", Seed } })
+            {
+                var (exit, _, error) = CliRunner.Run(args);
+                Assert.That(exit, Is.EqualTo(1), string.Join(" ", args));
+                Assert.That(error, Does.StartWith("error: "), string.Join(" ", args));
+                Assert.That(error.TrimEnd().Split('\n').Length, Is.EqualTo(1), string.Join(" ", args));
+            }
+        }
+
         /// <summary>Hologram with one change made in its text, written into the test folder.</summary>
         private string Altered(string name, Action<GraphDocument> change)
         {

@@ -10,8 +10,8 @@ namespace Polimi.ShaderEvo.Core.Genome
     /// <summary>
     /// What a graph computes, as a hash: two graphs have the same fingerprint when the same nodes
     /// (types, settings, precision, unconnected values) feed the same blocks in the same way, reading
-    /// the same properties and keywords, under the same targets. Object ids, positions, display and
-    /// reference names, groups and preview states do not count, nor do nodes that feed no block and
+    /// the same properties and keywords (reference names included), under the same targets. Object
+    /// ids, positions, display names, groups and preview states do not count, nor do nodes that feed no block and
     /// the values of connected inputs (the shader never reads them). Breeding compares offspring with
     /// their parents and the population by it; crossover compares subtrees by it.
     /// </summary>
@@ -30,10 +30,10 @@ namespace Polimi.ShaderEvo.Core.Genome
             "m_ObjectId", "m_DisplayName", "m_Value", "m_DefaultValue",
         };
 
+        // Reference names count: a global property or a pipeline keyword is found by its name.
         private static readonly HashSet<string> InputNoise = new HashSet<string>(StringComparer.Ordinal)
         {
-            "m_ObjectId", "m_Guid", "m_Name", "m_DefaultReferenceName", "m_OverrideReferenceName", "m_RefNameGeneratedByDisplayName",
-            "m_DefaultRefNameVersion", "m_UseCustomSlotLabel", "m_CustomSlotLabel", "m_DismissedVersion",
+            "m_ObjectId", "m_Guid", "m_Name", "m_UseCustomSlotLabel", "m_CustomSlotLabel", "m_DismissedVersion",
         };
 
         private static readonly HashSet<string> ObjectNoise = new HashSet<string>(StringComparer.Ordinal) { "m_ObjectId" };

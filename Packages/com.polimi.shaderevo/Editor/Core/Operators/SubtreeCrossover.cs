@@ -10,9 +10,9 @@ using Polimi.ShaderEvo.Core.Validation;
 namespace Polimi.ShaderEvo.Core.Operators
 {
     /// <summary>
-    /// Crossover of two graphs, in one of two ways. Whole blocks: the subtrees feeding some of the
-    /// blocks in which the parents differ (never all of them, so each child takes after both) are
-    /// exchanged. Inside trees, the subtree crossover of genetic programming: a subtree rooted at an
+    /// Crossover of two graphs, in one of two ways. Whole blocks, when the parents differ in two
+    /// blocks or more: the subtrees feeding some of them (never all, so each child takes after both)
+    /// are exchanged. Inside trees, the subtree crossover of genetic programming: a subtree rooted at an
     /// inner node of one parent takes the place of one of the other's, within a block or between
     /// blocks, where the types fit both ways. Copies get fresh ids and bring the properties and
     /// keywords they read (<see cref="SubtreeCopier"/>); each child keeps its own parent's target, and
@@ -44,7 +44,6 @@ namespace Polimi.ShaderEvo.Core.Operators
                 return whole;
             var inner = InsideTrees(parentA, parentB, locks, random);
             if (inner != null) return inner.Value;
-            if (blocks.Count >= 1 && WholeBlocks(parentA, parentB, blocks, random) is var fallback && fallback.Operations.Count > 0) return fallback;
             return (GraphEdits.Copy(a, random), GraphEdits.Copy(b, random), Array.Empty<string>());
         }
 
@@ -94,6 +93,11 @@ namespace Polimi.ShaderEvo.Core.Operators
                 second = trialSecond;
                 operations.Add($"crossover: exchanged the subtrees feeding {name} ({a.Genome.Subtree(a.Genome.Block(name)!).Count} and {b.Genome.Subtree(b.Genome.Block(name)!).Count} nodes)");
             }
+            // Children that still copy a parent (one block exchanged both ways; a block that differed only
+            // in a property default the child then reads from its own property) are no exchange at all.
+            var parents = new[] { a.Fingerprint.Graph, b.Fingerprint.Graph };
+            if (operations.Count > 0 && (Array.IndexOf(parents, GraphFingerprint.Of(first)) >= 0 || Array.IndexOf(parents, GraphFingerprint.Of(second)) >= 0))
+                operations.Clear();
             return (first, second, operations);
         }
 

@@ -8,6 +8,7 @@ using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Session;
 using Polimi.ShaderEvo.Core.Tests.Support;
 using Polimi.ShaderEvo.Core.Validation;
 
@@ -83,6 +84,30 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
             var again = crossover.Cross(a, b, new Random(3));
             var once = crossover.Cross(a, b, new Random(3));
             Assert.That(again.First.ToText(), Is.EqualTo(once.First.ToText()), "the same seed gives the same bytes");
+        }
+
+        [TestCase("github-Unity-Technologies-EntityComponentSystemSamples/URPUnlitGraph.shadergraph")]
+        [TestCase("github-Unity-Technologies-VisualEffectGraph-Samples/BubbleDissolve.shadergraph")]
+        [TestCase("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph")]
+        public void ChildrenOfAGraphAndAGentleVariantOfItAreNeitherParent(string seed)
+        {
+            // A variant that differs by one small change (often a property default, which an exchanged
+            // subtree would read from the child's own property) is where copies used to slip through.
+            var a = SeedLoader.Load(Corpus.PathOf(seed), new GraphValidator(NodeCatalog.Default));
+            var mutator = new Mutator(StandardMutations.Create(NodeCatalog.Default, 0.5), NodeCatalog.Default);
+            var crossover = new SubtreeCrossover(NodeCatalog.Default);
+            int exchanged = 0;
+            for (int i = 0; i < 30; i++)
+            {
+                var b = mutator.Mutate(a, 1, MutationStrength.Low, new Random(i)).Child;
+                var parents = new[] { GraphFingerprint.Of(a), GraphFingerprint.Of(b) };
+                var (first, second, operations) = crossover.Cross(a, b, new Random(100 + i));
+                if (operations.Count == 0) continue;
+                exchanged++;
+                Assert.That(parents, Has.No.Member(GraphFingerprint.Of(first)), $"#{i}: {string.Join("; ", operations)}");
+                Assert.That(parents, Has.No.Member(GraphFingerprint.Of(second)), $"#{i}: {string.Join("; ", operations)}");
+            }
+            Assert.That(exchanged, Is.GreaterThan(0));
         }
 
         // A lit graph whose Base Color goes through a Boolean keyword node (vertex colors on or off).
