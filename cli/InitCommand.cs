@@ -40,7 +40,6 @@ namespace Polimi.ShaderEvo.Cli
                 ListCommand.PrintTable(session);
                 var start = session.Steps[0];
                 if (start.Discarded.Count > 0) Console.WriteLine($"discarded {start.Discarded.Count} copies while making the variants");
-                if (session.Settings.Locks.Count > 0) Console.WriteLine("locked: " + string.Join(", ", session.Settings.Locks));
                 return 0;
             }));
             return command;

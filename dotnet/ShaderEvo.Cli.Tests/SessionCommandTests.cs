@@ -180,5 +180,25 @@ namespace Polimi.ShaderEvo.Cli.Tests
 
         private static JsonObject JsonParse(string text) =>
             (JsonObject)JsonParser.ParseValue(new JsonSource(text, "output"), 0, text.Length, "the command's JSON");
+
+        [Test]
+        public void LocksAreSetAtInitAndChangedWithAStep()
+        {
+            string seed = Corpus.SeedGraph;
+            Assert.That(Fails("init", Session, "--seed", seed, "--lock", "BaseColour"),
+                Does.Contain("'BaseColour' is not a block of these graphs").And.Contain("BaseColor, NormalTS"));
+            Assert.That(Directory.Exists(Session), Is.False);
+            var (_, started, _) = Ok("init", Session, "--seed", seed, "--population", "4", "--lock", "basecolor,Smoothness");
+            Assert.That(started, Does.Contain("locked: BaseColor, Smoothness"));
+            Assert.That(Ok("info", seed).Out, Does.Contain("fragment BaseColor").And.Contain("fragment Smoothness"), "locks name blocks as info prints them");
+            var (_, bred, _) = Ok("breed", Session, "--lock", "Metallic");
+            Assert.That(bred, Does.Contain("locked: Metallic"));
+            Assert.That(Ok("list", Session).Out, Does.Contain("locked: Metallic"), "a lock given with a step is kept");
+            Ok("breed", Session, "--lock", "none");
+            Assert.That(Ok("list", Session).Out, Does.Not.Contain("locked:"));
+            var all = string.Join(",", new[] { "Position", "Normal", "Tangent", "BaseColor", "NormalTS", "Metallic", "Smoothness", "Emission", "Occlusion" });
+            Assert.That(Fails("breed", Session, "--lock", all), Does.Contain("every block is locked"));
+            Assert.That(Ok("list", Session, "--json").Out, Does.Contain("\"locks\": []"), "the failed step changed no setting");
+        }
     }
 }
