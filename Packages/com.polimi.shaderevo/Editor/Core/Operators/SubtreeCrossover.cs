@@ -79,26 +79,23 @@ namespace Polimi.ShaderEvo.Core.Operators
             var chosen = blocks.Where(_ => random.Next(2) == 0).ToList();
             if (chosen.Count == 0) chosen.Add(blocks[random.Next(blocks.Count)]);
             if (chosen.Count == blocks.Count && blocks.Count > 1) chosen.RemoveAt(random.Next(chosen.Count));
+            // All the chosen blocks at once: the same block of two graphs is the same stage and type, so
+            // this validates in practice (the sweep never saw it fail); when it does not, nothing is exchanged.
             var first = GraphEdits.Copy(a.Document, random);
             var second = GraphEdits.Copy(b.Document, random);
-            var operations = new List<string>();
             foreach (var name in chosen)
             {
-                var trialFirst = GraphEdits.Copy(first, random);
-                var trialSecond = GraphEdits.Copy(second, random);
-                Exchange(trialFirst, b.Document, name);
-                Exchange(trialSecond, a.Document, name);
-                if (!validator.IsValid(trialFirst) || !validator.IsValid(trialSecond)) continue;
-                first = trialFirst;
-                second = trialSecond;
-                operations.Add($"crossover: exchanged the subtrees feeding {name} ({a.Genome.Subtree(a.Genome.Block(name)!).Count} and {b.Genome.Subtree(b.Genome.Block(name)!).Count} nodes)");
+                Exchange(first, b.Document, name);
+                Exchange(second, a.Document, name);
             }
-            // Children that still copy a parent (one block exchanged both ways; a block that differed only
-            // in a property default the child then reads from its own property) are no exchange at all.
+            if (!validator.IsValid(first) || !validator.IsValid(second)) return (first, second, Array.Empty<string>());
+            // Children that still copy a parent (a block that differed only in a property default the
+            // child then reads from its own property) are no exchange at all.
             var parents = new[] { a.Fingerprint.Graph, b.Fingerprint.Graph };
-            if (operations.Count > 0 && (Array.IndexOf(parents, GraphFingerprint.Of(first)) >= 0 || Array.IndexOf(parents, GraphFingerprint.Of(second)) >= 0))
-                operations.Clear();
-            return (first, second, operations);
+            if (Array.IndexOf(parents, GraphFingerprint.Of(first)) >= 0 || Array.IndexOf(parents, GraphFingerprint.Of(second)) >= 0)
+                return (first, second, Array.Empty<string>());
+            return (first, second, chosen.Select(name =>
+                $"crossover: exchanged the subtrees feeding {name} ({a.Genome.Subtree(a.Genome.Block(name)!).Count} and {b.Genome.Subtree(b.Genome.Block(name)!).Count} nodes)").ToList());
         }
 
         /// <summary>Replaces what feeds block <paramref name="name"/> in <paramref name="child"/> by a copy of what feeds it in <paramref name="donor"/>.</summary>
