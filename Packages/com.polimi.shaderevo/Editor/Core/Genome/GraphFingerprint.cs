@@ -9,11 +9,12 @@ namespace Polimi.ShaderEvo.Core.Genome
 {
     /// <summary>
     /// What a graph computes, as a hash: two graphs have the same fingerprint when the same nodes
-    /// (types, settings, precision, unconnected values) feed the same blocks in the same way, reading
-    /// the same properties and keywords (reference names included), under the same targets. Object
-    /// ids, positions, display names, groups and preview states do not count, nor do nodes that feed no block and
-    /// the values of connected inputs (the shader never reads them). Breeding compares offspring with
-    /// their parents and the population by it; crossover compares subtrees by it.
+    /// (types, settings, precision, unconnected values, numbers as written) feed the same blocks in
+    /// the same way, reading the same properties and keywords (reference names included), under the
+    /// same targets. Object ids, positions, display names, groups and preview states do not count,
+    /// nor do nodes that feed no block and the values of connected inputs (the shader never reads
+    /// them). Breeding compares offspring with their parents and the population by it; crossover
+    /// compares subtrees by it.
     /// </summary>
     public sealed class GraphFingerprint
     {
