@@ -84,6 +84,12 @@ namespace Polimi.ShaderEvo.Core.Tests.Genome
             input.SetValue(JsonNumber.FromFloat(((JsonNumber)input.Value!).ToSingle() + 1));
             Assert.That(GraphFingerprint.Of(property), Is.Not.EqualTo(original), "a property default changed");
 
+            // A property's reference name is how the shader (and, for a global, the engine) finds it.
+            var renamed = Load();
+            var named = renamed.Properties.First(p => p.Json["m_DefaultReferenceName"] is JsonString);
+            named.Json.Set("m_OverrideReferenceName", new JsonString("_SomewhereElse"));
+            Assert.That(GraphFingerprint.Of(renamed), Is.Not.EqualTo(original), "a reference name changed");
+
             var setting = Load();
             var withSetting = setting.Nodes.First(n => used.Contains(n.Id) && n.ShortTypeName == "SampleTexture2DNode");
             withSetting.SetSetting("m_TextureType", JsonNumber.FromInteger(1));
