@@ -425,6 +425,16 @@ namespace Polimi.ShaderEvo.Core.Graph
             }
         }
 
+        /// <summary>A new blackboard GUID from <see cref="Ids"/> that no input of this document has or was given, for the same reason.</summary>
+        internal string NewGuid()
+        {
+            while (true)
+            {
+                string guid = Ids.NewGuid();
+                if (!properties.Concat(keywords).Concat(dropdowns).Any(i => i.Guid == guid) && issued.Add(guid)) return guid;
+            }
+        }
+
         internal void Register(GraphObject obj)
         {
             if (objects.ContainsKey(obj.Id))

@@ -394,7 +394,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             var document = Document;
             string id = document.NewObjectId();
             var json = MultiJsonObjects.Header(spec.TypeName, id, SgVersions.Latest(spec.TypeName));
-            json.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(document.Ids.NewGuid())));
+            json.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(document.NewGuid())));
             json.Set("m_Name", new JsonString(spec.DisplayName));
             json.Set("m_DefaultRefNameVersion", JsonNumber.FromInteger(1));
             json.Set("m_RefNameGeneratedByDisplayName", new JsonString(spec.DisplayName));
@@ -424,7 +424,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             var json = (JsonObject)source.Json.Clone();
             json.Set("m_ObjectId", new JsonString(id));
             if (json["m_Guid"] is JsonObject)
-                json.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(document.Ids.NewGuid())));
+                json.Set("m_Guid", new JsonObject().Set("m_GuidSerialized", new JsonString(document.NewGuid())));
             AddChunk(json, id, source.TypeName);
             string list = source.Kind == ShaderInputKind.Keyword ? "m_Keywords" : source.Kind == ShaderInputKind.Dropdown ? "m_Dropdowns" : "m_Properties";
             RootList(list).Add(MultiJsonObjects.Reference(id));
