@@ -2,7 +2,7 @@
 namespace Polimi.ShaderEvo.Core.Operators
 {
     /// <summary>How much a block shapes the look, which decides what each strength may do to what feeds it.</summary>
-    public enum BlockImpact
+    internal enum BlockImpact
     {
         /// <summary>Smoothness, Metallic, Specular, Occlusion, Alpha, Alpha Clip: small effects on the picture.</summary>
         Low,

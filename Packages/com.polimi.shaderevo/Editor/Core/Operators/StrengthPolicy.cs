@@ -49,7 +49,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         };
 
         /// <summary>The impact of the block <paramref name="descriptor"/> (<c>SurfaceDescription.Metallic</c>); unknown blocks count as crucial.</summary>
-        public static BlockImpact ImpactOf(string descriptor) =>
+        private static BlockImpact ImpactOf(string descriptor) =>
             LowImpactBlocks.Contains(descriptor) ? BlockImpact.Low : descriptor == "SurfaceDescription.Emission" ? BlockImpact.Emission : BlockImpact.Crucial;
 
         /// <summary>Whether a mutation of <paramref name="kind"/> at <paramref name="strength"/> may change what feeds <paramref name="block"/>.</summary>
@@ -58,9 +58,6 @@ namespace Polimi.ShaderEvo.Core.Operators
 
         /// <summary>The standard deviation of a constant's step in what feeds <paramref name="block"/>, as a fraction of the value's range.</summary>
         public static double StepFraction(MutationStrength strength, OutputBlock block) => Row(strength, block).Step;
-
-        /// <summary>The kinds allowed at <paramref name="strength"/> on blocks of <paramref name="impact"/>, for messages and tests.</summary>
-        public static IReadOnlyList<MutationKind> Kinds(MutationStrength strength, BlockImpact impact) => Table[strength][(int)impact].Kinds;
 
         private static (MutationKind[] Kinds, double Step) Row(MutationStrength strength, OutputBlock block) => Table[strength][(int)ImpactOf(block.Name)];
     }
