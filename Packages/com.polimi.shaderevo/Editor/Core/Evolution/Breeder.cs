@@ -88,12 +88,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
                         document = mutated;
                         operations.AddRange(lines);
                     }
-                    string print = GraphFingerprint.Of(document);
-                    if (taken.TryGetValue(print, out var copied))
-                    {
-                        discarded.Add($"offspring {offspring.Count + 1} of {own}: a copy of {copied}");
-                        continue;
-                    }
+                    if (Discard(taken, document, $"offspring {offspring.Count + 1} of {own}", discarded, out string print)) continue;
                     var individual = new Individual(population.TakeId(), document, new[] { own.Id, other.Id }, operations, step) { Fingerprint = print };
                     taken[print] = "sibling " + individual;
                     offspring.Add(individual);
