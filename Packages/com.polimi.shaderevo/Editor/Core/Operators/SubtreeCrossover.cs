@@ -132,18 +132,20 @@ namespace Polimi.ShaderEvo.Core.Operators
             var pointsB = Points(b, a.Document, locks);
             if (pointsA.Count == 0 || pointsB.Count == 0) return null;
             var contextA = new ValidationContext(a.Document, catalog);
+            // What each point of B carries and takes, found once for all attempts.
             var contextB = new ValidationContext(b.Document, catalog);
+            var offersB = pointsB.Select(p => (p.Source, p.Place, Carried: b.Fingerprint.Output(p.Source),
+                Gives: TypeResolution.OutputType(contextB, p.Source), Takes: SlotTypes.ValueTypeOf(p.Place.TypeName))).ToList();
             string graphA = a.Fingerprint.Graph, graphB = b.Fingerprint.Graph;
             for (int attempt = 0; attempt < PointAttempts; attempt++)
             {
                 var (sourceA, placeA) = pointsA[random.Next(pointsA.Count)];
                 var carriedA = a.Fingerprint.Output(sourceA);
-                var typeA = TypeResolution.OutputType(contextA, sourceA);
-                var fits = pointsB.Where(p => b.Fingerprint.Output(p.Source) != carriedA
-                    && SlotTypes.Accepts(SlotTypes.ValueTypeOf(placeA.TypeName), TypeResolution.OutputType(contextB, p.Source))
-                    && SlotTypes.Accepts(SlotTypes.ValueTypeOf(p.Place.TypeName), typeA)).ToList();
+                var givesA = TypeResolution.OutputType(contextA, sourceA);
+                var takesA = SlotTypes.ValueTypeOf(placeA.TypeName);
+                var fits = offersB.Where(p => p.Carried != carriedA && SlotTypes.Accepts(takesA, p.Gives) && SlotTypes.Accepts(p.Takes, givesA)).ToList();
                 if (fits.Count == 0) continue;
-                var (sourceB, placeB) = fits[random.Next(fits.Count)];
+                var (sourceB, placeB, _, _, _) = fits[random.Next(fits.Count)];
                 var first = Graft(a, placeA, b, sourceB, random);
                 var second = Graft(b, placeB, a, sourceA, random);
                 if (first == null || second == null) continue;
