@@ -1,7 +1,6 @@
 using System;
 using System.CommandLine;
 using System.IO;
-using Polimi.ShaderEvo.Core;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Operators;
 
