@@ -21,7 +21,6 @@ namespace Polimi.ShaderEvo.Bench
         private readonly List<Individual> members = new List<Individual>();
         private readonly EvolutionSettings settings = new EvolutionSettings { PopulationSize = 8 };
         private readonly Breeder breeder = new Breeder(NodeCatalog.Default);
-        private Population population = new Population();
         private Random random = new Random(1);
         private string folder = "";
         private int round;
@@ -53,15 +52,19 @@ namespace Polimi.ShaderEvo.Bench
         [GlobalCleanup]
         public void Cleanup() => Directory.Delete(folder, true);
 
-        /// <summary>Every step starts from the same population, with another random draw.</summary>
-        [IterationSetup(Targets = new[] { nameof(Step), nameof(StepAndWrite) })]
-        public void Restore()
+        /// <summary>
+        /// The open session's population, rebuilt for every step measured (eight records, fingerprints
+        /// known, as the window holds them), each step with another random draw. Rebuilding costs
+        /// microseconds; an <c>[IterationSetup]</c> would force one step per iteration, which
+        /// BenchmarkDotNet cannot time accurately (it measured steps two to three times slower).
+        /// </summary>
+        private Population Fresh()
         {
-            population = new Population();
+            var population = new Population();
             foreach (var member in members)
-                population.Add(new Individual(member.Id, member.Document, member.Parents, member.Operations, member.Born));
-            foreach (var member in population.Members) _ = member.Fingerprint;
+                population.Add(new Individual(member.Id, member.Document, member.Parents, member.Operations, member.Born) { Fingerprint = member.Fingerprint });
             random = new Random(++round);
+            return population;
         }
 
         /// <summary>The floor: reading the two parents.</summary>
@@ -79,12 +82,17 @@ namespace Polimi.ShaderEvo.Bench
 
         /// <summary>One steady-state step in memory: selection, crossover, mutation with validation, the no-copies check.</summary>
         [Benchmark]
-        public int Step() => breeder.Step(population, settings, null, random).Added.Count;
+        public int Step()
+        {
+            var population = Fresh();
+            return breeder.Step(population, settings, null, random).Added.Count;
+        }
 
         /// <summary>One step with its two offspring written as the session writes them.</summary>
         [Benchmark]
         public int StepAndWrite()
         {
+            var population = Fresh();
             var outcome = breeder.Step(population, settings, null, random);
             foreach (var id in outcome.Added) population.Member(id)!.Document!.Save(Path.Combine(folder, $"individual-{id}.shadergraph"));
             return outcome.Added.Count;

@@ -24,6 +24,8 @@ namespace Polimi.ShaderEvo.Core.Evolution
         private readonly NodeCatalog catalog;
         private readonly SubtreeCrossover crossover;
         private readonly IReplacement replacement;
+        private Mutator? cachedMutator;
+        private double mutatorExpansion;
 
         /// <summary>A breeder using <paramref name="catalog"/>'s nodes and <paramref name="replacement"/> (random by default).</summary>
         public Breeder(NodeCatalog catalog, IReplacement? replacement = null)
@@ -192,7 +194,16 @@ namespace Polimi.ShaderEvo.Core.Evolution
                 + $"Raise the strength{(settings.Locks.Count == 0 ? "" : ", unlock blocks")}{expansion} or add mutations per offspring");
         }
 
-        private Mutator MutatorFor(EvolutionSettings settings) =>
-            new Mutator(StandardMutations.Create(catalog, settings.Expansion ? settings.ExpansionProbability : 0), catalog);
+        /// <summary>The mutator for the settings' expansion probability, made once per probability (its tables are not small).</summary>
+        private Mutator MutatorFor(EvolutionSettings settings)
+        {
+            double expansion = settings.Expansion ? settings.ExpansionProbability : 0;
+            if (cachedMutator == null || mutatorExpansion != expansion)
+            {
+                cachedMutator = new Mutator(StandardMutations.Create(catalog, expansion), catalog);
+                mutatorExpansion = expansion;
+            }
+            return cachedMutator;
+        }
     }
 }

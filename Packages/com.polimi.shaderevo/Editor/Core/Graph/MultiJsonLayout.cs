@@ -473,7 +473,9 @@ namespace Polimi.ShaderEvo.Core.Graph
                 if (context?.Json["m_Blocks"] is JsonArray blocks) RemoveReference(blocks, node.Id);
             var root = chunks[0].Json;
             if (JsonRead.MemberReferenceId(root, "m_OutputNode", null) == node.Id) root.Set("m_OutputNode", MultiJsonObjects.Reference(""));
-            chunks.RemoveAll(c => c.Id == node.Id || node.Slots.Any(s => s.Id == c.Id));
+            var gone = new HashSet<string>(StringComparer.Ordinal) { node.Id };
+            foreach (var slot in node.Slots) gone.Add(slot.Id);
+            chunks.RemoveAll(c => gone.Contains(c.Id));
             reordered = true;
         }
 
