@@ -22,6 +22,7 @@ namespace Polimi.ShaderEvo.Cli
             root.Subcommands.Add(SaveCommand.Create());
             root.Subcommands.Add(UndoCommand.Create());
             root.Subcommands.Add(LineageCommand.Create());
+            root.Subcommands.Add(RenderCommand.Create());
             root.Subcommands.Add(DemoCommand.Create());
             return root.Parse(args).Invoke();
         }

@@ -1,0 +1,241 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Preview.Kernels
+{
+    /// <summary>Input nodes: constants, properties, keywords, geometry, time, camera, scene and lighting values.</summary>
+    internal static class InputKernels
+    {
+        public static void Register(Dictionary<string, Action<KernelContext>> kernels)
+        {
+            kernels["Vector1Node"] = c => Combine(c, 0, 1);
+            kernels["Vector2Node"] = c => Combine(c, 0, 1, 2);
+            kernels["Vector3Node"] = c => Combine(c, 0, 1, 2, 3);
+            kernels["Vector4Node"] = c => Combine(c, 0, 1, 2, 3, 4);
+            kernels["ColorNode"] = c =>
+            {
+                var color = c.Setting("m_Color") as JsonObject;
+                var rgba = PreviewValues.Read(color?["color"], 4);
+                // Default-mode colours are sRGB and the project linear (Shader Graph 14's ColorNode v1); HDR is linear.
+                if (PreviewValues.Int(color?["mode"], 0) == 0 && c.Node.Json["m_SGVersion"] is JsonNumber v && v.ToSingle() >= 1)
+                    for (int k = 0; k < 3; k++) rgba[k] = ColorMath.SrgbToLinear(rgba[k]);
+                c.Alias(0, c.Constant(rgba));
+            };
+            kernels["BooleanNode"] = c => c.Alias(0, c.Constant(c.Bool("m_Value", false) ? 1 : 0));
+            kernels["ConstantNode"] = c => c.Alias(0, c.Constant(ConstantValue(c.Int("m_constant", 0))));
+            kernels["IntegerNode"] = c => c.Alias(0, c.Constant((float)Math.Truncate(PreviewValues.Float(c.Setting("m_Value")))));
+            kernels["SliderNode"] = c => c.Alias(0, c.Constant(PreviewValues.Read(c.Setting("m_Value"), 1)[0]));
+            kernels["TimeNode"] = Time;
+            kernels["UVNode"] = c => c.Alias(0, c.Varying(Varying.Uv0 + Math.Max(0, Math.Min(3, c.Int("m_OutputChannel", 0)))));
+            kernels["VertexColorNode"] = c => c.Alias(0, c.Varying(Varying.VertexColor));
+            kernels["VertexIDNode"] = c => c.Alias(0, c.Varying(Varying.VertexId));
+            kernels["PositionNode"] = c => c.Alias(0, c.Int("m_PositionSource", 0) == 1 && c.Int("m_Space", 2) == 0
+                ? c.Varying(Varying.PredisplacementObjectPosition)
+                : c.Varying(Varyings.InSpace(Varying.ObjectPosition, c.Int("m_Space", 2))));
+            kernels["NormalVectorNode"] = c => c.Alias(0, c.Varying(Varyings.InSpace(Varying.ObjectNormal, c.Int("m_Space", 2))));
+            kernels["TangentVectorNode"] = c => c.Alias(0, c.Varying(Varyings.InSpace(Varying.ObjectTangent, c.Int("m_Space", 2))));
+            kernels["BitangentVectorNode"] = c => c.Alias(0, c.Varying(Varyings.InSpace(Varying.ObjectBitangent, c.Int("m_Space", 2))));
+            kernels["ViewDirectionNode"] = c => c.Alias(0, c.Varying(Varyings.InSpace(Varying.ObjectViewDirection, c.Int("m_Space", 2))));
+            kernels["ScreenPositionNode"] = c => c.Alias(0, c.Compiler.ScreenPosition(c.Int("m_ScreenSpaceType", 0)));
+            kernels["IsFrontFaceNode"] = c => c.Alias(0, c.Varying(Varying.FrontFace));
+            kernels["ScreenNode"] = c => Uniform(c, (u, d) => { d[0] = u.ScreenSize.X; d[1] = u.ScreenSize.Y; }, 0, 1);
+            kernels["CameraNode"] = Camera;
+            kernels["ObjectNode"] = c =>
+            {
+                // The preview object sits at the origin, unscaled; its bounds are the unit cube of Unity's primitives.
+                c.Alias(0, c.Constant(0, 0, 0));
+                c.Alias(1, c.Constant(1, 1, 1));
+                c.Alias(2, c.Constant(-0.5f, -0.5f, -0.5f));
+                c.Alias(3, c.Constant(0.5f, 0.5f, 0.5f));
+                c.Alias(4, c.Constant(1, 1, 1));
+            };
+            kernels["MainLightDirectionNode"] = c => Uniform(c, (u, d) => { d[0] = -u.LightDirection.X; d[1] = -u.LightDirection.Y; d[2] = -u.LightDirection.Z; }, 0);
+            // The preview's environment is one flat ambient colour: sky, equator and ground alike.
+            kernels["AmbientNode"] = c =>
+            {
+                for (int slot = 0; slot < 3; slot++) Uniform(c, (u, d) => { d[0] = u.Ambient.X; d[1] = u.Ambient.Y; d[2] = u.Ambient.Z; }, slot);
+            };
+            kernels["InstanceIDNode"] = c => c.Alias(0, c.Constant(0));
+            kernels["EyeIndexNode"] = c => c.Alias(0, c.Constant(0));
+            kernels["Matrix2Node"] = c => MatrixConstant(c, 2);
+            kernels["Matrix3Node"] = c => MatrixConstant(c, 3);
+            kernels["Matrix4Node"] = c => MatrixConstant(c, 4);
+            kernels["DielectricSpecularNode"] = DielectricSpecular;
+            kernels["PreviewNode"] = c => c.Alias(1, c.In(0));
+        }
+
+        /// <summary>A property node: the property's default value (what a new material shows).</summary>
+        public static void Property(KernelContext c)
+        {
+            var input = c.Node.PropertyId is string id ? c.Compiler.Document.FindInput(id) : null;
+            var output = c.Slot(0);
+            if (input == null || output == null)
+            {
+                c.Warn("reads a property that is not on the blackboard; it reads as 0");
+                return;
+            }
+            string type = input.ShortTypeName;
+            var value = input.Json["m_Value"];
+            switch (type)
+            {
+                case "Vector1ShaderProperty": c.Alias(0, c.Constant(PreviewValues.Read(value, 1))); break;
+                case "Vector2ShaderProperty": c.Alias(0, c.Constant(PreviewValues.Read(value, 2))); break;
+                case "Vector3ShaderProperty": c.Alias(0, c.Constant(PreviewValues.Read(value, 3))); break;
+                case "Vector4ShaderProperty": c.Alias(0, c.Constant(PreviewValues.Read(value, 4))); break;
+                case "BooleanShaderProperty": c.Alias(0, c.Constant(PreviewValues.Bool(value, false) ? 1 : 0)); break;
+                case "ColorShaderProperty":
+                    var rgba = PreviewValues.Read(value, 4);
+                    // A material stores a non-HDR colour as sRGB; a linear project hands the shader its linear value.
+                    if (PreviewValues.Int(input.Json["m_ColorMode"], 0) == 0)
+                        for (int k = 0; k < 3; k++) rgba[k] = ColorMath.SrgbToLinear(rgba[k]);
+                    c.Alias(0, c.Constant(rgba));
+                    break;
+                case "Matrix2ShaderProperty": c.Alias(0, c.Compiler.Constant(PreviewValues.Read(value, 4, 2), 2)); break;
+                case "Matrix3ShaderProperty": c.Alias(0, c.Compiler.Constant(PreviewValues.Read(value, 9, 3), 3)); break;
+                case "Matrix4ShaderProperty": c.Alias(0, c.Compiler.Constant(PreviewValues.Read(value, 16, 4), 4)); break;
+                default:
+                    // Textures, samplers and gradients are resolved when a node samples them (see PreviewResources).
+                    if (!type.StartsWith("Texture", StringComparison.Ordinal) && !type.StartsWith("Cubemap", StringComparison.Ordinal)
+                        && type != "SamplerStateShaderProperty" && type != "GradientShaderProperty")
+                        c.Warn($"reads a {type}, which the preview does not evaluate; it reads as 0");
+                    break;
+            }
+        }
+
+        /// <summary>A keyword node: the input of the keyword's default entry.</summary>
+        public static void Keyword(KernelContext c)
+        {
+            var keyword = c.Node.KeywordId is string id ? c.Compiler.Document.FindInput(id) : null;
+            GraphSlot? chosen = null;
+            if (keyword != null)
+            {
+                int value = PreviewValues.Int(keyword.Json["m_Value"], 0);
+                if (keyword.ShortTypeName == "ShaderKeyword" && PreviewValues.Int(keyword.Json["m_KeywordType"], 0) == 0)
+                    chosen = FindInput(c, value != 0 ? "On" : "Off");
+                else if (keyword.Json["m_Entries"] is JsonArray entries && value >= 0 && value < entries.Count && entries[value] is JsonObject entry)
+                    chosen = c.Slot(PreviewValues.Int(entry["id"], -1));
+            }
+            chosen ??= FindInput(c, null);
+            int size = c.OutSize(0);
+            c.Alias(0, chosen == null ? c.Compiler.Constant(new float[size]) : c.Compiler.Input(chosen, size, 0));
+        }
+
+        private static GraphSlot? FindInput(KernelContext c, string? name)
+        {
+            foreach (var slot in c.Node.Slots)
+                if (slot.Direction == SlotDirection.Input && (name == null || slot.DisplayName == name)) return slot;
+            return null;
+        }
+
+        /// <summary>Vector nodes: output 0 gathers the float inputs.</summary>
+        private static void Combine(KernelContext c, int output, params int[] inputs)
+        {
+            var parts = new Operand[inputs.Length];
+            for (int k = 0; k < inputs.Length; k++) parts[k] = c.In(inputs[k], 1);
+            var o = c.Out(output, inputs.Length);
+            int ro = o.Register;
+            var registers = Array.ConvertAll(parts, p => p.Register);
+            c.Emit(b =>
+            {
+                int n = b.Lanes;
+                for (int k = 0; k < registers.Length; k++) Array.Copy(b[registers[k]], 0, b[ro], k * n, n);
+            });
+        }
+
+        private static void Time(KernelContext c)
+        {
+            Uniform(c, (u, d) => d[0] = u.Time, 0);
+            Uniform(c, (u, d) => d[0] = (float)Math.Sin(u.Time), 1);
+            Uniform(c, (u, d) => d[0] = (float)Math.Cos(u.Time), 2);
+            Uniform(c, (u, d) => d[0] = u.DeltaTime, 3);
+            Uniform(c, (u, d) => d[0] = u.DeltaTime, 4);
+        }
+
+        private static void Camera(KernelContext c)
+        {
+            Uniform(c, (u, d) => { d[0] = u.CameraPosition.X; d[1] = u.CameraPosition.Y; d[2] = u.CameraPosition.Z; }, 0);
+            Uniform(c, (u, d) =>
+            {
+                var forward = System.Numerics.Vector3.Normalize(-u.CameraPosition);
+                d[0] = forward.X; d[1] = forward.Y; d[2] = forward.Z;
+            }, 1);
+            c.Alias(2, c.Constant(0));
+            Uniform(c, (u, d) => d[0] = u.NearFar.X, 3);
+            Uniform(c, (u, d) => d[0] = u.NearFar.Y, 4);
+            c.Alias(5, c.Constant(-1));
+            // Width and height are an orthographic camera's: for the perspective preview camera, the view's extent at the object.
+            Uniform(c, (u, d) => d[0] = ViewHeight(u) * u.ScreenSize.X / Math.Max(1, u.ScreenSize.Y), 6);
+            Uniform(c, (u, d) => d[0] = ViewHeight(u), 7);
+        }
+
+        private static float ViewHeight(PreviewUniforms u) => 2 * u.CameraPosition.Length() * (float)Math.Tan(u.FieldOfView * Math.PI / 360);
+
+        /// <summary>An output computed from the uniforms once per run, then the same in every lane.</summary>
+        private static void Uniform(KernelContext c, Action<PreviewUniforms, float[]> compute, int slotId)
+        {
+            int size = c.OutSize(slotId);
+            var o = c.Out(slotId, size);
+            int ro = o.Register;
+            c.Emit(b =>
+            {
+                var values = new float[size];
+                compute(b.Uniforms, values);
+                var d = b[ro];
+                int n = b.Lanes;
+                for (int k = 0; k < size; k++)
+                    for (int i = 0; i < n; i++) d[k * n + i] = values[k];
+            });
+        }
+
+        private static void Uniform(KernelContext c, Action<PreviewUniforms, float[]> compute, int first, int second)
+        {
+            Uniform(c, (u, d) => { var both = new float[2]; compute(u, both); d[0] = both[0]; }, first);
+            Uniform(c, (u, d) => { var both = new float[2]; compute(u, both); d[0] = both[1]; }, second);
+        }
+
+        private static void MatrixConstant(KernelContext c, int rows)
+        {
+            var value = c.Setting("m_Value") as JsonObject;
+            var entries = new float[rows * rows];
+            // Matrix nodes store rows as m_Value.e00..e33 (Matrix4x4's fields) or as row vectors; read both.
+            for (int r = 0; r < rows; r++)
+                for (int col = 0; col < rows; col++)
+                    entries[r * rows + col] = PreviewValues.Float(value?["e" + r + col] ?? (value?["row" + r] as JsonObject)?["xyzw".Substring(col, 1)]);
+            c.Alias(0, c.Compiler.Constant(entries, rows));
+        }
+
+        // Shader Graph's ConstantType order and values.
+        private static float ConstantValue(int constant) => constant switch
+        {
+            0 => 3.1415926f,  // PI
+            1 => 6.28318530f, // TAU
+            2 => 1.618034f,   // PHI
+            3 => 2.718282f,   // E
+            4 => 1.414214f,   // SQRT2
+            _ => 0,
+        };
+
+        private static void DielectricSpecular(KernelContext c)
+        {
+            // DielectricMaterialType: Common, RustedMetal, Water, Ice, Glass, Custom.
+            var material = c.Setting("m_Material") as JsonObject;
+            float range = PreviewValues.Float(material?["range"]);
+            float ior = PreviewValues.Float(material?["indexOfRefraction"]);
+            float value = PreviewValues.Int(material?["type"], 0) switch
+            {
+                0 => Lanes.Lerp(0.034f, 0.048f, range),
+                1 => 0.030f,
+                2 => 0.020f,
+                3 => 0.018f,
+                4 => 0.040f,
+                _ => (ior - 1) * (ior - 1) / ((ior + 1) * (ior + 1)),
+            };
+            var values = new float[c.OutSize(0)];
+            for (int k = 0; k < values.Length; k++) values[k] = value;
+            c.Alias(0, c.Constant(values));
+        }
+    }
+}

@@ -1,0 +1,439 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Numerics;
+using System.Threading.Tasks;
+using Polimi.ShaderEvo.Core.Graph;
+
+namespace Polimi.ShaderEvo.Core.Preview
+{
+    /// <summary>
+    /// Renders a shader graph on a mesh without a GPU, the way a GPU would: the vertex blocks run per
+    /// vertex (so displacement moves the silhouette), triangles are rasterized with a depth buffer,
+    /// and the fragment blocks run per pixel in 2x2 quads with perspective-correct interpolation
+    /// (helper lanes included, so derivatives are a GPU's). The graph is compiled once, here; each
+    /// render runs the compiled programs, pixels in parallel, with the same bytes on any number of threads.
+    /// </summary>
+    public sealed class PreviewRenderer
+    {
+        private const int QuadsPerBatch = 64;
+        private static readonly Vector3 Background = new Vector3(0.02f);
+        private readonly PreviewProgram vertex;
+        private readonly PreviewProgram fragment;
+        private readonly bool lit;
+        private readonly bool specularWorkflow;
+        private readonly bool transparent;
+        private readonly int alphaMode;
+        private readonly bool alphaClip;
+        private readonly int renderFace;
+
+        /// <summary>Compiles <paramref name="document"/> (a multi-JSON graph; upgrade legacy graphs first) for previews.</summary>
+        public PreviewRenderer(GraphDocument document, PreviewResources? resources = null)
+        {
+            if (document == null) throw new ArgumentNullException(nameof(document));
+            var blocks = document.OutputBlocks;
+            vertex = ProgramCompiler.Compile(document, ShaderStage.Vertex, blocks.Where(b => b.Stage == ShaderStage.Vertex).Select(b => (b.ShortName, b.Slot)), resources);
+            lit = document.Shading == ShadingModel.Lit;
+            fragment = ProgramCompiler.Compile(document, ShaderStage.Fragment, blocks.Where(b => b.Stage == ShaderStage.Fragment).Select(b => (b.ShortName, b.Slot)), resources,
+                lit ? new[] { Varying.WorldPosition, Varying.WorldNormal, Varying.WorldTangent, Varying.WorldBitangent } : null);
+            var target = document.Targets.FirstOrDefault(t => t.SubTarget != null) ?? document.Targets.FirstOrDefault();
+            if (target != null)
+            {
+                transparent = PreviewValues.Int(target.Json["m_SurfaceType"], 0) == 1;
+                alphaMode = PreviewValues.Int(target.Json["m_AlphaMode"], 0);
+                alphaClip = PreviewValues.Bool(target.Json["m_AlphaClip"], false);
+                // URP's RenderFace: 0 Both, 1 Back, 2 Front.
+                renderFace = PreviewValues.Int(target.Json["m_RenderFace"], 2);
+                specularWorkflow = target.SubTarget != null && PreviewValues.Int(target.SubTarget.Json["m_WorkflowMode"], 1) == 0;
+            }
+            else renderFace = 2;
+            Warnings = vertex.Warnings.Concat(fragment.Warnings).Distinct().ToList();
+        }
+
+        /// <summary>What the preview could not evaluate exactly (one line per node); empty for graphs of catalog nodes.</summary>
+        public IReadOnlyList<string> Warnings { get; }
+
+        /// <summary>Renders the graph with <paramref name="settings"/>.</summary>
+        public PreviewImage Render(PreviewSettings settings)
+        {
+            if (settings == null) throw new ArgumentNullException(nameof(settings));
+            if (settings.Size < 2 || settings.Size > 4096 || settings.Size % 2 != 0) throw new ArgumentOutOfRangeException(nameof(settings), "the size must be an even number from 2 to 4096");
+            int size = settings.Size;
+            var mesh = settings.Mesh;
+            var camera = CameraFor(mesh);
+            var uniforms = new PreviewUniforms
+            {
+                Time = settings.Time,
+                CameraPosition = camera.Eye,
+                WorldToView = camera.WorldToView,
+                ScreenSize = new Vector2(size, size),
+                NearFar = new Vector2(camera.Near, camera.Far),
+                FieldOfView = camera.FieldOfView,
+            };
+            var vertices = RunVertexStage(mesh, camera, uniforms);
+            var raster = Rasterize(mesh, vertices, size);
+            var image = new PreviewImage(size, size);
+            for (int i = 0; i < size * size; i++)
+            {
+                image.Pixels[i * 4] = Background.X;
+                image.Pixels[i * 4 + 1] = Background.Y;
+                image.Pixels[i * 4 + 2] = Background.Z;
+                image.Pixels[i * 4 + 3] = 1;
+            }
+            var items = WorkItems(raster, size);
+            int batches = (items.Count + QuadsPerBatch - 1) / QuadsPerBatch;
+            var options = new ParallelOptions { MaxDegreeOfParallelism = settings.Threads > 0 ? settings.Threads : Environment.ProcessorCount };
+            Parallel.For(0, batches, options, () => fragment.CreateBatch(QuadsPerBatch * 4, uniforms), (index, _, batch) =>
+            {
+                ShadeBatch(batch, items, index * QuadsPerBatch, mesh, vertices, raster, camera, image);
+                return batch;
+            }, _ => { });
+            return image;
+        }
+
+        private static PreviewCamera CameraFor(PreviewMesh mesh)
+        {
+            const float fieldOfView = 30;
+            float radius = 0;
+            foreach (var p in mesh.Positions) radius = Math.Max(radius, mesh.FillsView ? Math.Max(Math.Abs(p.X), Math.Abs(p.Y)) : p.Length());
+            if (radius <= 0) radius = 0.5f;
+            float half = (float)(fieldOfView * Math.PI / 360);
+            float distance = mesh.FillsView ? radius / (float)Math.Tan(half) : radius / (float)Math.Sin(half) * 1.1f;
+            var direction = Vector3.Normalize(mesh.CameraDirection);
+            return new PreviewCamera(direction * distance, Vector3.Zero, fieldOfView, 1);
+        }
+
+        /// <summary>Per vertex after the vertex blocks: object-space position, normal, tangent, and clip position.</summary>
+        private sealed class VertexData
+        {
+            public Vector3[] Position = Array.Empty<Vector3>();
+            public Vector3[] Normal = Array.Empty<Vector3>();
+            public Vector4[] Tangent = Array.Empty<Vector4>();
+            public Vector4[] Clip = Array.Empty<Vector4>();
+        }
+
+        private VertexData RunVertexStage(PreviewMesh mesh, PreviewCamera camera, PreviewUniforms uniforms)
+        {
+            int count = mesh.Positions.Count, lanes = (count + 3) / 4 * 4;
+            var batch = vertex.CreateBatch(Math.Max(4, lanes), uniforms);
+            batch.Quads = false;
+            for (int i = 0; i < count; i++)
+            {
+                var attributes = new LaneAttributes
+                {
+                    Position = mesh.Positions[i],
+                    Predisplacement = mesh.Positions[i],
+                    Normal = mesh.Normals[i],
+                    Tangent = mesh.Tangents[i],
+                    Uv0 = mesh.Uv[0][i], Uv1 = mesh.Uv[1][i], Uv2 = mesh.Uv[2][i], Uv3 = mesh.Uv[3][i],
+                    Color = mesh.Colors[i],
+                    Clip = camera.ToClip(camera.ToView(mesh.Positions[i])),
+                    FrontFace = 1,
+                    VertexId = i,
+                };
+                Fill(vertex, batch, i, attributes, camera);
+            }
+            vertex.Run(batch);
+            var data = new VertexData { Position = new Vector3[count], Normal = new Vector3[count], Tangent = new Vector4[count], Clip = new Vector4[count] };
+            for (int i = 0; i < count; i++)
+            {
+                data.Position[i] = Read3(vertex, batch, "Position", i) ?? mesh.Positions[i];
+                data.Normal[i] = Read3(vertex, batch, "Normal", i) ?? mesh.Normals[i];
+                var tangent = Read3(vertex, batch, "Tangent", i);
+                data.Tangent[i] = tangent is Vector3 t ? new Vector4(t, mesh.Tangents[i].W) : mesh.Tangents[i];
+                data.Clip[i] = camera.ToClip(camera.ToView(data.Position[i]));
+            }
+            return data;
+        }
+
+        private static Vector3? Read3(PreviewProgram program, Batch batch, string block, int lane)
+        {
+            if (!program.Outputs.TryGetValue(block, out var operand)) return null;
+            var d = batch[operand.Register];
+            int n = batch.Lanes;
+            return new Vector3(d[lane], operand.Size > 1 ? d[n + lane] : d[lane], operand.Size > 2 ? d[2 * n + lane] : d[lane]);
+        }
+
+        /// <summary>Which triangle each pixel shows (−1: none), nearest first; ties keep the earlier triangle.</summary>
+        private sealed class Raster
+        {
+            public int[] Triangle = Array.Empty<int>();
+            public bool[] Front = Array.Empty<bool>();
+            public Vector2[] Screen = Array.Empty<Vector2>();
+        }
+
+        private Raster Rasterize(PreviewMesh mesh, VertexData vertices, int size)
+        {
+            var triangle = Enumerable.Repeat(-1, size * size).ToArray();
+            var front = new bool[size * size];
+            var depth = Enumerable.Repeat(float.PositiveInfinity, size * size).ToArray();
+            var points = vertices.Clip.Select(c => c.W > 0 ? new Vector2((c.X / c.W * 0.5f + 0.5f) * size, (0.5f - c.Y / c.W * 0.5f) * size) : new Vector2(float.NaN)).ToArray();
+            var indices = mesh.Indices;
+            for (int t = 0; t < indices.Count / 3; t++)
+            {
+                int i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+                var c0 = vertices.Clip[i0];
+                var c1 = vertices.Clip[i1];
+                var c2 = vertices.Clip[i2];
+                // No clipping: a triangle reaching behind the near plane is skipped (preview meshes sit well in front).
+                if (c0.W < 0.3f || c1.W < 0.3f || c2.W < 0.3f) continue;
+                var p0 = points[i0];
+                var p1 = points[i1];
+                var p2 = points[i2];
+                float area = Edge(p0, p1, p2);
+                if (area == 0 || float.IsNaN(area)) continue;
+                // The screen's y points down, so a front face (outward normal towards the camera) winds clockwise on screen: area > 0.
+                bool isFront = area > 0;
+                if ((renderFace == 2 && !isFront) || (renderFace == 1 && isFront)) continue;
+                int minX = Math.Max(0, (int)Math.Floor(Math.Min(p0.X, Math.Min(p1.X, p2.X)))), maxX = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.X, Math.Max(p1.X, p2.X))));
+                int minY = Math.Max(0, (int)Math.Floor(Math.Min(p0.Y, Math.Min(p1.Y, p2.Y)))), maxY = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.Y, Math.Max(p1.Y, p2.Y))));
+                for (int y = minY; y <= maxY; y++)
+                    for (int x = minX; x <= maxX; x++)
+                    {
+                        var p = new Vector2(x + 0.5f, y + 0.5f);
+                        float w0 = Edge(p1, p2, p) / area, w1 = Edge(p2, p0, p) / area, w2 = Edge(p0, p1, p) / area;
+                        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+                        // Nearest by clip w, interpolated as 1/w is: linearly in screen space.
+                        float w = 1 / (w0 / c0.W + w1 / c1.W + w2 / c2.W);
+                        int pixel = y * size + x;
+                        if (w >= depth[pixel]) continue;
+                        depth[pixel] = w;
+                        triangle[pixel] = t;
+                        front[pixel] = isFront;
+                    }
+            }
+            return new Raster { Triangle = triangle, Front = front, Screen = points };
+        }
+
+        private static float Edge(Vector2 a, Vector2 b, Vector2 p) => (b.X - a.X) * (p.Y - a.Y) - (b.Y - a.Y) * (p.X - a.X);
+
+        /// <summary>Every 2x2 quad with each triangle it shows: shaded once per triangle, as a GPU shades quads.</summary>
+        private static List<(int Quad, int Triangle)> WorkItems(Raster raster, int size)
+        {
+            var items = new List<(int, int)>();
+            int half = size / 2;
+            var seen = new List<int>(4);
+            for (int qy = 0; qy < half; qy++)
+                for (int qx = 0; qx < half; qx++)
+                {
+                    seen.Clear();
+                    for (int j = 0; j < 4; j++)
+                    {
+                        int t = raster.Triangle[(2 * qy + j / 2) * size + 2 * qx + j % 2];
+                        if (t >= 0 && !seen.Contains(t)) seen.Add(t);
+                    }
+                    foreach (int t in seen) items.Add((qy * half + qx, t));
+                }
+            return items;
+        }
+
+        private void ShadeBatch(Batch batch, List<(int Quad, int Triangle)> items, int first, PreviewMesh mesh, VertexData vertices, Raster raster, PreviewCamera camera, PreviewImage image)
+        {
+            int size = image.Width, half = size / 2, count = Math.Min(QuadsPerBatch, items.Count - first);
+            var indices = mesh.Indices;
+            for (int item = 0; item < QuadsPerBatch; item++)
+            {
+                // Lanes past the last item repeat it: their results are never written.
+                var (quad, t) = items[first + Math.Min(item, count - 1)];
+                int i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+                var p0 = raster.Screen[i0];
+                var p1 = raster.Screen[i1];
+                var p2 = raster.Screen[i2];
+                float area = Edge(p0, p1, p2);
+                for (int j = 0; j < 4; j++)
+                {
+                    int x = quad % half * 2 + j % 2, y = quad / half * 2 + j / 2;
+                    var p = new Vector2(x + 0.5f, y + 0.5f);
+                    // Helper lanes outside the triangle extrapolate its attributes, as on a GPU.
+                    float s0 = Edge(p1, p2, p) / area / vertices.Clip[i0].W, s1 = Edge(p2, p0, p) / area / vertices.Clip[i1].W, s2 = Edge(p0, p1, p) / area / vertices.Clip[i2].W;
+                    float sum = s0 + s1 + s2;
+                    float b0 = s0 / sum, b1 = s1 / sum, b2 = s2 / sum;
+                    int pixel = y * size + x;
+                    var normal = Vector3.Normalize(vertices.Normal[i0] * b0 + vertices.Normal[i1] * b1 + vertices.Normal[i2] * b2);
+                    bool frontFace = raster.Triangle[pixel] != t || raster.Front[pixel];
+                    var attributes = new LaneAttributes
+                    {
+                        Position = vertices.Position[i0] * b0 + vertices.Position[i1] * b1 + vertices.Position[i2] * b2,
+                        Predisplacement = mesh.Positions[i0] * b0 + mesh.Positions[i1] * b1 + mesh.Positions[i2] * b2,
+                        Normal = frontFace ? normal : -normal,
+                        Tangent = vertices.Tangent[i0] * b0 + vertices.Tangent[i1] * b1 + vertices.Tangent[i2] * b2,
+                        Uv0 = mesh.Uv[0][i0] * b0 + mesh.Uv[0][i1] * b1 + mesh.Uv[0][i2] * b2,
+                        Uv1 = mesh.Uv[1][i0] * b0 + mesh.Uv[1][i1] * b1 + mesh.Uv[1][i2] * b2,
+                        Uv2 = mesh.Uv[2][i0] * b0 + mesh.Uv[2][i1] * b1 + mesh.Uv[2][i2] * b2,
+                        Uv3 = mesh.Uv[3][i0] * b0 + mesh.Uv[3][i1] * b1 + mesh.Uv[3][i2] * b2,
+                        Color = mesh.Colors[i0] * b0 + mesh.Colors[i1] * b1 + mesh.Colors[i2] * b2,
+                        Clip = vertices.Clip[i0] * b0 + vertices.Clip[i1] * b1 + vertices.Clip[i2] * b2,
+                        FrontFace = frontFace ? 1 : 0,
+                    };
+                    attributes.Tangent = new Vector4(Vector3.Normalize(new Vector3(attributes.Tangent.X, attributes.Tangent.Y, attributes.Tangent.Z)), Math.Sign(vertices.Tangent[i0].W));
+                    Fill(fragment, batch, item * 4 + j, attributes, camera);
+                }
+            }
+            fragment.Run(batch);
+            for (int item = 0; item < count; item++)
+            {
+                var (quad, t) = items[first + item];
+                for (int j = 0; j < 4; j++)
+                {
+                    int x = quad % half * 2 + j % 2, y = quad / half * 2 + j / 2, pixel = y * size + x;
+                    if (raster.Triangle[pixel] != t) continue;
+                    Shade(batch, item * 4 + j, camera, image, pixel);
+                }
+            }
+        }
+
+        private void Shade(Batch batch, int lane, PreviewCamera camera, PreviewImage image, int pixel)
+        {
+            var baseColor = Value(batch, "BaseColor", lane, new Vector3(0.5f));
+            var emission = Value(batch, "Emission", lane, Vector3.Zero);
+            float alpha = Scalar(batch, "Alpha", lane, 1);
+            if (alphaClip && alpha < Scalar(batch, "AlphaClipThreshold", lane, 0.5f)) return;
+            Vector3 color;
+            if (lit)
+            {
+                var worldNormal = ReadVarying(batch, Varying.WorldNormal, lane);
+                var normal = SurfaceNormal(batch, lane, worldNormal);
+                var position = ReadVarying(batch, Varying.WorldPosition, lane);
+                var view = Vector3.Normalize(camera.Eye - position);
+                Vector3? specular = specularWorkflow ? Value(batch, "Specular", lane, new Vector3(0.5f)) : (Vector3?)null;
+                color = SurfaceShading.Lit(baseColor, normal, view, Scalar(batch, "Metallic", lane, 0), specular, Scalar(batch, "Smoothness", lane, 0.5f),
+                    Scalar(batch, "Occlusion", lane, 1), emission, batch.Uniforms);
+            }
+            else color = baseColor + emission;
+            var previous = new Vector3(image.Pixels[pixel * 4], image.Pixels[pixel * 4 + 1], image.Pixels[pixel * 4 + 2]);
+            if (transparent)
+            {
+                alpha = Math.Max(0, Math.Min(1, alpha));
+                color = alphaMode switch
+                {
+                    1 => color + previous * (1 - alpha),   // premultiply
+                    2 => color * alpha + previous,         // additive
+                    3 => color * previous,                 // multiply
+                    _ => color * alpha + previous * (1 - alpha),
+                };
+            }
+            image.Pixels[pixel * 4] = color.X;
+            image.Pixels[pixel * 4 + 1] = color.Y;
+            image.Pixels[pixel * 4 + 2] = color.Z;
+            image.Pixels[pixel * 4 + 3] = 1;
+            image.Covered[pixel] = true;
+        }
+
+        /// <summary>The shading normal in world space from whichever normal block the graph has (tangent, object or world space).</summary>
+        private Vector3 SurfaceNormal(Batch batch, int lane, Vector3 worldNormal)
+        {
+            if (fragment.Outputs.ContainsKey("NormalTS"))
+            {
+                var n = Value(batch, "NormalTS", lane, Vector3.UnitZ);
+                var tangent = ReadVarying(batch, Varying.WorldTangent, lane);
+                var bitangent = ReadVarying(batch, Varying.WorldBitangent, lane);
+                return SafeNormalize(tangent * n.X + bitangent * n.Y + worldNormal * n.Z, worldNormal);
+            }
+            if (fragment.Outputs.ContainsKey("NormalOS")) return SafeNormalize(Value(batch, "NormalOS", lane, worldNormal), worldNormal);
+            if (fragment.Outputs.ContainsKey("NormalWS")) return SafeNormalize(Value(batch, "NormalWS", lane, worldNormal), worldNormal);
+            return worldNormal;
+        }
+
+        private static Vector3 SafeNormalize(Vector3 v, Vector3 fallback)
+        {
+            float length = v.Length();
+            return length > 1e-12f && !float.IsNaN(length) ? v / length : fallback;
+        }
+
+        private Vector3 Value(Batch batch, string block, int lane, Vector3 fallback)
+        {
+            if (!fragment.Outputs.TryGetValue(block, out var operand)) return fallback;
+            var d = batch[operand.Register];
+            int n = batch.Lanes;
+            return operand.Size >= 3 ? new Vector3(d[lane], d[n + lane], d[2 * n + lane]) : new Vector3(d[lane]);
+        }
+
+        private float Scalar(Batch batch, string block, int lane, float fallback) =>
+            fragment.Outputs.TryGetValue(block, out var operand) ? batch[operand.Register][lane] : fallback;
+
+        private Vector3 ReadVarying(Batch batch, Varying varying, int lane)
+        {
+            int register = fragment.VaryingRegisters[(int)varying];
+            if (register < 0) return Vector3.Zero;
+            var d = batch[register];
+            int n = batch.Lanes;
+            return new Vector3(d[lane], d[n + lane], d[2 * n + lane]);
+        }
+
+        // ---- varyings ----
+
+        /// <summary>What the rasterizer interpolates for one lane (object space; the preview object's transform is the identity).</summary>
+        private struct LaneAttributes
+        {
+            public Vector3 Position, Predisplacement, Normal;
+            public Vector4 Tangent, Uv0, Uv1, Uv2, Uv3, Color, Clip;
+            public float FrontFace;
+            public int VertexId;
+        }
+
+        /// <summary>Writes every varying <paramref name="program"/> reads for lane <paramref name="lane"/>.</summary>
+        private static void Fill(PreviewProgram program, Batch batch, int lane, in LaneAttributes a, PreviewCamera camera)
+        {
+            var registers = program.VaryingRegisters;
+            var normal = a.Normal;
+            var tangent = new Vector3(a.Tangent.X, a.Tangent.Y, a.Tangent.Z);
+            var bitangent = Vector3.Cross(normal, tangent) * (a.Tangent.W < 0 ? -1 : 1);
+            var view = Vector3.Normalize(camera.Eye - a.Position);
+            for (int v = 0; v < registers.Length; v++)
+            {
+                if (registers[v] < 0) continue;
+                var varying = (Varying)v;
+                var data = batch[registers[v]];
+                int n = batch.Lanes;
+                switch (varying)
+                {
+                    case Varying.Uv0: Set4(data, n, lane, a.Uv0); continue;
+                    case Varying.Uv1: Set4(data, n, lane, a.Uv1); continue;
+                    case Varying.Uv2: Set4(data, n, lane, a.Uv2); continue;
+                    case Varying.Uv3: Set4(data, n, lane, a.Uv3); continue;
+                    case Varying.VertexColor: Set4(data, n, lane, a.Color); continue;
+                    case Varying.ScreenPositionRaw:
+                        // ComputeScreenPos: xy from (−w..w) to (0..w), y up; z and w as in clip space.
+                        Set4(data, n, lane, new Vector4(a.Clip.X * 0.5f + a.Clip.W * 0.5f, a.Clip.Y * 0.5f + a.Clip.W * 0.5f, a.Clip.Z, a.Clip.W));
+                        continue;
+                    case Varying.PredisplacementObjectPosition: Set3(data, n, lane, a.Predisplacement); continue;
+                    case Varying.FrontFace: data[lane] = a.FrontFace; continue;
+                    case Varying.VertexId: data[lane] = a.VertexId; continue;
+                }
+                // Geometric vectors: kind × space (Object, View, World, Tangent, Absolute World).
+                int kind = v / 5, space = v % 5;
+                Vector3 value = kind switch
+                {
+                    0 => a.Position,
+                    1 => normal,
+                    2 => tangent,
+                    3 => bitangent,
+                    _ => view,
+                };
+                bool direction = kind != 0;
+                switch (space)
+                {
+                    case 1: value = direction ? camera.DirectionToView(value) : camera.ToView(value); break;
+                    case 3: value = new Vector3(Vector3.Dot(value, tangent), Vector3.Dot(value, bitangent), Vector3.Dot(value, normal)); break;
+                }
+                Set3(data, n, lane, value);
+            }
+        }
+
+        private static void Set3(float[] data, int lanes, int lane, Vector3 value)
+        {
+            data[lane] = value.X;
+            data[lanes + lane] = value.Y;
+            data[2 * lanes + lane] = value.Z;
+        }
+
+        private static void Set4(float[] data, int lanes, int lane, Vector4 value)
+        {
+            data[lane] = value.X;
+            data[lanes + lane] = value.Y;
+            data[2 * lanes + lane] = value.Z;
+            data[3 * lanes + lane] = value.W;
+        }
+    }
+}

@@ -1,0 +1,19 @@
+#nullable enable
+namespace Polimi.ShaderEvo.Core.Preview
+{
+    /// <summary>How to render a preview: the mesh, the image size, the time, the threads.</summary>
+    public sealed class PreviewSettings
+    {
+        /// <summary>The mesh (the sphere by default).</summary>
+        public PreviewMesh Mesh { get; set; } = Meshes.Sphere();
+
+        /// <summary>Width and height in pixels (an even number: pixels are shaded in 2x2 quads).</summary>
+        public int Size { get; set; } = 128;
+
+        /// <summary>Seconds, for the Time node.</summary>
+        public float Time { get; set; }
+
+        /// <summary>Threads to shade with; 0 for every core. The image is the same for any number.</summary>
+        public int Threads { get; set; }
+    }
+}

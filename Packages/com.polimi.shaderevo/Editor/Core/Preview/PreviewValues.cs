@@ -1,0 +1,68 @@
+#nullable enable
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Preview
+{
+    /// <summary>
+    /// Reads the values a graph stores (slot values, property defaults, node settings) leniently:
+    /// the preview shows what it can, so a value of an unexpected kind reads as 0 rather than failing.
+    /// </summary>
+    internal static class PreviewValues
+    {
+        private static readonly string[] Xyzw = { "x", "y", "z", "w" };
+        private static readonly string[] Rgba = { "r", "g", "b", "a" };
+
+        /// <summary>
+        /// <paramref name="size"/> components of <paramref name="value"/>: a number fills the first
+        /// (the rest 0), an object gives its x, y, z, w (or r, g, b, a; or e00..e33 for a matrix of
+        /// <paramref name="rows"/> rows, e00..e03 for a vector), a boolean gives 0 or 1.
+        /// </summary>
+        public static float[] Read(JsonNode? value, int size, int rows = 0)
+        {
+            var result = new float[size];
+            switch (value)
+            {
+                case JsonNumber number:
+                    if (size > 0) result[0] = Float(number);
+                    break;
+                case JsonLiteral literal when literal.Kind == JsonKind.True:
+                    if (size > 0) result[0] = 1;
+                    break;
+                case JsonObject obj when rows > 0:
+                    for (int r = 0; r < rows; r++)
+                        for (int c = 0; c < rows; c++)
+                            result[r * rows + c] = Float(obj["e" + r + c]);
+                    break;
+                case JsonObject obj when obj["e00"] != null:
+                    // A dynamic value's Matrix4x4 used as a vector: its first row (Shader Graph's rule).
+                    for (int i = 0; i < size && i < 4; i++) result[i] = Float(obj["e0" + i]);
+                    break;
+                case JsonObject obj:
+                    bool colour = obj["x"] == null && obj["r"] != null;
+                    for (int i = 0; i < size && i < 4; i++) result[i] = Float(obj[(colour ? Rgba : Xyzw)[i]]);
+                    break;
+            }
+            return result;
+        }
+
+        /// <summary>A number, or 0 for anything else (NaN and infinities kept: the shader would see them too).</summary>
+        public static float Float(JsonNode? value) => value is JsonNumber number ? number.ToSingle() : 0f;
+
+        /// <summary>An integer setting (an enum), or <paramref name="fallback"/>.</summary>
+        public static int Int(JsonNode? value, int fallback)
+        {
+            if (!(value is JsonNumber number)) return fallback;
+            float f = number.ToSingle();
+            return float.IsNaN(f) || f < int.MinValue || f > int.MaxValue ? fallback : (int)f;
+        }
+
+        /// <summary>A boolean setting, or <paramref name="fallback"/>.</summary>
+        public static bool Bool(JsonNode? value, bool fallback) => value?.Kind switch
+        {
+            JsonKind.True => true,
+            JsonKind.False => false,
+            JsonKind.Number => Float(value) != 0,
+            _ => fallback,
+        };
+    }
+}

@@ -1,0 +1,61 @@
+using System;
+using System.CommandLine;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Preview;
+using Polimi.ShaderEvo.Core.Upgrade;
+using SkiaSharp;
+
+namespace Polimi.ShaderEvo.Cli
+{
+    /// <summary><c>shaderevo render FILE -o OUT.png</c>: the core's software preview of a graph, as a PNG.</summary>
+    internal static class RenderCommand
+    {
+        public static Command Create()
+        {
+            var file = new Argument<string>("FILE") { Description = "A .shadergraph file (legacy graphs are upgraded in memory)" };
+            var output = new Option<string>("--out", "-o") { Description = "The PNG to write", Required = true };
+            var mesh = new Option<string>("--mesh") { Description = "sphere, cube, capsule or quad (the quad fills the image, UV 0,0 at the bottom left)", DefaultValueFactory = _ => "sphere" };
+            var size = new Option<int>("--size") { Description = "Width and height in pixels (even)", DefaultValueFactory = _ => 128 };
+            var time = new Option<float>("--time") { Description = "Seconds, for the Time node", DefaultValueFactory = _ => 0f };
+            var threads = new Option<int>("--threads") { Description = "Threads to shade with (0: every core; the image is the same)", DefaultValueFactory = _ => 0 };
+            var command = new Command("render", "Render a graph's preview without Unity: vertex blocks per vertex, fragment blocks per pixel, URP-like lighting.")
+            {
+                file, output, mesh, size, time, threads,
+            };
+            command.SetAction(result => SessionOptions.Guard(() => Run(result.GetValue(file)!, result.GetValue(output)!, result.GetValue(mesh)!,
+                result.GetValue(size), result.GetValue(time), result.GetValue(threads))));
+            return command;
+        }
+
+        private static int Run(string path, string output, string meshName, int size, float time, int threads)
+        {
+            if (size < 2 || size > 4096 || size % 2 != 0) throw new ArgumentException($"--size {size}: expected an even number of pixels from 2 to 4096");
+            if (threads < 0) throw new ArgumentException($"--threads {threads}: expected 0 (every core) or more");
+            var mesh = meshName switch
+            {
+                "sphere" => Meshes.Sphere(),
+                "cube" => Meshes.Cube(),
+                "capsule" => Meshes.Capsule(),
+                "quad" => Meshes.Quad(),
+                _ => throw new ArgumentException($"--mesh {meshName}: expected sphere, cube, capsule or quad"),
+            };
+            var renderer = new PreviewRenderer(LegacyUpgrader.LoadMultiJson(path));
+            foreach (var warning in renderer.Warnings) Console.Error.WriteLine($"warning: {path}: {warning}");
+            var image = renderer.Render(new PreviewSettings { Mesh = mesh, Size = size, Time = time, Threads = threads });
+            AtomicFile.WriteAllBytes(output, Png(image));
+            Console.WriteLine(output);
+            return 0;
+        }
+
+        /// <summary>The image as PNG bytes (8-bit sRGB, opaque).</summary>
+        public static byte[] Png(PreviewImage image)
+        {
+            var info = new SKImageInfo(image.Width, image.Height, SKColorType.Rgba8888, SKAlphaType.Unpremul);
+            using var bitmap = new SKBitmap(info);
+            var bytes = image.ToSrgbBytes();
+            System.Runtime.InteropServices.Marshal.Copy(bytes, 0, bitmap.GetPixels(), bytes.Length);
+            using var encoded = bitmap.Encode(SKEncodedImageFormat.Png, 100);
+            return encoded.ToArray();
+        }
+    }
+}
