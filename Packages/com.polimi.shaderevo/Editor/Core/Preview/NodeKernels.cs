@@ -34,6 +34,8 @@ namespace Polimi.ShaderEvo.Core.Preview
             UvKernels.Register(kernels);
             ProceduralKernels.Register(kernels);
             ArtisticKernels.Register(kernels);
+            SpaceKernels.Register(kernels);
+            TextureKernels.Register(kernels);
             return kernels;
         }
     }
