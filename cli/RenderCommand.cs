@@ -1,9 +1,9 @@
 using System;
 using System.CommandLine;
+using System.Linq;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Preview;
 using Polimi.ShaderEvo.Core.Upgrade;
-using SkiaSharp;
 
 namespace Polimi.ShaderEvo.Cli
 {
@@ -39,23 +39,13 @@ namespace Polimi.ShaderEvo.Cli
                 "quad" => Meshes.Quad(),
                 _ => throw new ArgumentException($"--mesh {meshName}: expected sphere, cube, capsule or quad"),
             };
-            var renderer = new PreviewRenderer(LegacyUpgrader.LoadMultiJson(path));
-            foreach (var warning in renderer.Warnings) Console.Error.WriteLine($"warning: {path}: {warning}");
+            var resources = new ProjectResources(path, ImageFiles.Decode);
+            var renderer = new PreviewRenderer(LegacyUpgrader.LoadMultiJson(path), resources);
             var image = renderer.Render(new PreviewSettings { Mesh = mesh, Size = size, Time = time, Threads = threads });
-            AtomicFile.WriteAllBytes(output, Png(image));
+            foreach (var warning in renderer.Warnings.Concat(resources.Problems)) Console.Error.WriteLine($"warning: {path}: {warning}");
+            AtomicFile.WriteAllBytes(output, ImageFiles.Png(image));
             Console.WriteLine(output);
             return 0;
-        }
-
-        /// <summary>The image as PNG bytes (8-bit sRGB, opaque).</summary>
-        public static byte[] Png(PreviewImage image)
-        {
-            var info = new SKImageInfo(image.Width, image.Height, SKColorType.Rgba8888, SKAlphaType.Unpremul);
-            using var bitmap = new SKBitmap(info);
-            var bytes = image.ToSrgbBytes();
-            System.Runtime.InteropServices.Marshal.Copy(bytes, 0, bitmap.GetPixels(), bytes.Length);
-            using var encoded = bitmap.Encode(SKEncodedImageFormat.Png, 100);
-            return encoded.ToArray();
         }
     }
 }

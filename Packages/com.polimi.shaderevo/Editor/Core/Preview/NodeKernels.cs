@@ -20,7 +20,8 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>The kernel for <paramref name="node"/>, or null when the preview cannot evaluate it.</summary>
         public static Action<KernelContext>? For(GraphNode node)
         {
-            if (node.Kind == NodeKind.Property) return InputKernels.Property;
+            if (node.Kind == NodeKind.Property) return SubGraphKernels.Property;
+            if (node.Kind == NodeKind.SubGraph) return SubGraphKernels.SubGraph;
             if (node.Kind == NodeKind.Keyword) return InputKernels.Keyword;
             return ByType.TryGetValue(node.ShortTypeName, out var kernel) ? kernel : null;
         }

@@ -18,7 +18,6 @@ namespace Polimi.ShaderEvo.Core.Preview
     public sealed class PreviewRenderer
     {
         private const int QuadsPerBatch = 64;
-        private static readonly Vector3 Background = new Vector3(0.02f);
         private readonly PreviewProgram vertex;
         private readonly PreviewProgram fragment;
         private readonly bool lit;
@@ -76,9 +75,9 @@ namespace Polimi.ShaderEvo.Core.Preview
             var image = new PreviewImage(size, size);
             for (int i = 0; i < size * size; i++)
             {
-                image.Pixels[i * 4] = Background.X;
-                image.Pixels[i * 4 + 1] = Background.Y;
-                image.Pixels[i * 4 + 2] = Background.Z;
+                image.Pixels[i * 4] = uniforms.Background.X;
+                image.Pixels[i * 4 + 1] = uniforms.Background.Y;
+                image.Pixels[i * 4 + 2] = uniforms.Background.Z;
                 image.Pixels[i * 4 + 3] = 1;
             }
             var items = WorkItems(raster, size);

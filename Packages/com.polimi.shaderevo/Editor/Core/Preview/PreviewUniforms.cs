@@ -27,6 +27,9 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>The ambient light's colour, linear (Ambient node; the diffuse environment of lit shading).</summary>
         public Vector3 Ambient { get; set; } = new Vector3(0.21f, 0.23f, 0.26f);
 
+        /// <summary>The colour behind the object, linear (also what Scene Color reads).</summary>
+        public Vector3 Background { get; set; } = new Vector3(0.02f);
+
         /// <summary>The render target's width and height in pixels (Screen node).</summary>
         public Vector2 ScreenSize { get; set; } = new Vector2(128, 128);
 

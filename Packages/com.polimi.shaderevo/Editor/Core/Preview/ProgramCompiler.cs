@@ -17,22 +17,34 @@ namespace Polimi.ShaderEvo.Core.Preview
     /// </summary>
     internal sealed class ProgramCompiler
     {
-        private readonly List<int> sizes = new List<int>();
-        private readonly List<Action<Batch>> code = new List<Action<Batch>>();
-        private readonly List<(int, float[])> constants = new List<(int, float[])>();
-        private readonly Dictionary<string, Operand> constantsByValue = new Dictionary<string, Operand>(StringComparer.Ordinal);
-        private readonly int[] varyings = Enumerable.Repeat(-1, Varyings.Count).ToArray();
+        private const int MaxSubGraphDepth = 8;
+        private readonly List<int> sizes;
+        private readonly List<Action<Batch>> code;
+        private readonly List<(int, float[])> constants;
+        private readonly Dictionary<string, Operand> constantsByValue;
+        private readonly int[] varyings;
+        private readonly List<string> warnings;
         private readonly Dictionary<string, Dictionary<int, Operand>> compiled = new Dictionary<string, Dictionary<int, Operand>>(StringComparer.Ordinal);
         private readonly HashSet<string> compiling = new HashSet<string>(StringComparer.Ordinal);
         private readonly Dictionary<SlotReference, GraphEdge> into = new Dictionary<SlotReference, GraphEdge>();
-        private readonly List<string> warnings = new List<string>();
+        private readonly Dictionary<string, Operand> bindings = new Dictionary<string, Operand>(StringComparer.Ordinal);
+        private readonly Dictionary<string, PreviewTexture> textureBindings = new Dictionary<string, PreviewTexture>(StringComparer.Ordinal);
+        private readonly int depth;
 
-        private ProgramCompiler(GraphDocument document, ShaderStage stage, PreviewResources resources)
+        private ProgramCompiler(GraphDocument document, ShaderStage stage, PreviewResources resources, ProgramCompiler? caller)
         {
             Document = document;
             Stage = stage;
             Resources = resources;
             foreach (var edge in document.Edges) into[edge.Input] = edge;
+            // A sub-graph compiles into its caller's program: the same registers, code and warnings.
+            sizes = caller?.sizes ?? new List<int>();
+            code = caller?.code ?? new List<Action<Batch>>();
+            constants = caller?.constants ?? new List<(int, float[])>();
+            constantsByValue = caller?.constantsByValue ?? new Dictionary<string, Operand>(StringComparer.Ordinal);
+            varyings = caller?.varyings ?? Enumerable.Repeat(-1, Varyings.Count).ToArray();
+            warnings = caller?.warnings ?? new List<string>();
+            depth = caller == null ? 0 : caller.depth + 1;
         }
 
         /// <summary>The graph being compiled.</summary>
@@ -51,7 +63,7 @@ namespace Polimi.ShaderEvo.Core.Preview
         public static PreviewProgram Compile(GraphDocument document, ShaderStage stage, IEnumerable<(string Name, GraphSlot Slot)> roots,
             PreviewResources? resources = null, IEnumerable<Varying>? required = null)
         {
-            var compiler = new ProgramCompiler(document, stage, resources ?? PreviewResources.None);
+            var compiler = new ProgramCompiler(document, stage, resources ?? PreviewResources.None, null);
             foreach (var varying in required ?? Array.Empty<Varying>()) compiler.Varying(varying);
             var outputs = new Dictionary<string, Operand>(StringComparer.Ordinal);
             foreach (var (name, slot) in roots)
@@ -89,6 +101,56 @@ namespace Polimi.ShaderEvo.Core.Preview
 
         /// <summary>Adds an instruction.</summary>
         public void Emit(Action<Batch> instruction) => code.Add(instruction);
+
+        /// <summary>What the caller passes for property <paramref name="inputId"/> of this sub-graph, if it is one.</summary>
+        public Operand? Binding(string inputId) => bindings.TryGetValue(inputId, out var operand) ? operand : (Operand?)null;
+
+        /// <summary>The texture the caller passes for texture property <paramref name="inputId"/> of this sub-graph, if any.</summary>
+        public PreviewTexture? TextureBinding(string inputId) => textureBindings.TryGetValue(inputId, out var texture) ? texture : null;
+
+        /// <summary>
+        /// Compiles sub-graph <paramref name="subGraph"/> called by node <paramref name="context"/>: each
+        /// property the node passes (its input slots, matched by the property GUIDs it lists) binds to
+        /// the value the node receives, and each output of the sub-graph's output node becomes the node's
+        /// output of the same slot id.
+        /// </summary>
+        public void CompileSubGraph(KernelContext context, GraphDocument subGraph)
+        {
+            var node = context.Node;
+            if (depth >= MaxSubGraphDepth)
+            {
+                Warn(node, $"nests sub-graphs more than {MaxSubGraphDepth} deep (a sub-graph that calls itself?); its outputs read as 0");
+                return;
+            }
+            var inner = new ProgramCompiler(subGraph, Stage, Resources, this);
+            var guids = node.Json["m_PropertyGuids"] as Json.JsonArray;
+            var ids = node.Json["m_PropertyIds"] as Json.JsonArray;
+            for (int i = 0; guids != null && ids != null && i < guids.Count && i < ids.Count; i++)
+            {
+                string guid = (guids[i] as Json.JsonString)?.Value ?? "";
+                int slotId = PreviewValues.Int(ids[i], int.MinValue);
+                var property = subGraph.Properties.FirstOrDefault(p => string.Equals(p.Guid, guid, StringComparison.OrdinalIgnoreCase));
+                var slot = node.FindSlot(slotId);
+                if (property == null || slot == null) continue;
+                var type = SlotTypes.ValueTypeOf(slot.TypeName);
+                if (type == SlotValueType.Texture2D || type == SlotValueType.Texture2DArray || type == SlotValueType.Texture3D || type == SlotValueType.Cubemap)
+                    inner.textureBindings[property.Id] = Kernels.TextureKernels.Texture(context, slotId);
+                else if (SlotTypes.IsVectorLike(type) || SlotTypes.IsMatrix(type))
+                    inner.bindings[property.Id] = context.In(slotId);
+            }
+            var output = subGraph.OutputNode;
+            if (output == null)
+            {
+                Warn(node, "calls a sub-graph without an output node; its outputs read as 0");
+                return;
+            }
+            foreach (var slot in output.Slots)
+            {
+                if (slot.Direction != SlotDirection.Input || node.FindSlot(slot.SlotId) is not GraphSlot outer) continue;
+                int rows = DeclaredRows(outer, 0);
+                context.Alias(slot.SlotId, Convert(inner.Input(slot, inner.DeclaredSize(slot, 4), DeclaredRows(slot, 0)), DeclaredSize(outer, 4), rows));
+            }
+        }
 
         /// <summary>Records that <paramref name="node"/> could not be evaluated exactly.</summary>
         public void Warn(GraphNode node, string problem) => warnings.Add($"{node.ShortTypeName} {node.Id}: {problem}");

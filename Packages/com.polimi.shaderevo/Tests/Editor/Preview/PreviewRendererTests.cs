@@ -114,13 +114,15 @@ namespace Polimi.ShaderEvo.Core.Tests.Preview
         }
 
         [Test]
-        public void ANodeThePreviewCannotEvaluateIsNamedInAWarning()
+        public void ACustomFunctionIsNamedInAWarningAndReadsAsZero()
         {
             var document = Unlit();
-            var sample = Add(document, "SampleVirtualTextureNode");
-            document.Connect(sample.FindSlot(11)!, Block(document, "BaseColor"));
+            var spec = new NodeSpec("UnityEditor.ShaderGraph.CustomFunctionNode", "Mystery");
+            spec.Slots.Add(new SlotSpec("UnityEditor.ShaderGraph.Vector3MaterialSlot", 0, "Out", SlotDirection.Output, "Out", StageCapability.All));
+            var custom = document.AddNode(spec);
+            document.Connect(custom.FindSlot(0)!, Block(document, "BaseColor"));
             var renderer = new PreviewRenderer(document);
-            Assert.That(renderer.Warnings, Has.Some.Contains("SampleVirtualTextureNode " + sample.Id));
+            Assert.That(renderer.Warnings, Has.Some.Contains("CustomFunctionNode " + custom.Id));
             var image = renderer.Render(new PreviewSettings { Mesh = Meshes.Quad(), Size = 8 });
             Assert.That(image.Pixels.Where((_, i) => i % 4 != 3), Is.All.EqualTo(0f), "its outputs read as 0");
         }
