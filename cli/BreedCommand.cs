@@ -1,5 +1,6 @@
 using System;
 using System.CommandLine;
+using System.IO;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Json;
@@ -23,7 +24,7 @@ namespace Polimi.ShaderEvo.Cli
             command.Options.Add(json);
             command.SetAction(result => SessionOptions.Guard(() =>
             {
-                var session = EvolutionSession.Open(result.GetValue(folder)!);
+                var session = EvolutionSession.Open(result.GetValue(folder)!, null, SessionOptions.Resources(Path.Combine(result.GetValue(folder)!, "population.json")));
                 int[]? chosen = null;
                 if (result.GetValue(parents) is string text)
                 {

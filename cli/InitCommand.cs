@@ -1,5 +1,6 @@
 using System;
 using System.CommandLine;
+using System.IO;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Session;
@@ -35,7 +36,8 @@ namespace Polimi.ShaderEvo.Cli
                 };
                 options.Apply(result, settings);
                 options.ApplyLocks(result, settings);
-                var session = EvolutionSession.Create(result.GetValue(folder)!, settings, chosenSeeds);
+                var session = EvolutionSession.Create(result.GetValue(folder)!, settings, chosenSeeds, null,
+                    SessionOptions.Resources(chosenSeeds.Length > 0 ? chosenSeeds[0] : Path.Combine(result.GetValue(folder)!, "population.json")));
                 Console.WriteLine($"{session.Folder}: {session.Members.Count} individuals");
                 ListCommand.PrintTable(session);
                 var start = session.Steps[0];

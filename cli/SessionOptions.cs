@@ -22,18 +22,27 @@ namespace Polimi.ShaderEvo.Cli
         public Option<double?> Expand { get; } = new Option<double?>("--expand") { Description = "Graph expansion on, with this probability (0 to 1; default on at 0.5)" };
         public Option<bool> NoExpand { get; } = new Option<bool>("--no-expand") { Description = "Graph expansion off" };
         public Option<int?> Tournament { get; } = new Option<int?>("--tournament") { Description = "Tournament size (default 3)" };
+        public Option<string?> LookCheck { get; } = new Option<string?>("--look-check")
+        {
+            Description = "on (default) or off: breed again offspring whose software preview shows nothing, one flat colour, or the same picture as a parent, sibling or member",
+        };
+        public Option<double?> LookAlike { get; } = new Option<double?>("--look-alike") { Description = "Preview distance below which two tiles look alike (0 to 1; default 0.01)" };
         public Option<string?> Lock { get; } = new Option<string?>("--lock")
         {
             Description = "Blocks whose inputs must not change, as shaderevo info names them (BaseColor,NormalTS), or none; kept in the session's settings",
         };
 
-        public SessionOptions() => Strength.AcceptOnlyFromAmong("low", "medium", "high");
+        public SessionOptions()
+        {
+            Strength.AcceptOnlyFromAmong("low", "medium", "high");
+            LookCheck.AcceptOnlyFromAmong("on", "off");
+        }
 
         /// <summary>The options a step may override (all but the population size and the seed).</summary>
-        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament };
+        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike };
 
         /// <summary>Every option, for <c>init</c>.</summary>
-        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, Lock };
+        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, Lock };
 
         /// <summary>Applies the options given in <paramref name="result"/> to <paramref name="settings"/>.</summary>
         public void Apply(ParseResult result, EvolutionSettings settings)
@@ -51,7 +60,12 @@ namespace Polimi.ShaderEvo.Cli
             }
             if (result.GetValue(NoExpand)) settings.Expansion = false;
             if (result.GetValue(Tournament) is int tournament) settings.TournamentSize = tournament;
+            if (result.GetValue(LookCheck) is string look) settings.LookCheck = look == "on";
+            if (result.GetValue(LookAlike) is double distance) settings.LookAlikeDistance = distance;
         }
+
+        /// <summary>The textures and sub-graphs of the project around <paramref name="path"/> (a graph, or a session's file), images decoded with SkiaSharp.</summary>
+        public static Core.Preview.ProjectResources Resources(string path) => new Core.Preview.ProjectResources(path, ImageFiles.Decode);
 
         /// <summary>Sets the locks given with <c>--lock</c>, if any (the session checks the names against its graphs).</summary>
         public void ApplyLocks(ParseResult result, EvolutionSettings settings)

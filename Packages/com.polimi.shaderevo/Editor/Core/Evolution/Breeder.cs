@@ -14,7 +14,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
     /// the offspring, which take the places of individuals removed at random among those neither
     /// saved, nor parents of this step, nor new. An offspring that computes the same as a parent, a
     /// sibling or any member (<see cref="GraphFingerprint"/>) would waste a tile: it is discarded and
-    /// bred again, up to <see cref="AttemptsPerOffspring"/> times. Every draw comes from the one random generator given.
+    /// bred again, up to <see cref="AttemptsPerOffspring"/> times. With a <see cref="PreviewJudge"/>, so
+    /// is one whose preview shows nothing or one flat colour, or looks like theirs; when the attempts run
+    /// out, the most different of those stand in. Every draw comes from the one random generator given.
     /// </summary>
     public sealed class Breeder
     {
@@ -24,12 +26,17 @@ namespace Polimi.ShaderEvo.Core.Evolution
         private readonly NodeCatalog catalog;
         private readonly SubtreeCrossover crossover;
         private readonly IReplacement replacement;
+        private readonly PreviewJudge? judge;
         private Mutator? cachedMutator;
         private double mutatorExpansion;
 
-        /// <summary>A breeder using <paramref name="catalog"/>'s nodes and <paramref name="replacement"/> (random by default).</summary>
-        public Breeder(NodeCatalog catalog, IReplacement? replacement = null)
+        /// <summary>
+        /// A breeder using <paramref name="catalog"/>'s nodes and <paramref name="replacement"/> (random by
+        /// default); with a <paramref name="judge"/>, offspring whose previews would waste a tile are bred again.
+        /// </summary>
+        public Breeder(NodeCatalog catalog, IReplacement? replacement = null, PreviewJudge? judge = null)
         {
+            this.judge = judge;
             this.catalog = catalog ?? throw new ArgumentNullException(nameof(catalog));
             crossover = new SubtreeCrossover(catalog);
             this.replacement = replacement ?? new RandomReplacement();
@@ -69,6 +76,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
             foreach (var member in population.Members) taken[member.Fingerprint] = (keep.Contains(member.Id) ? "parent " : "member ") + member;
             var offspring = new List<Individual>();
             var discarded = new List<string>();
+            var spare = new List<Candidate>();
             var mutator = settings.MutationsPerOffspring > 0 ? MutatorFor(settings) : null;
             int budget = AttemptsPerOffspring * settings.OffspringPerStep;
             while (offspring.Count < settings.OffspringPerStep)
@@ -77,7 +85,13 @@ namespace Polimi.ShaderEvo.Core.Evolution
                 foreach (var (child, own, other) in new[] { (first, parents[0], parents[1]), (second, parents[1], parents[0]) })
                 {
                     if (offspring.Count == settings.OffspringPerStep) break;
-                    if (budget-- == 0) throw OnlyCopies(discarded, $"{parents[0]} and {parents[1]}", settings);
+                    if (budget-- == 0)
+                    {
+                        // Out of attempts: the most different pictures found stand in, else the step fails.
+                        TakeSpares(spare, offspring, settings.OffspringPerStep, taken, population, step);
+                        if (offspring.Count < settings.OffspringPerStep) throw OnlyCopies(discarded, $"{parents[0]} and {parents[1]}", settings);
+                        break;
+                    }
                     var operations = new List<string>
                     {
                         exchanged.Count == 0 ? $"crossover of {own} with {other}: no subtree could be exchanged" : $"crossover of {own} with {other} (keeps {own}'s target)",
@@ -90,7 +104,13 @@ namespace Polimi.ShaderEvo.Core.Evolution
                         document = mutated;
                         operations.AddRange(lines);
                     }
-                    if (Discard(taken, document, $"offspring {offspring.Count + 1} of {own}", discarded, out string print)) continue;
+                    string what = $"offspring {offspring.Count + 1} of {own}";
+                    if (Discard(taken, document, what, discarded, out string print)) continue;
+                    if (Looks(document, print, population.Members.Concat(offspring), settings, what, discarded) is double nearest)
+                    {
+                        spare.Add(new Candidate(document, print, new[] { own.Id, other.Id }, operations, nearest));
+                        continue;
+                    }
                     var individual = new Individual(population.TakeId(), document, new[] { own.Id, other.Id }, operations, step) { Fingerprint = print };
                     taken[print] = "sibling " + individual;
                     offspring.Add(individual);
@@ -149,24 +169,93 @@ namespace Polimi.ShaderEvo.Core.Evolution
             if (population.Members.Count < settings.PopulationSize) RequireUnlockedBlock(seedMembers, locks, "vary the seeds");
             // A variant identical to its seed, or to any member, would be a wasted place: at least one mutation, and no copies.
             var mutator = MutatorFor(settings);
+            var spare = new List<Candidate>();
             int attempts = AttemptsPerOffspring * (settings.PopulationSize - seedMembers.Count);
             for (int i = 0; population.Members.Count < settings.PopulationSize; i++)
             {
-                if (attempts-- == 0) throw OnlyCopies(discarded, seedMembers.Count == 1 ? $"the seed {seedMembers[0]}" : "the seeds", settings);
                 var parent = seedMembers[i % seedMembers.Count];
+                if (attempts-- == 0)
+                {
+                    var variants = new List<Individual>();
+                    TakeSpares(spare, variants, settings.PopulationSize - population.Members.Count, taken, population, 0);
+                    foreach (var variant in variants) population.Add(variant);
+                    if (population.Members.Count < settings.PopulationSize)
+                        throw OnlyCopies(discarded, seedMembers.Count == 1 ? $"the seed {seedMembers[0]}" : "the seeds", settings);
+                    break;
+                }
                 var (child, lines) = mutator.Mutate(parent.Document!, Math.Max(1, settings.MutationsPerOffspring), settings.Strength, random, locks);
-                if (Discard(taken, child, $"variant of {parent}", discarded, out string print)) continue;
-                var operations = new List<string> { $"variant of {parent}" };
+                string what = $"variant of {parent}";
+                if (Discard(taken, child, what, discarded, out string print)) continue;
+                var operations = new List<string> { what };
                 operations.AddRange(lines);
-                var variant = new Individual(population.TakeId(), child, new[] { parent.Id }, operations, 0) { Fingerprint = print };
-                taken[print] = "member " + variant;
-                population.Add(variant);
+                if (Looks(child, print, population.Members, settings, what, discarded) is double nearest)
+                {
+                    spare.Add(new Candidate(child, print, new[] { parent.Id }, operations, nearest));
+                    continue;
+                }
+                var individual = new Individual(population.TakeId(), child, new[] { parent.Id }, operations, 0) { Fingerprint = print };
+                taken[print] = "member " + individual;
+                population.Add(individual);
             }
             return (population, Outcome(population, discarded));
         }
 
         private static StepOutcome Outcome(Population population, List<string> discarded) =>
             new StepOutcome(0, Array.Empty<int>(), false, population.Members.Select(m => m.Id).ToList(), Array.Empty<int>(), discarded);
+
+        /// <summary>
+        /// When the preview check is on and <paramref name="graph"/>'s preview is wasted or looks like one
+        /// of <paramref name="others"/>': the reason joins <paramref name="discarded"/> and the result is its
+        /// score as a spare (its distance to the nearest, −1 when wasted). Null when it may stay.
+        /// </summary>
+        private double? Looks(GraphDocument graph, string print, IEnumerable<Individual> others, EvolutionSettings settings, string what, List<string> discarded)
+        {
+            if (judge == null || !settings.LookCheck) return null;
+            var (problem, nearest) = judge.Judge(graph, print, others, settings);
+            if (problem == null) return null;
+            discarded.Add($"{what}: {problem}");
+            return problem.StartsWith("its preview is wasted", StringComparison.Ordinal) ? -1 : nearest;
+        }
+
+        /// <summary>
+        /// Fills <paramref name="into"/> up to <paramref name="wanted"/> from the spares, best first (different
+        /// pictures before wasted ones, the farthest from the rest first), each still a new graph.
+        /// </summary>
+        private static void TakeSpares(List<Candidate> spare, List<Individual> into, int wanted, Dictionary<string, string> taken, Population population, int step)
+        {
+            foreach (var candidate in spare.OrderByDescending(c => c.Score))
+            {
+                if (into.Count == wanted) return;
+                if (taken.ContainsKey(candidate.Print)) continue;
+                var operations = candidate.Operations.Concat(new[] { $"kept for want of a better one: the most different of its step's attempts (nearest preview {candidate.Score.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)})" }).ToList();
+                var individual = new Individual(population.TakeId(), candidate.Document, candidate.Parents, operations, step) { Fingerprint = candidate.Print };
+                taken[candidate.Print] = (step == 0 ? "member " : "sibling ") + individual;
+                into.Add(individual);
+            }
+        }
+
+        /// <summary>An offspring the preview check turned down, kept in case nothing better comes.</summary>
+        private sealed class Candidate
+        {
+            public Candidate(GraphDocument document, string print, IReadOnlyList<int> parents, IReadOnlyList<string> operations, double score)
+            {
+                Document = document;
+                Print = print;
+                Parents = parents;
+                Operations = operations;
+                Score = score;
+            }
+
+            public GraphDocument Document { get; }
+
+            public string Print { get; }
+
+            public IReadOnlyList<int> Parents { get; }
+
+            public IReadOnlyList<string> Operations { get; }
+
+            public double Score { get; }
+        }
 
         /// <summary>Whether <paramref name="graph"/> copies a graph in <paramref name="taken"/>; if so, the reason joins <paramref name="discarded"/>.</summary>
         private static bool Discard(Dictionary<string, string> taken, GraphDocument graph, string what, List<string> discarded, out string print)

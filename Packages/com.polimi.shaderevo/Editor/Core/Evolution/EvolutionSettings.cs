@@ -47,6 +47,18 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>The seed of the session's one random generator.</summary>
         public int RngSeed { get; set; } = 1;
 
+        /// <summary>
+        /// Whether offspring are also judged by their software preview (<see cref="PreviewJudge"/>): one that
+        /// shows nothing, one flat colour, or the same picture as a parent, sibling or member is bred again.
+        /// </summary>
+        public bool LookCheck { get; set; } = true;
+
+        /// <summary>Previews closer than this (<see cref="Preview.ImageMetrics.Distance"/>, 0..1) look alike; 0.01 is about a mean ΔE of 0.5 over the tile.</summary>
+        public double LookAlikeDistance { get; set; } = 0.01;
+
+        /// <summary>A preview whose object is within this many ΔE of one colour (95% of its pixels) is flat.</summary>
+        public double FlatSpread { get; set; } = 2.0;
+
         /// <summary>A copy, to override for one step.</summary>
         public EvolutionSettings Clone() => (EvolutionSettings)MemberwiseClone();
 
@@ -63,6 +75,8 @@ namespace Polimi.ShaderEvo.Core.Evolution
             if (!(ExpansionProbability >= 0 && ExpansionProbability <= 1)) problems.Add($"expansion probability must be between 0 and 1 (is {ExpansionProbability})");
             if (TournamentSize < 1 || TournamentSize > PopulationSize - 1)
                 problems.Add($"tournament size must be between 1 and population size - 1 = {PopulationSize - 1} (is {TournamentSize})");
+            if (!(LookAlikeDistance >= 0 && LookAlikeDistance <= 1)) problems.Add($"the look-alike distance must be between 0 and 1 (is {LookAlikeDistance})");
+            if (!(FlatSpread >= 0 && FlatSpread <= 100)) problems.Add($"the flat spread must be between 0 and 100 ΔE (is {FlatSpread})");
             if (Pipeline != RenderPipeline.Universal && Pipeline != RenderPipeline.HighDefinition && Pipeline != RenderPipeline.BuiltIn)
                 problems.Add($"the pipeline must be URP, HDRP or Built-in (is {Pipeline})");
             return problems;

@@ -7,6 +7,7 @@ using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Preview;
 using Polimi.ShaderEvo.Core.Upgrade;
 using Polimi.ShaderEvo.Core.Validation;
 
@@ -20,14 +21,16 @@ namespace Polimi.ShaderEvo.Core.Session
     public sealed class EvolutionSession
     {
         private readonly NodeCatalog catalog;
+        private readonly PreviewJudge judge;
         private SessionState state;
         private bool broken;
 
-        private EvolutionSession(SessionStore store, SessionState state, NodeCatalog catalog)
+        private EvolutionSession(SessionStore store, SessionState state, NodeCatalog catalog, PreviewJudge judge)
         {
             Store = store;
             this.state = state;
             this.catalog = catalog;
+            this.judge = judge;
         }
 
         internal SessionStore Store { get; }
@@ -57,8 +60,9 @@ namespace Polimi.ShaderEvo.Core.Session
         /// Starts a session in <paramref name="folder"/> (which must not exist, or be empty): seeded from
         /// <paramref name="seedFiles"/> (legacy graphs are upgraded in memory; the files are only read)
         /// or random, as <paramref name="settings"/> say. The folder appears complete or not at all.
+        /// Previews for the preview check use <paramref name="resources"/> (the project's textures and sub-graphs).
         /// </summary>
-        public static EvolutionSession Create(string folder, EvolutionSettings settings, IReadOnlyList<string> seedFiles, NodeCatalog? catalog = null)
+        public static EvolutionSession Create(string folder, EvolutionSettings settings, IReadOnlyList<string> seedFiles, NodeCatalog? catalog = null, PreviewResources? resources = null)
         {
             catalog ??= NodeCatalog.Default;
             string full = SessionStore.FullFolderPath(folder);
@@ -76,7 +80,8 @@ namespace Polimi.ShaderEvo.Core.Session
             settings = settings.Clone();
             if (settings.Start == StartMode.Seeded) settings.Locks = ResolveLocks(settings.Locks, seeds.Select(s => s.Item1));
             var random = new SessionRandom(settings.RngSeed);
-            var (population, start) = new Breeder(catalog).Start(settings.Clone(), seeds, random);
+            var judge = new PreviewJudge(resources);
+            var (population, start) = new Breeder(catalog, null, judge).Start(settings.Clone(), seeds, random);
             if (settings.Start == StartMode.Random) settings.Locks = ResolveLocks(settings.Locks, population.Members.Select(m => m.Document!));
             var newState = new SessionState(settings, random, population, new List<UndoSnapshot>(), new List<StepOutcome> { start });
 
@@ -100,14 +105,20 @@ namespace Polimi.ShaderEvo.Core.Session
                 throw new EvolutionException($"cannot create the session in {full}: {e.Message}", e);
             }
             // Reopened: the members are then the documents of the session's own files, and the folder is known to open.
-            return Open(full, catalog);
+            return OpenWith(full, catalog, judge);
         }
 
-        /// <summary>Opens the session in <paramref name="folder"/>, completing any action a crash interrupted.</summary>
-        public static EvolutionSession Open(string folder, NodeCatalog? catalog = null)
+        /// <summary>
+        /// Opens the session in <paramref name="folder"/>, completing any action a crash interrupted;
+        /// previews for the preview check use <paramref name="resources"/>.
+        /// </summary>
+        public static EvolutionSession Open(string folder, NodeCatalog? catalog = null, PreviewResources? resources = null) =>
+            OpenWith(folder, catalog ?? NodeCatalog.Default, new PreviewJudge(resources));
+
+        private static EvolutionSession OpenWith(string folder, NodeCatalog catalog, PreviewJudge judge)
         {
             var store = new SessionStore(folder);
-            return new EvolutionSession(store, Read(store), catalog ?? NodeCatalog.Default);
+            return new EvolutionSession(store, Read(store), catalog, judge);
         }
 
         /// <summary>The member <paramref name="id"/>.</summary>
@@ -163,7 +174,7 @@ namespace Polimi.ShaderEvo.Core.Session
             StepOutcome outcome;
             try
             {
-                outcome = new Breeder(catalog).Step(population, settings, parents, state.Random);
+                outcome = new Breeder(catalog, null, judge).Step(population, settings, parents, state.Random);
                 state.Settings = kept;
                 state.Undo.Add(snapshot);
                 state.Steps.Add(outcome);

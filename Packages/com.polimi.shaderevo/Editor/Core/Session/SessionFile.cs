@@ -20,8 +20,8 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>The value of the <c>format</c> member.</summary>
         public const string Format = "ShaderEvo session";
 
-        /// <summary>The layout version this code writes. Version 1 (no block locks, no step log) is read too.</summary>
-        public const int Version = 2;
+        /// <summary>The layout version this code writes. Versions 1 (no block locks, no step log) and 2 (no preview check settings) are read too.</summary>
+        public const int Version = 3;
 
         /// <summary>The file's text.</summary>
         public static string Write(SessionState state)
@@ -79,6 +79,9 @@ namespace Polimi.ShaderEvo.Core.Session
             .Set("expansionProbability", JsonNumber.FromDouble(settings.ExpansionProbability))
             .Set("tournamentSize", JsonNumber.FromInteger(settings.TournamentSize))
             .Set("locks", JsonArray.OfStrings(settings.Locks))
+            .Set("lookCheck", JsonLiteral.FromBoolean(settings.LookCheck))
+            .Set("lookAlikeDistance", JsonNumber.FromDouble(settings.LookAlikeDistance))
+            .Set("flatSpread", JsonNumber.FromDouble(settings.FlatSpread))
             .Set("start", new JsonString(settings.Start == StartMode.Random ? "random" : "seeded"))
             .Set("lit", JsonLiteral.FromBoolean(settings.Lit))
             .Set("pipeline", new JsonString(RenderPipelineNames.Key(settings.Pipeline)))
@@ -100,7 +103,7 @@ namespace Polimi.ShaderEvo.Core.Session
             var root = reader.Object(parsed, "the file");
             if (reader.String(root, "format") != Format) throw reader.Fail("format", $"expected \"{Format}\"");
             long version = reader.Integer(root, "version");
-            if (version != 1 && version != Version) throw reader.Fail("version", $"expected 1 or {Version} (the versions this ShaderEvo reads), found {version}");
+            if (version < 1 || version > Version) throw reader.Fail("version", $"expected 1 to {Version} (the versions this ShaderEvo reads), found {version}");
             var settings = ReadSettings(reader, reader.Object(root["settings"], "settings"), version);
             var random = SessionRandom.FromState(reader.String(root, "rng")) ?? throw reader.Fail("rng", "expected 64 hexadecimal digits, not all zero");
             var population = new Population((int)reader.Integer(root, "step"), (int)reader.Integer(root, "nextId"));
@@ -187,6 +190,10 @@ namespace Polimi.ShaderEvo.Core.Session
             Pipeline = reader.String(json, "pipeline", "settings") is var pipeline && RenderPipelineNames.FromKey(pipeline) is RenderPipeline target
                 ? target : throw reader.Fail("settings.pipeline", $"expected urp, hdrp or builtin, found {pipeline}"),
             RngSeed = (int)reader.Integer(json, "rngSeed", "settings"),
+            // Sessions from before the preview check keep breeding as they did.
+            LookCheck = version >= 3 && reader.Boolean(json, "lookCheck", "settings"),
+            LookAlikeDistance = version >= 3 ? reader.Number(json, "lookAlikeDistance", "settings") : new EvolutionSettings().LookAlikeDistance,
+            FlatSpread = version >= 3 ? reader.Number(json, "flatSpread", "settings") : new EvolutionSettings().FlatSpread,
         };
 
         private static List<int> Ids(Reader reader, JsonArray list, string where, Population population)

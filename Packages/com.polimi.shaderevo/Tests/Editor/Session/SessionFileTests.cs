@@ -30,7 +30,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         }
 
         [TestCase("\"step\": 1,", "\"step\": 1", "population.json:", "expected ',' or '}'")]
-        [TestCase("\"version\": 2,", "\"version\": 7,", "version: expected 1 or 2", "found 7")]
+        [TestCase("\"version\": 3,", "\"version\": 7,", "version: expected 1 to 3", "found 7")]
         [TestCase("\"locks\": []", "\"locks\": 3", "settings.locks: expected an array", "")]
         [TestCase("\"selection\": \"start\"", "\"selection\": \"luck\"", "steps[0].selection: expected start, user or tournament", "luck")]
         [TestCase("\"strength\": \"medium\"", "\"strength\": \"huge\"", "settings.strength: expected low, medium or high", "huge")]
@@ -92,8 +92,24 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
             Assert.That(session.Settings.Locks, Is.Empty);
             Assert.That(session.Steps, Is.Empty);
             session.Breed();
-            Assert.That(File.ReadAllText(path), Does.Contain("\"version\": 2,"), "written back in the current version");
+            Assert.That(File.ReadAllText(path), Does.Contain($"\"version\": {SessionFile.Version},"), "written back in the current version");
             Assert.That(EvolutionSession.Open(folder).Steps.Single().Step, Is.EqualTo(2), "the log starts with the first step after the upgrade");
+        }
+
+        [Test]
+        public void AVersion2FileKeepsBreedingWithoutThePreviewCheck()
+        {
+            using var temp = new TempFolder("session");
+            string folder = MakeSession(temp);
+            string path = Path.Combine(folder, SessionStore.PopulationFileName);
+            var json = (JsonObject)JsonParser.ParseValue(new JsonSource(File.ReadAllText(path), path), 0, File.ReadAllText(path).Length, "a session");
+            json.Set("version", JsonNumber.FromInteger(2));
+            foreach (var name in new[] { "lookCheck", "lookAlikeDistance", "flatSpread" }) Assert.That(((JsonObject)json["settings"]!).Remove(name), Is.True);
+            File.WriteAllText(path, JsonPrinter.Print(json, 0, "\n") + "\n");
+            var settings = EvolutionSession.Open(folder).Settings;
+            Assert.That(settings.LookCheck, Is.False, "a session started before the check breeds as it did");
+            Assert.That(settings.LookAlikeDistance, Is.EqualTo(0.01));
+            Assert.That(settings.FlatSpread, Is.EqualTo(2.0));
         }
 
         [Test]

@@ -1,0 +1,62 @@
+#nullable enable
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Preview;
+
+namespace Polimi.ShaderEvo.Core.Evolution
+{
+    /// <summary>
+    /// Judges graphs by their software previews (a small sphere tile): whether one would waste a
+    /// place on the user's screen because it shows nothing, one flat colour or broken values, or
+    /// looks like another individual. Previews are rendered once per graph fingerprint and kept,
+    /// so each member is rendered once however many steps compare against it.
+    /// </summary>
+    public sealed class PreviewJudge
+    {
+        /// <summary>The tile size judged, in pixels: enough for the metrics, cheap to render.</summary>
+        public const int TileSize = 48;
+
+        private readonly PreviewResources resources;
+        private readonly PreviewSettings tile = new PreviewSettings { Size = TileSize };
+        private readonly Dictionary<string, PreviewImage> previews = new Dictionary<string, PreviewImage>(System.StringComparer.Ordinal);
+
+        /// <summary>A judge rendering with <paramref name="resources"/> (the project's textures and sub-graphs; none by default).</summary>
+        public PreviewJudge(PreviewResources? resources = null) => this.resources = resources ?? PreviewResources.None;
+
+        /// <summary>The preview of <paramref name="document"/>, whose fingerprint is <paramref name="fingerprint"/>.</summary>
+        public PreviewImage Preview(GraphDocument document, string fingerprint)
+        {
+            if (!previews.TryGetValue(fingerprint, out var image))
+            {
+                image = new PreviewRenderer(document, resources).Render(tile);
+                previews[fingerprint] = image;
+            }
+            return image;
+        }
+
+        /// <summary>
+        /// Why <paramref name="candidate"/> should be bred again (null when it may stay), judged with
+        /// <paramref name="settings"/>' thresholds against <paramref name="others"/>; and its distance to the nearest of them.
+        /// </summary>
+        public (string? Problem, double Nearest) Judge(GraphDocument candidate, string print, IEnumerable<Individual> others, EvolutionSettings settings)
+        {
+            var image = Preview(candidate, print);
+            double nearest = double.PositiveInfinity;
+            Individual? closest = null;
+            foreach (var other in others)
+            {
+                if (other.Document == null) continue;
+                double distance = ImageMetrics.Distance(image, Preview(other.Document, other.Fingerprint));
+                if (distance < nearest)
+                {
+                    nearest = distance;
+                    closest = other;
+                }
+            }
+            if (ImageMetrics.Degenerate(image, settings.FlatSpread) is string wasted) return ($"its preview is wasted: {wasted}", nearest);
+            if (closest != null && nearest < settings.LookAlikeDistance)
+                return ($"its preview looks like {closest}'s (distance {nearest.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)})", nearest);
+            return (null, nearest);
+        }
+    }
+}
