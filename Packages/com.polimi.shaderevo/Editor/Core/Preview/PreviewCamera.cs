@@ -58,6 +58,20 @@ namespace Polimi.ShaderEvo.Core.Preview
             return new Vector4(view.X * f / Aspect, view.Y * f, z, -view.Z);
         }
 
+        /// <summary>View to clip as a matrix in the same convention as <see cref="WorldToView"/> (clip = (view, 1) × M): what <see cref="ToClip"/> computes.</summary>
+        public Matrix4x4 ViewToClip
+        {
+            get
+            {
+                float f = 1 / (float)Math.Tan(FieldOfView * Math.PI / 360);
+                return new Matrix4x4(
+                    f / Aspect, 0, 0, 0,
+                    0, f, 0, 0,
+                    0, 0, -(Far + Near) / (Far - Near), -1,
+                    0, 0, -2 * Far * Near / (Far - Near), 0);
+            }
+        }
+
         /// <summary>World to view as a matrix (System.Numerics' row-vector convention: view = world × M).</summary>
         public Matrix4x4 WorldToView => new Matrix4x4(
             Right.X, Up.X, -Forward.X, 0,

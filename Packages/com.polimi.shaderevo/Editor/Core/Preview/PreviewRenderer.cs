@@ -67,6 +67,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                 Time = settings.Time,
                 CameraPosition = camera.Eye,
                 WorldToView = camera.WorldToView,
+                ViewToClip = camera.ViewToClip,
                 ScreenSize = new Vector2(size, size),
                 NearFar = new Vector2(camera.Near, camera.Far),
                 FieldOfView = camera.FieldOfView,

@@ -18,6 +18,9 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>World to view space: Unity's view space is right-handed, the camera looking down −Z.</summary>
         public Matrix4x4 WorldToView { get; set; } = Matrix4x4.Identity;
 
+        /// <summary>View to clip space (the projection), in the same row-vector convention: clip = (view, 1) × M.</summary>
+        public Matrix4x4 ViewToClip { get; set; } = Matrix4x4.Identity;
+
         /// <summary>The direction the main light travels from (unit length, world space): Main Light Direction gives its opposite.</summary>
         public Vector3 LightDirection { get; set; } = Vector3.Normalize(new Vector3(-0.4f, 0.7f, -0.6f));
 
