@@ -39,6 +39,34 @@ namespace Polimi.ShaderEvo.Core.Preview
             b = v * (1 + (Sat(Math.Abs(Frac(h + 1f / 3f) * 6 - 3) - 1) - 1) * s);
         }
 
+        /// <summary>
+        /// Linear sRGB to Oklab (Ottosson's matrices), as Sample Gradient's Perceptual Blend mixes keys;
+        /// the cube root keeps the sign, so out-of-gamut keys stay finite.
+        /// </summary>
+        public static void LinearToOklab(float r, float g, float b, out float l, out float a, out float bb)
+        {
+            float lm = (float)Math.Cbrt(0.4122214708f * r + 0.5363325363f * g + 0.0514459929f * b);
+            float mm = (float)Math.Cbrt(0.2119034982f * r + 0.6806995451f * g + 0.1073969566f * b);
+            float sm = (float)Math.Cbrt(0.0883024619f * r + 0.2817188376f * g + 0.6299787005f * b);
+            l = 0.2104542553f * lm + 0.7936177850f * mm - 0.0040720468f * sm;
+            a = 1.9779984951f * lm - 2.4285922050f * mm + 0.4505937099f * sm;
+            bb = 0.0259040371f * lm + 0.7827717662f * mm - 0.8086757660f * sm;
+        }
+
+        /// <summary>Oklab to linear sRGB, the inverse of <see cref="LinearToOklab"/>.</summary>
+        public static void OklabToLinear(float l, float a, float bb, out float r, out float g, out float b)
+        {
+            float lm = l + 0.3963377774f * a + 0.2158037573f * bb;
+            float mm = l - 0.1055613458f * a - 0.0638541728f * bb;
+            float sm = l - 0.0894841775f * a - 1.2914855480f * bb;
+            lm = lm * lm * lm;
+            mm = mm * mm * mm;
+            sm = sm * sm * sm;
+            r = 4.0767416621f * lm - 3.3077115913f * mm + 0.2309699292f * sm;
+            g = -1.2684380046f * lm + 2.6097574011f * mm - 0.3413193965f * sm;
+            b = -0.0041960863f * lm - 0.7034186147f * mm + 1.7076147010f * sm;
+        }
+
         private static float Frac(float x) => x - (float)Math.Floor(x);
 
         private static float Sat(float x) => x < 0 ? 0 : x > 1 ? 1 : x;

@@ -8,7 +8,7 @@ namespace Polimi.ShaderEvo.Core.Preview
 {
     /// <summary>
     /// The kernel of every node type the preview evaluates, by short type name (Unity's class name),
-    /// gathered from the kernel families (math, procedural, UV, artistic, input...).
+    /// gathered from the kernel families (math, procedural, UV, artistic, input, gradient...).
     /// </summary>
     internal static class NodeKernels
     {
@@ -36,6 +36,7 @@ namespace Polimi.ShaderEvo.Core.Preview
             ArtisticKernels.Register(kernels);
             SpaceKernels.Register(kernels);
             TextureKernels.Register(kernels);
+            GradientKernels.Register(kernels);
             return kernels;
         }
     }

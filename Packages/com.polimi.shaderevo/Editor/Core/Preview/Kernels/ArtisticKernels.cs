@@ -99,6 +99,159 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                     }
                 });
             };
+            kernels["WhiteBalanceNode"] = c => Color3(c, 0, 3, new[] { 1, 2 }, (r, g, b, p, o) => WhiteBalance(r, g, b, p[0], p[1], o));
+            kernels["NormalFromHeightNode"] = NormalFromHeight;
+            kernels["NormalUnpackNode"] = NormalUnpack;
+        }
+
+        /// <summary>White Balance's linear RGB to LMS cone space (row-major): it scales there, von Kries style.</summary>
+        private static readonly float[] LinearToLms =
+        {
+            3.90405e-1f, 5.49941e-1f, 8.92632e-3f,
+            7.08416e-2f, 9.63172e-1f, 1.35775e-3f,
+            2.31082e-2f, 1.28021e-1f, 9.36245e-1f,
+        };
+
+        /// <summary>LMS back to linear RGB (row-major).</summary>
+        private static readonly float[] LmsToLinear =
+        {
+            2.85847e+0f, -1.62879e+0f, -2.48910e-2f,
+            -2.10182e-1f, 1.15820e+0f, 3.24281e-4f,
+            -4.18120e-2f, -1.18169e-1f, 1.06867e+0f,
+        };
+
+        /// <summary>
+        /// White Balance: the white point moved from D65 along the daylight locus by Temperature and
+        /// across it by Tint (both scaled by 10/6, the range ~±1.67 working best), applied in LMS.
+        /// </summary>
+        private static void WhiteBalance(float r, float g, float b, float temperature, float tint, float[] o)
+        {
+            float t1 = temperature * 10 / 6, t2 = tint * 10 / 6;
+            // CIE xy of the new white point: x from D65's 0.31271, y on the standard illuminant curve, then tinted.
+            float x = 0.31271f - t1 * (t1 < 0 ? 0.1f : 0.05f);
+            float y = 2.87f * x - 3 * x * x - 0.27509507f + t2 * 0.05f;
+            float bigX = x / y, bigZ = (1 - x - y) / y;
+            float l = 0.7328f * bigX + 0.4296f - 0.1624f * bigZ;
+            float m = -0.7036f * bigX + 1.6975f + 0.0061f * bigZ;
+            float s = 0.0030f * bigX + 0.0136f + 0.9834f * bigZ;
+            // D65 in LMS over the new white.
+            float bl = 0.949237f / l, bm = 1.03542f / m, bs = 1.08728f / s;
+            var lms = LinearToLms;
+            float pl = (lms[0] * r + lms[1] * g + lms[2] * b) * bl;
+            float pm = (lms[3] * r + lms[4] * g + lms[5] * b) * bm;
+            float ps = (lms[6] * r + lms[7] * g + lms[8] * b) * bs;
+            var back = LmsToLinear;
+            o[0] = back[0] * pl + back[1] * pm + back[2] * ps;
+            o[1] = back[3] * pl + back[4] * pm + back[5] * ps;
+            o[2] = back[6] * pl + back[7] * pm + back[8] * ps;
+        }
+
+        /// <summary>
+        /// Normal From Height by the surface gradient: from ddx/ddy of the world position and of the
+        /// height, N' = SafeNormalize(N − Strength · surfGrad), in world space or (m_OutputSpace 0)
+        /// moved into tangent space. Derivatives are zero in the vertex stage, which leaves N.
+        /// </summary>
+        private static void NormalFromHeight(KernelContext c)
+        {
+            bool tangentSpace = c.Int("m_OutputSpace", 0) == 0;
+            var height = c.In(0, 1);
+            var strength = c.In(2, 1);
+            var position = c.Varying(Varying.WorldPosition);
+            var normal = c.Varying(Varying.WorldNormal);
+            var tangent = c.Varying(Varying.WorldTangent);
+            var bitangent = c.Varying(Varying.WorldBitangent);
+            var dpdx = c.Temp(3);
+            var dpdy = c.Temp(3);
+            var dhdx = c.Temp(1);
+            var dhdy = c.Temp(1);
+            var o = c.Out(1, 3);
+            int rh = height.Register, rs = strength.Register, rp = position.Register, rn = normal.Register, rt = tangent.Register, rb = bitangent.Register;
+            int rpx = dpdx.Register, rpy = dpdy.Register, rhx = dhdx.Register, rhy = dhdy.Register, ro = o.Register;
+            c.Emit(batch =>
+            {
+                int n = batch.Lanes;
+                Lanes.Derivative(batch[rp], batch[rpx], 3, n, batch.Quads, true);
+                Lanes.Derivative(batch[rp], batch[rpy], 3, n, batch.Quads, false);
+                Lanes.Derivative(batch[rh], batch[rhx], 1, n, batch.Quads, true);
+                Lanes.Derivative(batch[rh], batch[rhy], 1, n, batch.Quads, false);
+                float[] px = batch[rpx], py = batch[rpy], hx = batch[rhx], hy = batch[rhy], k = batch[rs], nv = batch[rn], tv = batch[rt], bv = batch[rb], d = batch[ro];
+                for (int i = 0; i < n; i++)
+                {
+                    float nx = nv[i], ny = nv[n + i], nz = nv[2 * n + i];
+                    float ax = px[i], ay = px[n + i], az = px[2 * n + i], bx = py[i], by = py[n + i], bz = py[2 * n + i];
+                    // crossX = N × dpdx, crossY = dpdy × N; their dot with the other derivative is the signed pixel area.
+                    float cxx = ny * az - nz * ay, cxy = nz * ax - nx * az, cxz = nx * ay - ny * ax;
+                    float cyx = by * nz - bz * ny, cyy = bz * nx - bx * nz, cyz = bx * ny - by * nx;
+                    float det = ax * cyx + ay * cyy + az * cyz;
+                    float surface = (det < 0 ? -1 : 1) / Math.Max(1.192093e-15f, Math.Abs(det));
+                    float gx = surface * (hx[i] * cyx + hy[i] * cxx), gy = surface * (hx[i] * cyy + hy[i] * cxy), gz = surface * (hx[i] * cyz + hy[i] * cxz);
+                    float ox = nx - k[i] * gx, oy = ny - k[i] * gy, oz = nz - k[i] * gz;
+                    Normalize(ref ox, ref oy, ref oz);
+                    if (tangentSpace) ToTangent(tv, bv, nv, n, i, ref ox, ref oy, ref oz);
+                    d[i] = ox;
+                    d[n + i] = oy;
+                    d[2 * n + i] = oz;
+                }
+            });
+        }
+
+        /// <summary>SafeNormalize: a zero (or NaN-length) vector becomes zero.</summary>
+        private static void Normalize(ref float x, ref float y, ref float z)
+        {
+            float length2 = x * x + y * y + z * z;
+            float inverse = length2 > float.Epsilon ? 1 / (float)Math.Sqrt(length2) : 0;
+            x *= inverse;
+            y *= inverse;
+            z *= inverse;
+        }
+
+        /// <summary>
+        /// TransformWorldToTangent: the inverse of the (tangent, bitangent, normal) rows by their
+        /// cofactors, signed by the determinant, then SafeNormalize (exact for frames that are not orthonormal).
+        /// </summary>
+        private static void ToTangent(float[] t, float[] b, float[] nv, int n, int i, ref float x, ref float y, ref float z)
+        {
+            float tx = t[i], ty = t[n + i], tz = t[2 * n + i], bx = b[i], by = b[n + i], bz = b[2 * n + i], nx = nv[i], ny = nv[n + i], nz = nv[2 * n + i];
+            // Columns of the inverse: b × n, n × t, t × b.
+            float c0x = by * nz - bz * ny, c0y = bz * nx - bx * nz, c0z = bx * ny - by * nx;
+            float c1x = ny * tz - nz * ty, c1y = nz * tx - nx * tz, c1z = nx * ty - ny * tx;
+            float c2x = ty * bz - tz * by, c2y = tz * bx - tx * bz, c2z = tx * by - ty * bx;
+            float sign = tx * c0x + ty * c0y + tz * c0z < 0 ? -1 : 1;
+            float rx = sign * (c0x * x + c0y * y + c0z * z), ry = sign * (c1x * x + c1y * y + c1z * z), rz = sign * (c2x * x + c2y * y + c2z * z);
+            Normalize(ref rx, ref ry, ref rz);
+            x = rx;
+            y = ry;
+            z = rz;
+        }
+
+        /// <summary>
+        /// Normal Unpack: m_NormalMapSpace 0 Tangent reads DXT5nm or BC5 (UnpackNormalmapRGorAG: x from
+        /// a·r, y from g, z rebuilt); 1 Object maps rgb from 0..1 to −1..1 (UnpackNormalRGB).
+        /// </summary>
+        private static void NormalUnpack(KernelContext c)
+        {
+            bool objectSpace = c.Int("m_NormalMapSpace", 0) == 1;
+            var input = c.In(0, 4);
+            var o = c.Out(1, 3);
+            int ri = input.Register, ro = o.Register;
+            c.Emit(b =>
+            {
+                int n = b.Lanes;
+                float[] x = b[ri], d = b[ro];
+                for (int i = 0; i < n; i++)
+                {
+                    if (objectSpace)
+                    {
+                        for (int k = 0; k < 3; k++) d[k * n + i] = x[k * n + i] * 2 - 1;
+                        continue;
+                    }
+                    // BC5 stores (x, y, 0, 1) and DXT5nm (1, y, 0, x): a·r is x either way.
+                    float nx = x[3 * n + i] * x[i] * 2 - 1, ny = x[n + i] * 2 - 1;
+                    d[i] = nx;
+                    d[n + i] = ny;
+                    d[2 * n + i] = Math.Max(1e-16f, (float)Math.Sqrt(1 - Saturate(nx * nx + ny * ny)));
+                }
+            });
         }
 
         private static float[] Row(JsonNode? value, int identity)

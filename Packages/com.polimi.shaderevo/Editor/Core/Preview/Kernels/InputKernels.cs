@@ -65,6 +65,34 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
             kernels["Matrix4Node"] = c => MatrixConstant(c, 4);
             kernels["DielectricSpecularNode"] = DielectricSpecular;
             kernels["PreviewNode"] = c => c.Alias(1, c.In(0));
+            kernels["BlackbodyNode"] = Blackbody;
+            kernels["MetalReflectanceNode"] = c => c.Alias(0, c.Constant(MetalReflectance(c.Int("m_Material", 0))));
+            // The preview's environment is one flat ambient colour, so the baked GI (SampleSH without a
+            // lightmap) and the reflection probe's cubemap both read it, whatever the inputs.
+            kernels["BakedGINode"] = c => Uniform(c, (u, d) => { d[0] = u.Ambient.X; d[1] = u.Ambient.Y; d[2] = u.Ambient.Z; }, 1);
+            kernels["ReflectionProbeNode"] = c => Uniform(c, (u, d) => { d[0] = u.Ambient.X; d[1] = u.Ambient.Y; d[2] = u.Ambient.Z; }, 3);
+            // The preview has no fog: no colour, and the density URP gives without a fog keyword, 0.
+            kernels["FogNode"] = c =>
+            {
+                c.Alias(0, c.Constant(0, 0, 0, 0));
+                c.Alias(1, c.Constant(0));
+            };
+            kernels["FadeTransitionNode"] = c => Lanes.Map(c, 1, 2, 3, 0, (noise, fade, contrast) => Lanes.Saturate(fade * (contrast + 1) + (noise - 1) * contrast));
+            // A graph is never connected to from outside, so the property reads as unconnected (as Unity's own preview shows it).
+            kernels["BranchOnInputConnectionNode"] = c => c.Alias(3, c.In(2));
+            // Without DOTS instancing both nodes pass the mesh through: the preview deforms nothing.
+            kernels["ComputeDeformNode"] = c =>
+            {
+                c.Alias(0, c.Varying(Varying.ObjectPosition));
+                c.Alias(1, c.Varying(Varying.ObjectNormal));
+                c.Alias(2, c.Varying(Varying.ObjectTangent));
+            };
+            kernels["LinearBlendSkinningNode"] = c =>
+            {
+                c.Alias(3, c.In(0, 3));
+                c.Alias(4, c.In(1, 3));
+                c.Alias(5, c.In(2, 3));
+            };
         }
 
         /// <summary>A property node: the property's default value (what a new material shows).</summary>
@@ -216,6 +244,52 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
             3 => 2.718282f,   // E
             4 => 1.414214f,   // SQRT2
             _ => 0,
+        };
+
+        /// <summary>
+        /// Blackbody: the colour of a black body at Temperature kelvin, Mitchell Charity's fit (8-bit
+        /// channels clamped to 0..255), dimmed linearly below 1000 K.
+        /// </summary>
+        private static void Blackbody(KernelContext c)
+        {
+            var temperature = c.In(0, 1);
+            var o = c.Out(1, 3);
+            int rt = temperature.Register, ro = o.Register;
+            c.Emit(b =>
+            {
+                int n = b.Lanes;
+                float[] t = b[rt], d = b[ro];
+                for (int i = 0; i < n; i++)
+                {
+                    float kelvin = t[i], power = (float)Math.Pow(kelvin, -1.5), log = (float)Math.Log(kelvin);
+                    float red = 56100000f * power + 148, blue = 194.18f * log - 1448.6f;
+                    float green = kelvin > 6500 ? 35200000f * power + 184 : 100.04f * log - 623.6f;
+                    float dim = kelvin < 1000 ? kelvin / 1000 : 1;
+                    // clamp as a GPU does: the NaN of a negative temperature becomes 0.
+                    d[i] = Lanes.GpuClamp(red, 0, 255) / 255 * dim;
+                    d[n + i] = Lanes.GpuClamp(green, 0, 255) / 255 * dim;
+                    d[2 * n + i] = Lanes.GpuClamp(blue, 0, 255) / 255 * dim;
+                }
+            });
+        }
+
+        /// <summary>
+        /// Metal Reflectance's measured base colours, in MetalMaterialType order (Iron, Silver,
+        /// Aluminium, Gold, Copper, Chromium, Nickel, Titanium, Cobalt, Platinum). Unity writes them
+        /// into the shader as they are, so they are linear values; an unknown material reads as Iron.
+        /// </summary>
+        private static float[] MetalReflectance(int material) => material switch
+        {
+            1 => new[] { 0.972f, 0.960f, 0.915f },
+            2 => new[] { 0.913f, 0.921f, 0.925f },
+            3 => new[] { 1.000f, 0.766f, 0.336f },
+            4 => new[] { 0.955f, 0.637f, 0.538f },
+            5 => new[] { 0.550f, 0.556f, 0.554f },
+            6 => new[] { 0.660f, 0.609f, 0.526f },
+            7 => new[] { 0.542f, 0.497f, 0.449f },
+            8 => new[] { 0.662f, 0.655f, 0.634f },
+            9 => new[] { 0.672f, 0.637f, 0.585f },
+            _ => new[] { 0.560f, 0.570f, 0.580f },
         };
 
         private static void DielectricSpecular(KernelContext c)

@@ -118,6 +118,12 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
         /// <summary>HLSL's saturate.</summary>
         public static float Saturate(float x) => x < 0 ? 0 : x > 1 ? 1 : x;
 
+        /// <summary>saturate as a GPU computes it for NaN too: 0, since min and max return the operand that is a number.</summary>
+        public static float GpuSaturate(float x) => x > 0 ? (x < 1 ? x : 1) : 0;
+
+        /// <summary>clamp as a GPU computes it: NaN gives <paramref name="low"/>.</summary>
+        public static float GpuClamp(float x, float low, float high) => x > low ? (x < high ? x : high) : low;
+
         /// <summary>HLSL's fmod: a − b·trunc(a/b), the sign following a.</summary>
         public static float Fmod(float a, float b) => a - b * (float)Math.Truncate(a / b);
 

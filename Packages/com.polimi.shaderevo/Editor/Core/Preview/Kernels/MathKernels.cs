@@ -89,6 +89,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
             kernels["ProjectionNode"] = c => Project(c, (a, bv, dot, dotBB, k) => bv[k] * dot / dotBB);
             kernels["RejectionNode"] = c => Project(c, (a, bv, dot, dotBB, k) => a[k] - bv[k] * dot / dotBB);
             kernels["SphereMaskNode"] = SphereMask;
+            kernels["RefractNode"] = Refract;
             kernels["RotateAboutAxisNode"] = RotateAboutAxis;
             kernels["FresnelNode"] = Fresnel;
             // Wave
@@ -314,6 +315,72 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                     d[i] = 1 - Saturate(((float)Math.Sqrt(sum) - r[i]) / (1 - h[i]));
                 }
             });
+        }
+
+        /// <summary>
+        /// Refract: Snell's law with η = max(IOR Source, 1) / max(IOR Medium, 1). Past the critical
+        /// angle Safe mode (m_RefractMode 1) takes the square root of max(k, 0) and Critical Angle (0)
+        /// reflects. Intensity is the Schlick transmission into a medium at least as dense, else the
+        /// dielectric Fresnel term, and past the critical angle 0 (Safe) or 1 (Critical Angle).
+        /// </summary>
+        private static void Refract(KernelContext c)
+        {
+            bool safe = c.Int("m_RefractMode", 1) == 1;
+            var incident = c.In(0, 3);
+            var normal = c.In(1, 3);
+            var source = c.In(2, 1);
+            var medium = c.In(3, 1);
+            var refracted = c.Out(4, 3);
+            var intensity = c.Out(5, 1);
+            int ri = incident.Register, rn = normal.Register, rs = source.Register, rm = medium.Register, ro = refracted.Register, rk = intensity.Register;
+            c.Emit(b =>
+            {
+                int n = b.Lanes;
+                float[] iv = b[ri], nv = b[rn], s = b[rs], m = b[rm], d = b[ro], e = b[rk];
+                for (int i = 0; i < n; i++)
+                {
+                    float iorSource = Math.Max(s[i], 1), iorMedium = Math.Max(m[i], 1), eta = iorSource / iorMedium;
+                    float ix = iv[i], iy = iv[n + i], iz = iv[2 * n + i], nx = nv[i], ny = nv[n + i], nz = nv[2 * n + i];
+                    float cos0 = ix * nx + iy * ny + iz * nz;
+                    float k = 1 - eta * eta * (1 - cos0 * cos0);
+                    float along;
+                    if (safe || k >= 0) along = eta * cos0 + (float)Math.Sqrt(Math.Max(k, 0));
+                    else
+                    {
+                        // reflect(I, N) = I − 2·dot(N, I)·N, written as η·I − along·N with η = 1.
+                        eta = 1;
+                        along = 2 * cos0;
+                    }
+                    d[i] = eta * ix - along * nx;
+                    d[n + i] = eta * iy - along * ny;
+                    d[2 * n + i] = eta * iz - along * nz;
+                    e[i] = iorSource <= iorMedium ? GpuSaturate(SchlickTransmission(FresnelZero(iorMedium, iorSource), -cos0))
+                        : k >= 0 ? FresnelDielectric(iorMedium / iorSource, -cos0)
+                        : safe ? 0 : 1;
+                }
+            });
+        }
+
+        /// <summary>IorToFresnel0: the reflectance at normal incidence, ((n_t − n_i) / (n_t + n_i))².</summary>
+        private static float FresnelZero(float transmitted, float incident)
+        {
+            float r = (transmitted - incident) / (transmitted + incident);
+            return r * r;
+        }
+
+        /// <summary>F_Transm_Schlick(f0, u) with f90 = 1: (1 − (1 − u)⁵)(1 − f0).</summary>
+        private static float SchlickTransmission(float f0, float u)
+        {
+            float x = 1 - u, x2 = x * x, x5 = x * x2 * x2;
+            return 1 - x5 - f0 * (1 - x5);
+        }
+
+        /// <summary>F_FresnelDielectric: the exact dielectric Fresnel reflectance; 1 where g is undefined (1 − saturate(1 − F) turns NaN into 1).</summary>
+        private static float FresnelDielectric(float ior, float u)
+        {
+            float g = (float)Math.Sqrt(ior * ior + u * u - 1);
+            float a = (g - u) / (g + u), b = ((g + u) * u - 1) / ((g - u) * u + 1);
+            return 1 - GpuSaturate(1 - 0.5f * a * a * (1 + b * b));
         }
 
         private static void RotateAboutAxis(KernelContext c)

@@ -21,6 +21,8 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
             kernels["NoiseNode"] = SimpleNoise;
             kernels["GradientNoiseNode"] = GradientNoise;
             kernels["VoronoiNode"] = Voronoi;
+            kernels["RoundedPolygonNode"] = RoundedPolygon;
+            kernels["DitherNode"] = Dither;
         }
 
         /// <summary>A shape: a distance per lane, then sat((1 − d) / fwidth(d)) (or the shape's own finish).</summary>
@@ -115,6 +117,76 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
             float r = 2 * pi / sides;
             return (float)Math.Cos(Math.Floor(0.5f + angle / r) * r - angle) * (float)Math.Sqrt(x * x + y * y);
         });
+
+        /// <summary>
+        /// Rounded Polygon: UV scaled by Width and Height and by the polygon's diagonal, folded into
+        /// one half-sector (an edge at the bottom); the distance is the projection onto the apothem, or
+        /// within the chamfer the radius over the distance out to the chamfer arc (law of cosines).
+        /// </summary>
+        private static void RoundedPolygon(KernelContext c) => Shape(c, 5, new[] { 1, 2, 3, 4 }, (u, v, p) =>
+        {
+            const double pi = 3.14159265358979323846;
+            const float epsilon = 1e-6f;
+            float x = (u * 2 - 1) / (p[0] + (p[0] == 0 ? epsilon : 0)), y = (v * 2 - 1) / (p[1] + (p[1] == 0 ? epsilon : 0));
+            float roundness = Math.Min(Math.Max(p[3], 1e-6f), 1);
+            float sides = (float)Math.Floor(Math.Abs(p[2]));
+            float full = (float)(2 * pi) / sides, half = full / 2;
+            float diagonal = 1 / (float)Math.Cos(half);
+            float chamfer = roundness * half, remaining = half - chamfer;
+            float ratio = (float)Math.Tan(remaining) / (float)Math.Tan(half);
+            // The chamfer arc's centre, its distance from the polygon's centre (A) and its radius (B).
+            float centreX = (float)Math.Cos(half) * ratio * diagonal, centreY = (float)Math.Sin(half) * ratio * diagonal;
+            float distA = (float)Math.Sqrt(centreX * centreX + centreY * centreY), distB = 1 - centreX;
+            x *= diagonal;
+            y *= diagonal;
+            float radius = (float)Math.Sqrt(x * x + y * y);
+            float angle = (float)Math.Atan2(y, x) + (float)(pi / 2 + 2 * pi);
+            angle = Math.Abs(Fmod(angle + half, full) - half);
+            float along = (float)Math.Cos(angle) * radius;
+            float angleRatio = 1 - (angle - remaining) / chamfer;
+            float distC = (float)Math.Sqrt(distA * distA + distB * distB - 2 * distA * distB * Math.Cos(pi - half * angleRatio));
+            return half - angle < chamfer ? radius / distC : along;
+        });
+
+        /// <summary>Dither's 4x4 Bayer thresholds, (k + 1) / 17, in the order Unity lists them.</summary>
+        private static readonly float[] BayerThresholds =
+        {
+            1 / 17f, 9 / 17f, 3 / 17f, 11 / 17f,
+            13 / 17f, 5 / 17f, 15 / 17f, 7 / 17f,
+            4 / 17f, 12 / 17f, 2 / 17f, 10 / 17f,
+            16 / 17f, 8 / 17f, 14 / 17f, 6 / 17f,
+        };
+
+        /// <summary>
+        /// Dither: In minus the Bayer threshold of the pixel: Screen Position's xy (0..1 in its Default
+        /// mode) times the screen size picks the entry at (x mod 4) · 4 + (y mod 4).
+        /// </summary>
+        private static void Dither(KernelContext c)
+        {
+            var input = c.In(0);
+            var screen = c.In(1, 2);
+            var o = c.Out(2, input.Size);
+            int ri = input.Register, rs = screen.Register, ro = o.Register, size = input.Size;
+            c.Emit(b =>
+            {
+                int n = b.Lanes;
+                float[] x = b[ri], s = b[rs], d = b[ro];
+                var screenSize = b.Uniforms.ScreenSize;
+                for (int i = 0; i < n; i++)
+                {
+                    float threshold = BayerThresholds[UintMod4(s[i] * screenSize.X) * 4 + UintMod4(s[n + i] * screenSize.Y)];
+                    for (int k = 0; k < size; k++) d[k * n + i] = x[k * n + i] - threshold;
+                }
+            });
+        }
+
+        /// <summary>uint(x) % 4, with the float-to-uint conversion of D3D (NaN and negatives 0, too large the largest uint).</summary>
+        private static int UintMod4(float x)
+        {
+            if (!(x > 0)) return 0;
+            if (x >= 4294967295f) return 3;
+            return (int)((uint)x % 4);
+        }
 
         private static void Checkerboard(KernelContext c)
         {
