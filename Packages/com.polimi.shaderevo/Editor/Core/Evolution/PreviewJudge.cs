@@ -8,8 +8,10 @@ namespace Polimi.ShaderEvo.Core.Evolution
     /// <summary>
     /// Judges graphs by their software previews (a small sphere tile): whether one would waste a
     /// place on the user's screen because it shows nothing, one flat colour or broken values, or
-    /// looks like another individual. Previews are rendered once per graph fingerprint and kept,
-    /// so each member is rendered once however many steps compare against it.
+    /// looks like another individual. A preview that had to stand in a neutral value for something
+    /// (a custom function, a sub-graph not found) is no evidence, so such a graph is never turned down.
+    /// Previews are rendered once per graph fingerprint and kept, so each member is rendered once
+    /// however many steps compare against it.
     /// </summary>
     public sealed class PreviewJudge
     {
@@ -18,20 +20,23 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
         private readonly PreviewResources resources;
         private readonly PreviewSettings tile = new PreviewSettings { Size = TileSize };
-        private readonly Dictionary<string, PreviewImage> previews = new Dictionary<string, PreviewImage>(System.StringComparer.Ordinal);
+        private readonly Dictionary<string, (PreviewImage Image, bool Exact)> previews = new Dictionary<string, (PreviewImage, bool)>(System.StringComparer.Ordinal);
 
         /// <summary>A judge rendering with <paramref name="resources"/> (the project's textures and sub-graphs; none by default).</summary>
         public PreviewJudge(PreviewResources? resources = null) => this.resources = resources ?? PreviewResources.None;
 
         /// <summary>The preview of <paramref name="document"/>, whose fingerprint is <paramref name="fingerprint"/>.</summary>
-        public PreviewImage Preview(GraphDocument document, string fingerprint)
+        public PreviewImage Preview(GraphDocument document, string fingerprint) => Rendered(document, fingerprint).Image;
+
+        private (PreviewImage Image, bool Exact) Rendered(GraphDocument document, string fingerprint)
         {
-            if (!previews.TryGetValue(fingerprint, out var image))
+            if (!previews.TryGetValue(fingerprint, out var rendered))
             {
-                image = new PreviewRenderer(document, resources).Render(tile);
-                previews[fingerprint] = image;
+                var renderer = new PreviewRenderer(document, resources);
+                rendered = (renderer.Render(tile), renderer.Warnings.Count == 0);
+                previews[fingerprint] = rendered;
             }
-            return image;
+            return rendered;
         }
 
         /// <summary>
@@ -40,8 +45,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// </summary>
         public (string? Problem, double Nearest) Judge(GraphDocument candidate, string print, IEnumerable<Individual> others, EvolutionSettings settings)
         {
-            var image = Preview(candidate, print);
+            var (image, exact) = Rendered(candidate, print);
             double nearest = double.PositiveInfinity;
+            if (!exact) return (null, nearest);
             Individual? closest = null;
             foreach (var other in others)
             {

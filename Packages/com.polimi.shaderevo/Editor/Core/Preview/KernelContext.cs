@@ -88,6 +88,10 @@ namespace Polimi.ShaderEvo.Core.Preview
         {
             var slot = Slot(slotId);
             if (slot == null) return compiler.Constant(new float[DynamicSize]);
+            // Beside a matrix, a dynamic value fed a vector stays a vector of the matrix's width (mul(M, v)).
+            if (DynamicRows > 0 && SlotTypes.ValueTypeOf(slot.TypeName) == SlotValueType.Dynamic && compiler.EdgeInto(slot) is GraphEdge edge
+                && compiler.Document.FindSlot(edge.Output) is GraphSlot source && !compiler.Output(source).IsMatrix)
+                return compiler.Input(slot, DynamicRows, 0);
             int rows = ProgramCompiler.DeclaredRows(slot, DynamicRows);
             return compiler.Input(slot, compiler.DeclaredSize(slot, DynamicSize, DynamicRows), rows);
         }

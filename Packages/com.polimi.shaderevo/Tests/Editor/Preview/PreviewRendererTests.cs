@@ -126,5 +126,34 @@ namespace Polimi.ShaderEvo.Core.Tests.Preview
             var image = renderer.Render(new PreviewSettings { Mesh = Meshes.Quad(), Size = 8 });
             Assert.That(image.Pixels.Where((_, i) => i % 4 != 3), Is.All.EqualTo(0f), "its outputs read as 0");
         }
+
+        [Test]
+        public void EveryCatalogNodeHasAKernel()
+        {
+            var missing = NodeCatalog.Default.Nodes.Select(n => n.ShortTypeName).Where(t => !NodeKernels.Types.Contains(t)).ToList();
+            Assert.That(missing, Is.Empty);
+        }
+
+        [Test]
+        public void AMatrixTimesAVectorIsMul()
+        {
+            // Transformation Matrix (View) × world position on the quad: the view-space position, as the camera computes it.
+            var document = Unlit();
+            var matrix = Add(document, "TransformationMatrixNode");
+            matrix.SetSetting("m_MatrixType", JsonNumber.FromInteger(2));
+            var position = Add(document, "PositionNode");
+            var multiply = Add(document, "MultiplyNode");
+            document.Connect(matrix.FindSlot(0)!, multiply.FindSlot(0)!);
+            document.Connect(position.FindSlot(0)!, multiply.FindSlot(1)!);
+            var negate = Add(document, "NegateNode");
+            document.Connect(multiply.FindSlot(2)!, negate.FindSlot(0)!);
+            var split = Add(document, "SplitNode");
+            document.Connect(negate.FindSlot(1)!, split.FindSlot(0)!);
+            document.Connect(split.FindSlot(3)!, Block(document, "BaseColor"));
+            var image = new PreviewRenderer(document).Render(new PreviewSettings { Mesh = Meshes.Quad(), Size = 4 });
+            // The quad lies in z = 0, the camera straight in front at distance 0.5 / tan(15°): −view z is that distance everywhere.
+            double distance = 0.5 / Math.Tan(15 * Math.PI / 180);
+            for (int pixel = 0; pixel < 16; pixel++) Assert.That(image.Pixels[pixel * 4], Is.EqualTo(distance).Within(1e-4), $"pixel {pixel}");
+        }
     }
 }
