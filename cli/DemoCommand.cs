@@ -3,15 +3,15 @@ using System.CommandLine;
 using System.IO;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Evolution;
-using Polimi.ShaderEvo.Core.Genome;
-using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Preview;
 using Polimi.ShaderEvo.Core.Session;
 
 namespace Polimi.ShaderEvo.Cli
 {
     /// <summary>
     /// <c>shaderevo demo [--out DIR]</c>: a short scripted session from the package's sample seed, with
-    /// a simulated user who rates every offspring by a fixed rule (see <see cref="Rate"/>).
+    /// a simulated user who rates every offspring by what its preview shows (see <see cref="Rate"/>),
+    /// ending with a contact sheet of the population.
     /// </summary>
     internal static class DemoCommand
     {
@@ -38,9 +38,10 @@ namespace Polimi.ShaderEvo.Cli
             var settings = new EvolutionSettings { PopulationSize = 8, RngSeed = 2026 };
             var session = EvolutionSession.Create(sessionFolder, settings, new[] { SampleSeed });
             Console.WriteLine($"demo: a session of {settings.PopulationSize} from {Path.GetFileName(SampleSeed)}, {Steps} steps, a simulated user rating every offspring");
-            Console.WriteLine("  the rule: thumbs up when an offspring has more nodes than its first parent, down when it has fewer,");
-            Console.WriteLine("  and one more up when something drives its Emission; the user picks the two best parents at steps 4 and 8,");
-            Console.WriteLine("  saves the best member after step 6, and undoes step 10 once.");
+            Console.WriteLine("  the rule, on each offspring's preview: thumbs up when its lightness varies more than its first parent's");
+            Console.WriteLine($"  (CIELAB L* spread, by more than {ContrastMargin}), down when it varies less, and one more up when it is colourful");
+            Console.WriteLine($"  (mean chroma over {Colourful}); the user picks the two best parents at steps 4 and 8, saves the best member");
+            Console.WriteLine("  after step 6, and undoes step 10 once.");
             bool undone = false;
             for (int step = 1; step <= Steps; step++)
             {
@@ -67,26 +68,25 @@ namespace Polimi.ShaderEvo.Cli
             Console.WriteLine();
             Console.WriteLine($"session: {session.Folder}");
             Console.WriteLine($"elites:  {Path.GetFullPath(elites)}");
+            Console.WriteLine($"sheet:   {SheetCommand.Write(session.Folder, 128)}");
             Console.WriteLine($"next:    dotnet run --project cli -- lineage \"{session.Folder}\" {session.Members.Max(m => m.Id)}");
             return 0;
         }
 
-        /// <summary>The simulated user's rule, applied to a new offspring; returns what it gave.</summary>
+        /// <summary>The simulated user's rule, applied to a new offspring's preview; returns what it gave.</summary>
         private static string Rate(EvolutionSession session, int id)
         {
             var child = session.Member(id);
             // Parents are never removed by the step that used them, so the first parent is still a member.
-            int nodes = Nodes(child.Document!);
-            int parentNodes = Nodes(session.Member(child.Parents[0]).Document!);
+            var image = Preview(child);
+            double contrast = ImageMetrics.Contrast(image), parentContrast = ImageMetrics.Contrast(Preview(session.Member(child.Parents[0])));
             string given = "";
-            if (nodes != parentNodes)
+            if (Math.Abs(contrast - parentContrast) > ContrastMargin)
             {
-                session.Rate(id, nodes > parentNodes ? Vote.Up : Vote.Down);
-                given = nodes > parentNodes ? "up" : "down";
+                session.Rate(id, contrast > parentContrast ? Vote.Up : Vote.Down);
+                given = contrast > parentContrast ? "up" : "down";
             }
-            var genome = new GenomeView(child.Document!);
-            var emission = genome.Block("SurfaceDescription.Emission");
-            if (emission != null && genome.Subtree(emission).Count > 0)
+            if (ImageMetrics.Colourfulness(image) > Colourful)
             {
                 session.Rate(id, Vote.Up);
                 given += given.Length > 0 ? "+up" : "up";
@@ -94,7 +94,13 @@ namespace Polimi.ShaderEvo.Cli
             return given.Length == 0 ? "(no vote)" : $"({given})";
         }
 
-        private static int Nodes(GraphDocument document) => document.Nodes.Count(n => n.Kind != NodeKind.Block);
+        /// <summary>Lightness spread (L*) an offspring must gain or lose over its parent for a vote.</summary>
+        private const double ContrastMargin = 1.0;
+
+        /// <summary>Mean chroma above which a preview counts as colourful.</summary>
+        private const double Colourful = 30.0;
+
+        private static PreviewImage Preview(Individual individual) => new PreviewRenderer(individual.Document!).Render(new PreviewSettings { Size = 64 });
 
         private static string FreeFolder(string name)
         {

@@ -23,6 +23,7 @@ namespace Polimi.ShaderEvo.Cli
             root.Subcommands.Add(UndoCommand.Create());
             root.Subcommands.Add(LineageCommand.Create());
             root.Subcommands.Add(RenderCommand.Create());
+            root.Subcommands.Add(SheetCommand.Create());
             root.Subcommands.Add(DemoCommand.Create());
             return root.Parse(args).Invoke();
         }

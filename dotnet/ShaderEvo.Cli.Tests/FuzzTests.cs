@@ -57,6 +57,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
                 Expect(context, "info", file);
                 Expect(context, "mutate", file, "--count", "1", "--mutations", "1", "--out", Path.Combine(where, "mutate"));
                 Expect(context, "cross", file, source, "--out", Path.Combine(where, "cross"));
+                Expect(context, "render", file, "-o", Path.Combine(where, "preview.png"), "--size", "8");
                 string session = Path.Combine(where, "session");
                 if (Expect(context, "init", session, "--seed", file, "--population", "4") == 0)
                 {
@@ -72,12 +73,14 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(breeds, Is.GreaterThan(Files / 10), "many altered files are still valid seeds, so init and breed run on them too");
         }
 
-        /// <summary>Runs a command; it must exit 0, or 1 with exactly one <c>error:</c> line on standard error.</summary>
+        /// <summary>Runs a command; it must exit 0 (with nothing or only <c>warning:</c> lines on standard error), or 1 with exactly one <c>error:</c> line.</summary>
         private static int Expect(string context, params string[] args)
         {
             var (exit, _, error) = CliRunner.Run(args);
             string message = error.TrimEnd('\n', '\r');
             if (exit == 0 && message.Length == 0) return 0;
+            // A preview may warn about what it could not evaluate, one "warning:" line each, and still succeed.
+            if (exit == 0 && message.Split('\n').All(line => line.StartsWith("warning: ", StringComparison.Ordinal))) return 0;
             Assert.That(exit, Is.EqualTo(1), $"{context}: shaderevo {string.Join(" ", args)} exited {exit}: {error}");
             if (message.Length > 0)
             {

@@ -141,6 +141,10 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(session.Step, Is.EqualTo(12));
             Assert.That(session.Members.Count, Is.EqualTo(8));
             Assert.That(Directory.GetFiles(Path.Combine(output, "Assets", "ShaderEvo Elites")).Length, Is.EqualTo(1));
+            string sheet = Path.Combine(output, "session", "index.html");
+            Assert.That(text, Does.Contain("sheet:   " + sheet), "the demo ends with the contact sheet");
+            Assert.That(System.Text.RegularExpressions.Regex.Matches(File.ReadAllText(sheet), "<img alt=\"preview of #").Count, Is.EqualTo(8), "its grid shows the population's previews");
+            Assert.That(text, Does.Contain("(up").Or.Contain("(down"), "the simulated user votes on what the previews show");
             Assert.That(Fails("demo", "--out", output), Does.Contain("already holds files"));
         }
 

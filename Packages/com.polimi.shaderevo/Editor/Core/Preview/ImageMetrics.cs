@@ -75,6 +75,39 @@ namespace Polimi.ShaderEvo.Core.Preview
             return spread[(int)(0.95 * (spread.Count - 1))] < uniformSpread ? "it is one flat colour" : null;
         }
 
+        /// <summary>How much the lightness varies over the object: the standard deviation of CIELAB L* over covered pixels (0 when none).</summary>
+        public static double Contrast(PreviewImage image)
+        {
+            var lab = Lab(image);
+            double sum = 0, squares = 0;
+            int covered = 0;
+            for (int p = 0; p < image.Covered.Length; p++)
+            {
+                if (!image.Covered[p]) continue;
+                covered++;
+                sum += lab[p * 3];
+                squares += lab[p * 3] * lab[p * 3];
+            }
+            if (covered == 0) return 0;
+            double mean = sum / covered;
+            return Math.Sqrt(Math.Max(0, squares / covered - mean * mean));
+        }
+
+        /// <summary>How colourful the object is: the mean CIELAB chroma (√(a*² + b*²)) over covered pixels (0 when none).</summary>
+        public static double Colourfulness(PreviewImage image)
+        {
+            var lab = Lab(image);
+            double sum = 0;
+            int covered = 0;
+            for (int p = 0; p < image.Covered.Length; p++)
+            {
+                if (!image.Covered[p]) continue;
+                covered++;
+                sum += Math.Sqrt(lab[p * 3 + 1] * lab[p * 3 + 1] + lab[p * 3 + 2] * lab[p * 3 + 2]);
+            }
+            return covered == 0 ? 0 : sum / covered;
+        }
+
         /// <summary>sRGB luma (Rec. 709 weights on the encoded values) per pixel, NaN as 0.</summary>
         private static double[] Luma(PreviewImage image)
         {

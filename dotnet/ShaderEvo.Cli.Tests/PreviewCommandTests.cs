@@ -1,0 +1,96 @@
+using System;
+using System.IO;
+using System.Linq;
+using System.Text.RegularExpressions;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Session;
+using Polimi.ShaderEvo.Core.Tests.Support;
+using SkiaSharp;
+
+namespace Polimi.ShaderEvo.Cli.Tests
+{
+    /// <summary><c>shaderevo render</c> and <c>shaderevo sheet</c>, as a user runs them.</summary>
+    [TestFixture]
+    public sealed class PreviewCommandTests
+    {
+        private string folder = "";
+
+        [SetUp]
+        public void MakeFolder()
+        {
+            folder = Path.Combine(Path.GetTempPath(), "shaderevo-preview-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(folder);
+        }
+
+        [TearDown]
+        public void RemoveFolder() => Directory.Delete(folder, true);
+
+        [Test]
+        public void RenderWritesAPngOfTheGraph()
+        {
+            string output = Path.Combine(folder, "seed.png");
+            var (exit, text, error) = CliRunner.Run("render", Corpus.SeedGraph, "-o", output, "--size", "64", "--mesh", "quad");
+            Assert.That(exit, Is.EqualTo(0), error);
+            Assert.That(error, Is.Empty, "the sample seed is made of catalog nodes: no warnings");
+            Assert.That(text.Trim(), Is.EqualTo(output));
+            using var bitmap = SKBitmap.Decode(output);
+            Assert.That(bitmap.Width, Is.EqualTo(64));
+            Assert.That(bitmap.Height, Is.EqualTo(64));
+            var colours = Enumerable.Range(0, 64).SelectMany(y => Enumerable.Range(0, 64).Select(x => bitmap.GetPixel(x, y))).Distinct().Count();
+            Assert.That(colours, Is.GreaterThan(100), "the quad shows the seed's noise");
+        }
+
+        [Test]
+        public void RenderNamesWhatItCannotEvaluateAndRefusesBadOptions()
+        {
+            string seed = Corpus.PathOf("github-alansley-UnityShaderGraphDemos/CustomMatrixFunctions_ShaderGraph_ROT.shadergraph");
+            string output = Path.Combine(folder, "custom.png");
+            var (exit, _, error) = CliRunner.Run("render", seed, "-o", output, "--size", "16");
+            Assert.That(exit, Is.EqualTo(0));
+            Assert.That(error, Does.Contain("warning: ").And.Contain("CustomFunctionNode"));
+            Assert.That(File.Exists(output), Is.True);
+            foreach (var (args, message) in new[]
+            {
+                (new[] { "--size", "15" }, "expected an even number"),
+                (new[] { "--mesh", "teapot" }, "expected sphere, cube, capsule or quad"),
+                (new[] { "--threads", "-1" }, "expected 0"),
+            })
+            {
+                var (code, _, text) = CliRunner.Run(new[] { "render", seed, "-o", Path.Combine(folder, "bad.png") }.Concat(args).ToArray());
+                Assert.That(code, Is.EqualTo(1));
+                Assert.That(text, Does.StartWith("error: ").And.Contain(message));
+            }
+            Assert.That(File.Exists(Path.Combine(folder, "bad.png")), Is.False, "no file for a refused command");
+            var (missing, _, why) = CliRunner.Run("render", Path.Combine(folder, "none.shadergraph"), "-o", output);
+            Assert.That(missing, Is.EqualTo(1));
+            Assert.That(why, Does.StartWith("error: ").And.Contain("none.shadergraph"));
+        }
+
+        [Test]
+        public void TheSheetShowsEveryMemberWithItsRecord()
+        {
+            string session = Path.Combine(folder, "session");
+            Assert.That(CliRunner.Run("init", session, "--seed", Corpus.SeedGraph, "--population", "6").Exit, Is.EqualTo(0));
+            Assert.That(CliRunner.Run("breed", session).Exit, Is.EqualTo(0));
+            Assert.That(CliRunner.Run("rate", session, "7", "up").Exit, Is.EqualTo(0));
+            var (exit, text, error) = CliRunner.Run("sheet", session, "--size", "32");
+            Assert.That(exit, Is.EqualTo(0), error);
+            string page = Path.Combine(session, "index.html");
+            Assert.That(text.Trim(), Is.EqualTo(Path.GetFullPath(page)));
+            string html = File.ReadAllText(page);
+            var opened = EvolutionSession.Open(session);
+            foreach (var member in opened.Members)
+            {
+                Assert.That(html, Does.Contain($"<figure id=\"i{member.Id}\">"));
+                Assert.That(html, Does.Contain($"<b>#{member.Id}</b> score {member.Score}"));
+            }
+            var images = Regex.Matches(html, "src=\"data:image/png;base64,([A-Za-z0-9+/=]+)\"");
+            Assert.That(images.Count, Is.EqualTo(opened.Members.Count));
+            using var tile = SKBitmap.Decode(Convert.FromBase64String(images[0].Groups[1].Value));
+            Assert.That(tile.Width, Is.EqualTo(32), "each tile is a PNG of the size asked");
+            Assert.That(html, Does.Contain("<a href=\"#i"), "parents in the population link to their tiles");
+            Assert.That(html, Does.Contain("<summary>lineage</summary>"));
+            Assert.That(error, Does.Contain("rendering previews: 6/6"), "progress goes to the error stream");
+        }
+    }
+}
