@@ -14,20 +14,21 @@ namespace Polimi.ShaderEvo.Cli
         {
             var file = new Argument<string>("FILE") { Description = "A .shadergraph file (legacy graphs are upgraded in memory)" };
             var output = new Option<string>("--out", "-o") { Description = "The PNG to write", Required = true };
-            var mesh = new Option<string>("--mesh") { Description = "sphere, cube, capsule or quad (the quad fills the image, UV 0,0 at the bottom left)", DefaultValueFactory = _ => "sphere" };
+            var mesh = new Option<string>("--mesh") { Description = "sphere, cube, capsule, quad (fills the image, UV 0,0 at the bottom left) or a PATH.obj", DefaultValueFactory = _ => "sphere" };
+            var scene = new Option<string>("--scene") { Description = "default, cornell (Cornell box), darkroom (a light circling the object, by --time) or checker (checkerboard floor)", DefaultValueFactory = _ => "default" };
             var size = new Option<int>("--size") { Description = "Width and height in pixels (even)", DefaultValueFactory = _ => 128 };
             var time = new Option<float>("--time") { Description = "Seconds, for the Time node", DefaultValueFactory = _ => 0f };
             var threads = new Option<int>("--threads") { Description = "Threads to shade with (0: every core; the image is the same)", DefaultValueFactory = _ => 0 };
             var command = new Command("render", "Render a graph's preview without Unity: vertex blocks per vertex, fragment blocks per pixel, URP-like lighting.")
             {
-                file, output, mesh, size, time, threads,
+                file, output, mesh, scene, size, time, threads,
             };
             command.SetAction(result => SessionOptions.Guard(() => Run(result.GetValue(file)!, result.GetValue(output)!, result.GetValue(mesh)!,
-                result.GetValue(size), result.GetValue(time), result.GetValue(threads))));
+                result.GetValue(scene)!, result.GetValue(size), result.GetValue(time), result.GetValue(threads))));
             return command;
         }
 
-        private static int Run(string path, string output, string meshName, int size, float time, int threads)
+        private static int Run(string path, string output, string meshName, string sceneName, int size, float time, int threads)
         {
             if (size < 2 || size > 4096 || size % 2 != 0) throw new ArgumentException($"--size {size}: expected an even number of pixels from 2 to 4096");
             if (threads < 0) throw new ArgumentException($"--threads {threads}: expected 0 (every core) or more");
@@ -37,11 +38,13 @@ namespace Polimi.ShaderEvo.Cli
                 "cube" => Meshes.Cube(),
                 "capsule" => Meshes.Capsule(),
                 "quad" => Meshes.Quad(),
-                _ => throw new ArgumentException($"--mesh {meshName}: expected sphere, cube, capsule or quad"),
+                _ when meshName.EndsWith(".obj", StringComparison.OrdinalIgnoreCase) => ObjMeshReader.Read(meshName),
+                _ => throw new ArgumentException($"--mesh {meshName}: expected sphere, cube, capsule, quad or a PATH.obj"),
             };
+            var scene = PreviewScene.Named(sceneName) ?? throw new ArgumentException($"--scene {sceneName}: expected default, cornell, darkroom or checker");
             var resources = new ProjectResources(path, ImageFiles.Decode);
             var renderer = new PreviewRenderer(LegacyUpgrader.LoadMultiJson(path), resources);
-            var image = renderer.Render(new PreviewSettings { Mesh = mesh, Size = size, Time = time, Threads = threads });
+            var image = renderer.Render(new PreviewSettings { Mesh = mesh, Scene = scene, Size = size, Time = time, Threads = threads });
             foreach (var warning in renderer.Warnings.Concat(resources.Problems)) Console.Error.WriteLine($"warning: {path}: {warning}");
             AtomicFile.WriteAllBytes(output, ImageFiles.Png(image));
             Console.WriteLine(output);

@@ -97,9 +97,10 @@ namespace Polimi.ShaderEvo.Cli
             {
                 Console.Error.WriteLine("error: " + e.Message);
             }
-            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is ArgumentException || e is NotSupportedException)
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is ArgumentException || e is NotSupportedException || e is InvalidDataException)
             {
-                // The last two are what the file system says of a path it cannot take (empty, bad characters).
+                // ArgumentException and NotSupportedException are what the file system says of a path it cannot take
+                // (empty, bad characters); InvalidDataException is a mesh file's located error.
                 Console.Error.WriteLine("error: " + e.Message);
             }
             return 1;

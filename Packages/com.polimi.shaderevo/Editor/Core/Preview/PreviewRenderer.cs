@@ -60,7 +60,8 @@ namespace Polimi.ShaderEvo.Core.Preview
             if (settings.Size < 2 || settings.Size > 4096 || settings.Size % 2 != 0) throw new ArgumentOutOfRangeException(nameof(settings), "the size must be an even number from 2 to 4096");
             int size = settings.Size;
             var mesh = settings.Mesh;
-            var camera = CameraFor(mesh);
+            var scene = settings.Scene;
+            var (camera, radius) = CameraFor(mesh);
             var uniforms = new PreviewUniforms
             {
                 Time = settings.Time,
@@ -70,9 +71,18 @@ namespace Polimi.ShaderEvo.Core.Preview
                 ScreenSize = new Vector2(size, size),
                 NearFar = new Vector2(camera.Near, camera.Far),
                 FieldOfView = camera.FieldOfView,
+                Background = scene.Background,
+                Ambient = scene.Ambient,
+                LightColor = scene.LightColor,
+                LightScale = radius,
             };
-            var vertices = RunVertexStage(mesh, camera, uniforms);
-            var raster = Rasterize(mesh, vertices, size);
+            if (scene.PointLight)
+            {
+                var light = scene.LightPosition(settings.Time) * radius;
+                uniforms.LightPosition = light;
+                uniforms.LightDirection = light.LengthSquared() > 0 ? Vector3.Normalize(light) : Vector3.UnitY;
+            }
+            else uniforms.LightDirection = scene.LightDirection;
             var image = new PreviewImage(size, size);
             for (int i = 0; i < size * size; i++)
             {
@@ -81,6 +91,10 @@ namespace Polimi.ShaderEvo.Core.Preview
                 image.Pixels[i * 4 + 2] = uniforms.Background.Z;
                 image.Pixels[i * 4 + 3] = 1;
             }
+            var depth = Enumerable.Repeat(float.PositiveInfinity, size * size).ToArray();
+            DrawSurroundings(scene, radius, camera, uniforms, size, depth, image);
+            var vertices = RunVertexStage(mesh, camera, uniforms);
+            var raster = Rasterize(mesh, vertices, size, depth);
             var items = WorkItems(raster, size);
             int batches = (items.Count + QuadsPerBatch - 1) / QuadsPerBatch;
             var options = new ParallelOptions { MaxDegreeOfParallelism = settings.Threads > 0 ? settings.Threads : Environment.ProcessorCount };
@@ -92,7 +106,8 @@ namespace Polimi.ShaderEvo.Core.Preview
             return image;
         }
 
-        private static PreviewCamera CameraFor(PreviewMesh mesh)
+        /// <summary>The camera framing <paramref name="mesh"/>, and the mesh's bounding radius (the scene's unit).</summary>
+        private static (PreviewCamera Camera, float Radius) CameraFor(PreviewMesh mesh)
         {
             const float fieldOfView = 30;
             float radius = 0;
@@ -101,8 +116,73 @@ namespace Polimi.ShaderEvo.Core.Preview
             float half = (float)(fieldOfView * Math.PI / 360);
             float distance = mesh.FillsView ? radius / (float)Math.Tan(half) : radius / (float)Math.Sin(half) * 1.1f;
             var direction = Vector3.Normalize(mesh.CameraDirection);
-            return new PreviewCamera(direction * distance, Vector3.Zero, fieldOfView, 1);
+            return (new PreviewCamera(direction * distance, Vector3.Zero, fieldOfView, 1), radius);
         }
+
+        /// <summary>
+        /// Draws the scene's surfaces (scaled by the object's <paramref name="radius"/>) with their diffuse
+        /// material into <paramref name="image"/>, filling <paramref name="depth"/> so the object is drawn in front of or behind them.
+        /// </summary>
+        private static void DrawSurroundings(PreviewScene scene, float radius, PreviewCamera camera, PreviewUniforms uniforms, int size, float[] depth, PreviewImage image)
+        {
+            foreach (var surface in scene.Surfaces)
+            {
+                var world = surface.Corners.Select(c => c * radius).ToArray();
+                var clip = world.Select(w => camera.ToClip(camera.ToView(w))).ToArray();
+                for (int t = 0; t + 2 < surface.Triangles.Count; t += 3)
+                {
+                    int i0 = surface.Triangles[t], i1 = surface.Triangles[t + 1], i2 = surface.Triangles[t + 2];
+                    DrawTriangle(clip[i0], clip[i1], clip[i2], size, depth, 0, (pixel, b0, b1, b2, _) =>
+                    {
+                        var position = world[i0] * b0 + world[i1] * b1 + world[i2] * b2;
+                        var colour = SurfaceShading.Diffuse(position, surface.Albedo(position / radius), surface.Normal, uniforms);
+                        image.Pixels[pixel * 4] = colour.X;
+                        image.Pixels[pixel * 4 + 1] = colour.Y;
+                        image.Pixels[pixel * 4 + 2] = colour.Z;
+                    });
+                }
+            }
+        }
+
+        private delegate void PixelHit(int pixel, float b0, float b1, float b2, bool front);
+
+        /// <summary>
+        /// Rasterizes one triangle given in clip space: every pixel centre inside it and nearer than
+        /// <paramref name="depth"/> (clip w) gets <paramref name="hit"/> with perspective-correct barycentrics.
+        /// Faces are culled as <paramref name="faces"/> says (0 both, 1 back only, 2 front only). Ties keep what was drawn first.
+        /// </summary>
+        private static void DrawTriangle(Vector4 c0, Vector4 c1, Vector4 c2, int size, float[] depth, int faces, PixelHit hit)
+        {
+            // No clipping: a triangle reaching behind the near plane is skipped (preview meshes sit well in front).
+            if (c0.W < 0.3f || c1.W < 0.3f || c2.W < 0.3f) return;
+            var p0 = ScreenOf(c0, size);
+            var p1 = ScreenOf(c1, size);
+            var p2 = ScreenOf(c2, size);
+            float area = Edge(p0, p1, p2);
+            if (area == 0 || float.IsNaN(area)) return;
+            // The screen's y points down, so a front face (outward normal towards the camera) winds clockwise on screen: area > 0.
+            bool isFront = area > 0;
+            if ((faces == 2 && !isFront) || (faces == 1 && isFront)) return;
+            int minX = Math.Max(0, (int)Math.Floor(Math.Min(p0.X, Math.Min(p1.X, p2.X)))), maxX = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.X, Math.Max(p1.X, p2.X))));
+            int minY = Math.Max(0, (int)Math.Floor(Math.Min(p0.Y, Math.Min(p1.Y, p2.Y)))), maxY = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.Y, Math.Max(p1.Y, p2.Y))));
+            for (int y = minY; y <= maxY; y++)
+                for (int x = minX; x <= maxX; x++)
+                {
+                    var p = new Vector2(x + 0.5f, y + 0.5f);
+                    float w0 = Edge(p1, p2, p) / area, w1 = Edge(p2, p0, p) / area, w2 = Edge(p0, p1, p) / area;
+                    if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+                    // Nearest by clip w, interpolated as 1/w is: linearly in screen space.
+                    float s0 = w0 / c0.W, s1 = w1 / c1.W, s2 = w2 / c2.W, sum = s0 + s1 + s2;
+                    float w = 1 / sum;
+                    int pixel = y * size + x;
+                    if (w >= depth[pixel]) continue;
+                    depth[pixel] = w;
+                    hit(pixel, s0 / sum, s1 / sum, s2 / sum, isFront);
+                }
+        }
+
+        private static Vector2 ScreenOf(Vector4 clip, int size) =>
+            clip.W > 0 ? new Vector2((clip.X / clip.W * 0.5f + 0.5f) * size, (0.5f - clip.Y / clip.W * 0.5f) * size) : new Vector2(float.NaN);
 
         /// <summary>Per vertex after the vertex blocks: object-space position, normal, tangent, and clip position.</summary>
         private sealed class VertexData
@@ -163,47 +243,21 @@ namespace Polimi.ShaderEvo.Core.Preview
             public Vector2[] Screen = Array.Empty<Vector2>();
         }
 
-        private Raster Rasterize(PreviewMesh mesh, VertexData vertices, int size)
+        private Raster Rasterize(PreviewMesh mesh, VertexData vertices, int size, float[] depth)
         {
             var triangle = Enumerable.Repeat(-1, size * size).ToArray();
             var front = new bool[size * size];
-            var depth = Enumerable.Repeat(float.PositiveInfinity, size * size).ToArray();
-            var points = vertices.Clip.Select(c => c.W > 0 ? new Vector2((c.X / c.W * 0.5f + 0.5f) * size, (0.5f - c.Y / c.W * 0.5f) * size) : new Vector2(float.NaN)).ToArray();
             var indices = mesh.Indices;
             for (int t = 0; t < indices.Count / 3; t++)
             {
-                int i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
-                var c0 = vertices.Clip[i0];
-                var c1 = vertices.Clip[i1];
-                var c2 = vertices.Clip[i2];
-                // No clipping: a triangle reaching behind the near plane is skipped (preview meshes sit well in front).
-                if (c0.W < 0.3f || c1.W < 0.3f || c2.W < 0.3f) continue;
-                var p0 = points[i0];
-                var p1 = points[i1];
-                var p2 = points[i2];
-                float area = Edge(p0, p1, p2);
-                if (area == 0 || float.IsNaN(area)) continue;
-                // The screen's y points down, so a front face (outward normal towards the camera) winds clockwise on screen: area > 0.
-                bool isFront = area > 0;
-                if ((renderFace == 2 && !isFront) || (renderFace == 1 && isFront)) continue;
-                int minX = Math.Max(0, (int)Math.Floor(Math.Min(p0.X, Math.Min(p1.X, p2.X)))), maxX = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.X, Math.Max(p1.X, p2.X))));
-                int minY = Math.Max(0, (int)Math.Floor(Math.Min(p0.Y, Math.Min(p1.Y, p2.Y)))), maxY = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.Y, Math.Max(p1.Y, p2.Y))));
-                for (int y = minY; y <= maxY; y++)
-                    for (int x = minX; x <= maxX; x++)
-                    {
-                        var p = new Vector2(x + 0.5f, y + 0.5f);
-                        float w0 = Edge(p1, p2, p) / area, w1 = Edge(p2, p0, p) / area, w2 = Edge(p0, p1, p) / area;
-                        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-                        // Nearest by clip w, interpolated as 1/w is: linearly in screen space.
-                        float w = 1 / (w0 / c0.W + w1 / c1.W + w2 / c2.W);
-                        int pixel = y * size + x;
-                        if (w >= depth[pixel]) continue;
-                        depth[pixel] = w;
-                        triangle[pixel] = t;
-                        front[pixel] = isFront;
-                    }
+                int id = t;
+                DrawTriangle(vertices.Clip[indices[3 * t]], vertices.Clip[indices[3 * t + 1]], vertices.Clip[indices[3 * t + 2]], size, depth, renderFace, (pixel, _, _, _, isFront) =>
+                {
+                    triangle[pixel] = id;
+                    front[pixel] = isFront;
+                });
             }
-            return new Raster { Triangle = triangle, Front = front, Screen = points };
+            return new Raster { Triangle = triangle, Front = front, Screen = vertices.Clip.Select(c => ScreenOf(c, size)).ToArray() };
         }
 
         private static float Edge(Vector2 a, Vector2 b, Vector2 p) => (b.X - a.X) * (p.Y - a.Y) - (b.Y - a.Y) * (p.X - a.X);
@@ -297,7 +351,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                 var position = ReadVarying(batch, Varying.WorldPosition, lane);
                 var view = Vector3.Normalize(camera.Eye - position);
                 Vector3? specular = specularWorkflow ? Value(batch, "Specular", lane, new Vector3(0.5f)) : (Vector3?)null;
-                color = SurfaceShading.Lit(baseColor, normal, view, Scalar(batch, "Metallic", lane, 0), specular, Scalar(batch, "Smoothness", lane, 0.5f),
+                color = SurfaceShading.Lit(position, baseColor, normal, view, Scalar(batch, "Metallic", lane, 0), specular, Scalar(batch, "Smoothness", lane, 0.5f),
                     Scalar(batch, "Occlusion", lane, 1), emission, batch.Uniforms);
             }
             else color = baseColor + emission;

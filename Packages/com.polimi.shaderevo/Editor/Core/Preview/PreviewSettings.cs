@@ -1,11 +1,14 @@
 #nullable enable
 namespace Polimi.ShaderEvo.Core.Preview
 {
-    /// <summary>How to render a preview: the mesh, the image size, the time, the threads.</summary>
+    /// <summary>How to render a preview: the mesh, the scene, the image size, the time, the threads.</summary>
     public sealed class PreviewSettings
     {
         /// <summary>The mesh (the sphere by default).</summary>
         public PreviewMesh Mesh { get; set; } = Meshes.Sphere();
+
+        /// <summary>The scene around the object (the default material-preview lighting by default).</summary>
+        public PreviewScene Scene { get; set; } = PreviewScene.Default;
 
         /// <summary>Width and height in pixels (an even number: pixels are shaded in 2x2 quads).</summary>
         public int Size { get; set; } = 128;

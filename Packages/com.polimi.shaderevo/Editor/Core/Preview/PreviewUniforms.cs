@@ -21,8 +21,14 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>View to clip space (the projection), in the same row-vector convention: clip = (view, 1) × M.</summary>
         public Matrix4x4 ViewToClip { get; set; } = Matrix4x4.Identity;
 
-        /// <summary>The direction the main light travels from (unit length, world space): Main Light Direction gives its opposite.</summary>
+        /// <summary>The direction the main light comes from (unit length, world space; towards a point light from the object's centre): Main Light Direction gives its opposite.</summary>
         public Vector3 LightDirection { get; set; } = Vector3.Normalize(new Vector3(-0.4f, 0.7f, -0.6f));
+
+        /// <summary>Where the main light is when it is a point light (world space), or null for a directional light.</summary>
+        public Vector3? LightPosition { get; set; }
+
+        /// <summary>The length a point light's fall-off is measured in (the object's bounding radius): it fades as 1 / (1 + (d / this)²).</summary>
+        public float LightScale { get; set; } = 0.5f;
 
         /// <summary>The main light's colour times its intensity, linear.</summary>
         public Vector3 LightColor { get; set; } = Vector3.One;

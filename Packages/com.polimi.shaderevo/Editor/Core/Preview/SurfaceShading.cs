@@ -7,15 +7,15 @@ namespace Polimi.ShaderEvo.Core.Preview
     /// <summary>
     /// The colour of a surface point from its fragment blocks: unlit graphs show Base Color (plus
     /// Emission); lit graphs are shaded as URP Lit shades them (its BRDF: GGX-like specular with URP's
-    /// approximations, Lambert diffuse, metallic or specular workflow), under one directional light
-    /// and a flat ambient environment for both diffuse and reflections.
+    /// approximations, Lambert diffuse, metallic or specular workflow), under the scene's one light
+    /// (directional or point) and a flat ambient environment for both diffuse and reflections.
     /// </summary>
     internal static class SurfaceShading
     {
         private const float DielectricSpecular = 0.04f;
 
-        /// <summary>The lit colour (linear RGB) of a surface with the given inputs, seen along <paramref name="view"/> (unit, towards the camera).</summary>
-        public static Vector3 Lit(Vector3 albedo, Vector3 normal, Vector3 view, float metallic, Vector3? specularColor, float smoothness,
+        /// <summary>The lit colour (linear RGB) of a surface at <paramref name="position"/> with the given inputs, seen along <paramref name="view"/> (unit, towards the camera).</summary>
+        public static Vector3 Lit(Vector3 position, Vector3 albedo, Vector3 normal, Vector3 view, float metallic, Vector3? specularColor, float smoothness,
             float occlusion, Vector3 emission, PreviewUniforms uniforms)
         {
             smoothness = Clamp01(smoothness);
@@ -48,7 +48,7 @@ namespace Polimi.ShaderEvo.Core.Preview
             var color = (diffuse + environment) * uniforms.Ambient * occlusion;
 
             // Direct: the main light.
-            var light = uniforms.LightDirection;
+            var (light, radiance) = Light(position, uniforms);
             float noL = Clamp01(Vector3.Dot(normal, light));
             if (noL > 0)
             {
@@ -56,9 +56,25 @@ namespace Polimi.ShaderEvo.Core.Preview
                 float noH = Clamp01(Vector3.Dot(normal, half)), loH = Clamp01(Vector3.Dot(light, half));
                 float d = noH * noH * (roughness2 - 1) + 1.00001f;
                 float specularTerm = roughness2 / (d * d * Math.Max(0.1f, loH * loH) * (roughness * 4 + 2));
-                color += (diffuse + specular * specularTerm) * uniforms.LightColor * noL;
+                color += (diffuse + specular * specularTerm) * radiance * noL;
             }
             return color + emission;
+        }
+
+        /// <summary>A plain diffuse surface (the scene's walls and floors): albedo × (ambient + light · N·L).</summary>
+        public static Vector3 Diffuse(Vector3 position, Vector3 albedo, Vector3 normal, PreviewUniforms uniforms)
+        {
+            var (light, radiance) = Light(position, uniforms);
+            return albedo * (uniforms.Ambient + radiance * Clamp01(Vector3.Dot(normal, light)));
+        }
+
+        /// <summary>The direction towards the main light from <paramref name="position"/> and the light arriving there.</summary>
+        private static (Vector3 Direction, Vector3 Radiance) Light(Vector3 position, PreviewUniforms uniforms)
+        {
+            if (!(uniforms.LightPosition is Vector3 at)) return (uniforms.LightDirection, uniforms.LightColor);
+            var towards = at - position;
+            float distance = towards.Length() / uniforms.LightScale;
+            return (distance > 0 ? Vector3.Normalize(towards) : uniforms.LightDirection, uniforms.LightColor / (1 + distance * distance));
         }
 
         private static float Clamp01(float x) => float.IsNaN(x) ? 0 : x < 0 ? 0 : x > 1 ? 1 : x;
