@@ -12,14 +12,18 @@ namespace Polimi.ShaderEvo.Core.Preview
     /// </summary>
     internal sealed class Batch
     {
-        public Batch(int lanes, int[] sizes, PreviewUniforms uniforms)
+        public Batch(PreviewProgram program, int lanes, int[] sizes, PreviewUniforms uniforms)
         {
+            Program = program;
             if (lanes <= 0 || lanes % 4 != 0) throw new ArgumentOutOfRangeException(nameof(lanes), "lanes come in quads of four");
             Lanes = lanes;
             Registers = new float[sizes.Length][];
             for (int i = 0; i < sizes.Length; i++) Registers[i] = new float[sizes[i] * lanes];
             Uniforms = uniforms;
         }
+
+        /// <summary>The program these registers belong to.</summary>
+        public PreviewProgram Program { get; }
 
         /// <summary>Lanes per run: a multiple of four.</summary>
         public int Lanes { get; }

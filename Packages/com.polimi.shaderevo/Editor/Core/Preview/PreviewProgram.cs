@@ -44,7 +44,7 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>Registers for <paramref name="lanes"/> lanes, constants filled.</summary>
         public Batch CreateBatch(int lanes, PreviewUniforms uniforms)
         {
-            var batch = new Batch(lanes, sizes, uniforms);
+            var batch = new Batch(this, lanes, sizes, uniforms);
             foreach (var (register, values) in constants)
             {
                 var data = batch[register];

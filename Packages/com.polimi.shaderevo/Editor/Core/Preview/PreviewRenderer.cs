@@ -20,6 +20,8 @@ namespace Polimi.ShaderEvo.Core.Preview
         private const int QuadsPerBatch = 64;
         private readonly PreviewProgram vertex;
         private readonly PreviewProgram fragment;
+        private readonly GraphDocument document;
+        private readonly PreviewResources? resources;
         private readonly bool lit;
         private readonly bool specularWorkflow;
         private readonly bool transparent;
@@ -34,8 +36,9 @@ namespace Polimi.ShaderEvo.Core.Preview
             var blocks = document.OutputBlocks;
             vertex = ProgramCompiler.Compile(document, ShaderStage.Vertex, blocks.Where(b => b.Stage == ShaderStage.Vertex).Select(b => (b.ShortName, b.Slot)), resources);
             lit = document.Shading == ShadingModel.Lit;
-            fragment = ProgramCompiler.Compile(document, ShaderStage.Fragment, blocks.Where(b => b.Stage == ShaderStage.Fragment).Select(b => (b.ShortName, b.Slot)), resources,
-                lit ? new[] { Varying.WorldPosition, Varying.WorldNormal, Varying.WorldTangent, Varying.WorldBitangent } : null);
+            this.document = document;
+            this.resources = resources;
+            fragment = CompileFragment();
             var target = document.Targets.FirstOrDefault(t => t.SubTarget != null) ?? document.Targets.FirstOrDefault();
             if (target != null)
             {
@@ -49,6 +52,16 @@ namespace Polimi.ShaderEvo.Core.Preview
             else renderFace = 2;
             Warnings = vertex.Warnings.Concat(fragment.Warnings).Distinct().ToList();
         }
+
+        /// <summary>
+        /// When set, every quad reads the graph again (compiles it for one quad) instead of running the
+        /// program compiled once: the straightforward interpretation the benchmarks compare against. Same pixels.
+        /// </summary>
+        internal bool Interpreted { get; set; }
+
+        private PreviewProgram CompileFragment() =>
+            ProgramCompiler.Compile(document, ShaderStage.Fragment, document.OutputBlocks.Where(b => b.Stage == ShaderStage.Fragment).Select(b => (b.ShortName, b.Slot)), resources,
+                lit ? new[] { Varying.WorldPosition, Varying.WorldNormal, Varying.WorldTangent, Varying.WorldBitangent } : null);
 
         /// <summary>What the preview could not evaluate exactly (one line per node); empty for graphs of catalog nodes.</summary>
         public IReadOnlyList<string> Warnings { get; }
@@ -96,8 +109,14 @@ namespace Polimi.ShaderEvo.Core.Preview
             var vertices = RunVertexStage(mesh, camera, uniforms);
             var raster = Rasterize(mesh, vertices, size, depth);
             var items = WorkItems(raster, size);
-            int batches = (items.Count + QuadsPerBatch - 1) / QuadsPerBatch;
             var options = new ParallelOptions { MaxDegreeOfParallelism = settings.Threads > 0 ? settings.Threads : Environment.ProcessorCount };
+            if (Interpreted)
+            {
+                // The baseline the compiled program is measured against: the graph read again for every quad.
+                Parallel.For(0, items.Count, options, index => ShadeBatch(CompileFragment().CreateBatch(4, uniforms), items, index, mesh, vertices, raster, camera, image));
+                return image;
+            }
+            int batches = (items.Count + QuadsPerBatch - 1) / QuadsPerBatch;
             Parallel.For(0, batches, options, () => fragment.CreateBatch(QuadsPerBatch * 4, uniforms), (index, _, batch) =>
             {
                 ShadeBatch(batch, items, index * QuadsPerBatch, mesh, vertices, raster, camera, image);
@@ -284,9 +303,9 @@ namespace Polimi.ShaderEvo.Core.Preview
 
         private void ShadeBatch(Batch batch, List<(int Quad, int Triangle)> items, int first, PreviewMesh mesh, VertexData vertices, Raster raster, PreviewCamera camera, PreviewImage image)
         {
-            int size = image.Width, half = size / 2, count = Math.Min(QuadsPerBatch, items.Count - first);
+            int quads = batch.Lanes / 4, size = image.Width, half = size / 2, count = Math.Min(quads, items.Count - first);
             var indices = mesh.Indices;
-            for (int item = 0; item < QuadsPerBatch; item++)
+            for (int item = 0; item < quads; item++)
             {
                 // Lanes past the last item repeat it: their results are never written.
                 var (quad, t) = items[first + Math.Min(item, count - 1)];
@@ -321,10 +340,10 @@ namespace Polimi.ShaderEvo.Core.Preview
                         FrontFace = frontFace ? 1 : 0,
                     };
                     attributes.Tangent = new Vector4(Vector3.Normalize(new Vector3(attributes.Tangent.X, attributes.Tangent.Y, attributes.Tangent.Z)), Math.Sign(vertices.Tangent[i0].W));
-                    Fill(fragment, batch, item * 4 + j, attributes, camera);
+                    Fill(batch.Program, batch, item * 4 + j, attributes, camera);
                 }
             }
-            fragment.Run(batch);
+            batch.Program.Run(batch);
             for (int item = 0; item < count; item++)
             {
                 var (quad, t) = items[first + item];
@@ -377,15 +396,16 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>The shading normal in world space from whichever normal block the graph has (tangent, object or world space).</summary>
         private Vector3 SurfaceNormal(Batch batch, int lane, Vector3 worldNormal)
         {
-            if (fragment.Outputs.ContainsKey("NormalTS"))
+            var outputs = batch.Program.Outputs;
+            if (outputs.ContainsKey("NormalTS"))
             {
                 var n = Value(batch, "NormalTS", lane, Vector3.UnitZ);
                 var tangent = ReadVarying(batch, Varying.WorldTangent, lane);
                 var bitangent = ReadVarying(batch, Varying.WorldBitangent, lane);
                 return SafeNormalize(tangent * n.X + bitangent * n.Y + worldNormal * n.Z, worldNormal);
             }
-            if (fragment.Outputs.ContainsKey("NormalOS")) return SafeNormalize(Value(batch, "NormalOS", lane, worldNormal), worldNormal);
-            if (fragment.Outputs.ContainsKey("NormalWS")) return SafeNormalize(Value(batch, "NormalWS", lane, worldNormal), worldNormal);
+            if (outputs.ContainsKey("NormalOS")) return SafeNormalize(Value(batch, "NormalOS", lane, worldNormal), worldNormal);
+            if (outputs.ContainsKey("NormalWS")) return SafeNormalize(Value(batch, "NormalWS", lane, worldNormal), worldNormal);
             return worldNormal;
         }
 
@@ -397,18 +417,18 @@ namespace Polimi.ShaderEvo.Core.Preview
 
         private Vector3 Value(Batch batch, string block, int lane, Vector3 fallback)
         {
-            if (!fragment.Outputs.TryGetValue(block, out var operand)) return fallback;
+            if (!batch.Program.Outputs.TryGetValue(block, out var operand)) return fallback;
             var d = batch[operand.Register];
             int n = batch.Lanes;
             return operand.Size >= 3 ? new Vector3(d[lane], d[n + lane], d[2 * n + lane]) : new Vector3(d[lane]);
         }
 
         private float Scalar(Batch batch, string block, int lane, float fallback) =>
-            fragment.Outputs.TryGetValue(block, out var operand) ? batch[operand.Register][lane] : fallback;
+            batch.Program.Outputs.TryGetValue(block, out var operand) ? batch[operand.Register][lane] : fallback;
 
         private Vector3 ReadVarying(Batch batch, Varying varying, int lane)
         {
-            int register = fragment.VaryingRegisters[(int)varying];
+            int register = batch.Program.VaryingRegisters[(int)varying];
             if (register < 0) return Vector3.Zero;
             var d = batch[register];
             int n = batch.Lanes;

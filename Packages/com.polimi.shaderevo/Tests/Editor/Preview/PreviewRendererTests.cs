@@ -155,5 +155,15 @@ namespace Polimi.ShaderEvo.Core.Tests.Preview
             double distance = 0.5 / Math.Tan(15 * Math.PI / 180);
             for (int pixel = 0; pixel < 16; pixel++) Assert.That(image.Pixels[pixel * 4], Is.EqualTo(distance).Within(1e-4), $"pixel {pixel}");
         }
+
+        [Test]
+        public void TheInterpretationTheBenchmarkComparesWithGivesTheSamePixels()
+        {
+            var renderer = new PreviewRenderer(LegacyUpgrader.LoadMultiJson(Corpus.SeedGraph));
+            var compiled = renderer.Render(new PreviewSettings { Size = 32 });
+            renderer.Interpreted = true;
+            var interpreted = renderer.Render(new PreviewSettings { Size = 32 });
+            Assert.That(interpreted.Pixels, Is.EqualTo(compiled.Pixels));
+        }
     }
 }
