@@ -52,7 +52,8 @@ namespace Polimi.ShaderEvo.Cli.Tests
             foreach (var (args, message) in new[]
             {
                 (new[] { "--size", "15" }, "expected an even number"),
-                (new[] { "--mesh", "teapot" }, "expected sphere, cube, capsule or quad"),
+                (new[] { "--mesh", "teapot" }, "expected sphere, cube, capsule, quad or a PATH.obj"),
+                (new[] { "--scene", "studio" }, "expected default, cornell, darkroom or checker"),
                 (new[] { "--threads", "-1" }, "expected 0"),
             })
             {
@@ -61,9 +62,26 @@ namespace Polimi.ShaderEvo.Cli.Tests
                 Assert.That(text, Does.StartWith("error: ").And.Contain(message));
             }
             Assert.That(File.Exists(Path.Combine(folder, "bad.png")), Is.False, "no file for a refused command");
+            string obj = Path.Combine(folder, "bad.obj");
+            File.WriteAllText(obj, "v 0 0 0\nv 1 nope 0\n");
+            var (badMesh, _, meshError) = CliRunner.Run("render", seed, "-o", Path.Combine(folder, "bad.png"), "--mesh", obj);
+            Assert.That(badMesh, Is.EqualTo(1));
+            Assert.That(meshError.Trim(), Is.EqualTo($"error: {obj}:2: expected a finite number, found 'nope'"));
             var (missing, _, why) = CliRunner.Run("render", Path.Combine(folder, "none.shadergraph"), "-o", output);
             Assert.That(missing, Is.EqualTo(1));
             Assert.That(why, Does.StartWith("error: ").And.Contain("none.shadergraph"));
+        }
+
+        [Test]
+        public void RenderTakesAnObjMeshAndAScene()
+        {
+            string obj = Path.Combine(folder, "tri.obj");
+            File.WriteAllText(obj, "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 3 2\n");
+            string output = Path.Combine(folder, "tri.png");
+            var (exit, _, error) = CliRunner.Run("render", Corpus.SeedGraph, "-o", output, "--mesh", obj, "--scene", "checker", "--size", "32");
+            Assert.That(exit, Is.EqualTo(0), error);
+            using var bitmap = SKBitmap.Decode(output);
+            Assert.That(bitmap.GetPixel(16, 16), Is.Not.EqualTo(bitmap.GetPixel(1, 1)), "the triangle covers the middle, not the corner");
         }
 
         [Test]

@@ -211,10 +211,10 @@ namespace Polimi.ShaderEvo.Core.Evolution
         private double? Looks(GraphDocument graph, string print, IEnumerable<Individual> others, EvolutionSettings settings, string what, List<string> discarded)
         {
             if (judge == null || !settings.LookCheck) return null;
-            var (problem, nearest) = judge.Judge(graph, print, others, settings);
+            var (problem, wasted, nearest) = judge.Judge(graph, print, others, settings);
             if (problem == null) return null;
             discarded.Add($"{what}: {problem}");
-            return problem.StartsWith("its preview is wasted", StringComparison.Ordinal) ? -1 : nearest;
+            return wasted ? -1 : nearest;
         }
 
         /// <summary>
@@ -227,7 +227,8 @@ namespace Polimi.ShaderEvo.Core.Evolution
             {
                 if (into.Count == wanted) return;
                 if (taken.ContainsKey(candidate.Print)) continue;
-                var operations = candidate.Operations.Concat(new[] { $"kept for want of a better one: the most different of its step's attempts (nearest preview {candidate.Score.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)})" }).ToList();
+                string why = candidate.Score < 0 ? "its preview is wasted" : $"nearest preview at {candidate.Score.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)}";
+                var operations = candidate.Operations.Concat(new[] { $"kept for want of a better one: the most different of its step's attempts ({why})" }).ToList();
                 var individual = new Individual(population.TakeId(), candidate.Document, candidate.Parents, operations, step) { Fingerprint = candidate.Print };
                 taken[candidate.Print] = (step == 0 ? "member " : "sibling ") + individual;
                 into.Add(individual);

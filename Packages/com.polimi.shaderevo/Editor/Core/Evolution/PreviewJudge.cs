@@ -41,13 +41,14 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
         /// <summary>
         /// Why <paramref name="candidate"/> should be bred again (null when it may stay), judged with
-        /// <paramref name="settings"/>' thresholds against <paramref name="others"/>; and its distance to the nearest of them.
+        /// <paramref name="settings"/>' thresholds against <paramref name="others"/>; whether its preview is
+        /// wasted (rather than a look-alike); and its distance to the nearest of them.
         /// </summary>
-        public (string? Problem, double Nearest) Judge(GraphDocument candidate, string print, IEnumerable<Individual> others, EvolutionSettings settings)
+        public (string? Problem, bool Wasted, double Nearest) Judge(GraphDocument candidate, string print, IEnumerable<Individual> others, EvolutionSettings settings)
         {
             var (image, exact) = Rendered(candidate, print);
             double nearest = double.PositiveInfinity;
-            if (!exact) return (null, nearest);
+            if (!exact) return (null, false, nearest);
             Individual? closest = null;
             foreach (var other in others)
             {
@@ -59,10 +60,10 @@ namespace Polimi.ShaderEvo.Core.Evolution
                     closest = other;
                 }
             }
-            if (ImageMetrics.Degenerate(image, settings.FlatSpread) is string wasted) return ($"its preview is wasted: {wasted}", nearest);
+            if (ImageMetrics.Degenerate(image, settings.FlatSpread) is string wasted) return ($"its preview is wasted: {wasted}", true, nearest);
             if (closest != null && nearest < settings.LookAlikeDistance)
-                return ($"its preview looks like {closest}'s (distance {nearest.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)})", nearest);
-            return (null, nearest);
+                return ($"its preview looks like {closest}'s (distance {nearest.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)})", false, nearest);
+            return (null, false, nearest);
         }
     }
 }

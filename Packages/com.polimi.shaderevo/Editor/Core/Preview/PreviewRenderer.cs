@@ -151,7 +151,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                 for (int t = 0; t + 2 < surface.Triangles.Count; t += 3)
                 {
                     int i0 = surface.Triangles[t], i1 = surface.Triangles[t + 1], i2 = surface.Triangles[t + 2];
-                    DrawTriangle(clip[i0], clip[i1], clip[i2], size, depth, 0, (pixel, b0, b1, b2, _) =>
+                    Rasterizer.Triangle(clip[i0], clip[i1], clip[i2], size, depth, 0, (pixel, b0, b1, b2, _) =>
                     {
                         var position = world[i0] * b0 + world[i1] * b1 + world[i2] * b2;
                         var colour = SurfaceShading.Diffuse(position, surface.Albedo(position / radius), surface.Normal, uniforms);
@@ -162,46 +162,6 @@ namespace Polimi.ShaderEvo.Core.Preview
                 }
             }
         }
-
-        private delegate void PixelHit(int pixel, float b0, float b1, float b2, bool front);
-
-        /// <summary>
-        /// Rasterizes one triangle given in clip space: every pixel centre inside it and nearer than
-        /// <paramref name="depth"/> (clip w) gets <paramref name="hit"/> with perspective-correct barycentrics.
-        /// Faces are culled as <paramref name="faces"/> says (0 both, 1 back only, 2 front only). Ties keep what was drawn first.
-        /// </summary>
-        private static void DrawTriangle(Vector4 c0, Vector4 c1, Vector4 c2, int size, float[] depth, int faces, PixelHit hit)
-        {
-            // No clipping: a triangle reaching behind the near plane is skipped (preview meshes sit well in front).
-            if (c0.W < 0.3f || c1.W < 0.3f || c2.W < 0.3f) return;
-            var p0 = ScreenOf(c0, size);
-            var p1 = ScreenOf(c1, size);
-            var p2 = ScreenOf(c2, size);
-            float area = Edge(p0, p1, p2);
-            if (area == 0 || float.IsNaN(area)) return;
-            // The screen's y points down, so a front face (outward normal towards the camera) winds clockwise on screen: area > 0.
-            bool isFront = area > 0;
-            if ((faces == 2 && !isFront) || (faces == 1 && isFront)) return;
-            int minX = Math.Max(0, (int)Math.Floor(Math.Min(p0.X, Math.Min(p1.X, p2.X)))), maxX = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.X, Math.Max(p1.X, p2.X))));
-            int minY = Math.Max(0, (int)Math.Floor(Math.Min(p0.Y, Math.Min(p1.Y, p2.Y)))), maxY = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.Y, Math.Max(p1.Y, p2.Y))));
-            for (int y = minY; y <= maxY; y++)
-                for (int x = minX; x <= maxX; x++)
-                {
-                    var p = new Vector2(x + 0.5f, y + 0.5f);
-                    float w0 = Edge(p1, p2, p) / area, w1 = Edge(p2, p0, p) / area, w2 = Edge(p0, p1, p) / area;
-                    if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-                    // Nearest by clip w, interpolated as 1/w is: linearly in screen space.
-                    float s0 = w0 / c0.W, s1 = w1 / c1.W, s2 = w2 / c2.W, sum = s0 + s1 + s2;
-                    float w = 1 / sum;
-                    int pixel = y * size + x;
-                    if (w >= depth[pixel]) continue;
-                    depth[pixel] = w;
-                    hit(pixel, s0 / sum, s1 / sum, s2 / sum, isFront);
-                }
-        }
-
-        private static Vector2 ScreenOf(Vector4 clip, int size) =>
-            clip.W > 0 ? new Vector2((clip.X / clip.W * 0.5f + 0.5f) * size, (0.5f - clip.Y / clip.W * 0.5f) * size) : new Vector2(float.NaN);
 
         /// <summary>Per vertex after the vertex blocks: object-space position, normal, tangent, and clip position.</summary>
         private sealed class VertexData
@@ -231,7 +191,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                     FrontFace = 1,
                     VertexId = i,
                 };
-                Fill(vertex, batch, i, attributes, camera);
+                LaneAttributes.Fill(vertex, batch, i, attributes, camera);
             }
             vertex.Run(batch);
             var data = new VertexData { Position = new Vector3[count], Normal = new Vector3[count], Tangent = new Vector4[count], Clip = new Vector4[count] };
@@ -270,16 +230,14 @@ namespace Polimi.ShaderEvo.Core.Preview
             for (int t = 0; t < indices.Count / 3; t++)
             {
                 int id = t;
-                DrawTriangle(vertices.Clip[indices[3 * t]], vertices.Clip[indices[3 * t + 1]], vertices.Clip[indices[3 * t + 2]], size, depth, renderFace, (pixel, _, _, _, isFront) =>
+                Rasterizer.Triangle(vertices.Clip[indices[3 * t]], vertices.Clip[indices[3 * t + 1]], vertices.Clip[indices[3 * t + 2]], size, depth, renderFace, (pixel, _, _, _, isFront) =>
                 {
                     triangle[pixel] = id;
                     front[pixel] = isFront;
                 });
             }
-            return new Raster { Triangle = triangle, Front = front, Screen = vertices.Clip.Select(c => ScreenOf(c, size)).ToArray() };
+            return new Raster { Triangle = triangle, Front = front, Screen = vertices.Clip.Select(c => Rasterizer.ScreenOf(c, size)).ToArray() };
         }
-
-        private static float Edge(Vector2 a, Vector2 b, Vector2 p) => (b.X - a.X) * (p.Y - a.Y) - (b.Y - a.Y) * (p.X - a.X);
 
         /// <summary>Every 2x2 quad with each triangle it shows: shaded once per triangle, as a GPU shades quads.</summary>
         private static List<(int Quad, int Triangle)> WorkItems(Raster raster, int size)
@@ -313,13 +271,13 @@ namespace Polimi.ShaderEvo.Core.Preview
                 var p0 = raster.Screen[i0];
                 var p1 = raster.Screen[i1];
                 var p2 = raster.Screen[i2];
-                float area = Edge(p0, p1, p2);
+                float area = Rasterizer.Edge(p0, p1, p2);
                 for (int j = 0; j < 4; j++)
                 {
                     int x = quad % half * 2 + j % 2, y = quad / half * 2 + j / 2;
                     var p = new Vector2(x + 0.5f, y + 0.5f);
                     // Helper lanes outside the triangle extrapolate its attributes, as on a GPU.
-                    float s0 = Edge(p1, p2, p) / area / vertices.Clip[i0].W, s1 = Edge(p2, p0, p) / area / vertices.Clip[i1].W, s2 = Edge(p0, p1, p) / area / vertices.Clip[i2].W;
+                    float s0 = Rasterizer.Edge(p1, p2, p) / area / vertices.Clip[i0].W, s1 = Rasterizer.Edge(p2, p0, p) / area / vertices.Clip[i1].W, s2 = Rasterizer.Edge(p0, p1, p) / area / vertices.Clip[i2].W;
                     float sum = s0 + s1 + s2;
                     float b0 = s0 / sum, b1 = s1 / sum, b2 = s2 / sum;
                     int pixel = y * size + x;
@@ -340,7 +298,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                         FrontFace = frontFace ? 1 : 0,
                     };
                     attributes.Tangent = new Vector4(Vector3.Normalize(new Vector3(attributes.Tangent.X, attributes.Tangent.Y, attributes.Tangent.Z)), Math.Sign(vertices.Tangent[i0].W));
-                    Fill(batch.Program, batch, item * 4 + j, attributes, camera);
+                    LaneAttributes.Fill(batch.Program, batch, item * 4 + j, attributes, camera);
                 }
             }
             batch.Program.Run(batch);
@@ -433,81 +391,6 @@ namespace Polimi.ShaderEvo.Core.Preview
             var d = batch[register];
             int n = batch.Lanes;
             return new Vector3(d[lane], d[n + lane], d[2 * n + lane]);
-        }
-
-        // ---- varyings ----
-
-        /// <summary>What the rasterizer interpolates for one lane (object space; the preview object's transform is the identity).</summary>
-        private struct LaneAttributes
-        {
-            public Vector3 Position, Predisplacement, Normal;
-            public Vector4 Tangent, Uv0, Uv1, Uv2, Uv3, Color, Clip;
-            public float FrontFace;
-            public int VertexId;
-        }
-
-        /// <summary>Writes every varying <paramref name="program"/> reads for lane <paramref name="lane"/>.</summary>
-        private static void Fill(PreviewProgram program, Batch batch, int lane, in LaneAttributes a, PreviewCamera camera)
-        {
-            var registers = program.VaryingRegisters;
-            var normal = a.Normal;
-            var tangent = new Vector3(a.Tangent.X, a.Tangent.Y, a.Tangent.Z);
-            var bitangent = Vector3.Cross(normal, tangent) * (a.Tangent.W < 0 ? -1 : 1);
-            var view = Vector3.Normalize(camera.Eye - a.Position);
-            for (int v = 0; v < registers.Length; v++)
-            {
-                if (registers[v] < 0) continue;
-                var varying = (Varying)v;
-                var data = batch[registers[v]];
-                int n = batch.Lanes;
-                switch (varying)
-                {
-                    case Varying.Uv0: Set4(data, n, lane, a.Uv0); continue;
-                    case Varying.Uv1: Set4(data, n, lane, a.Uv1); continue;
-                    case Varying.Uv2: Set4(data, n, lane, a.Uv2); continue;
-                    case Varying.Uv3: Set4(data, n, lane, a.Uv3); continue;
-                    case Varying.VertexColor: Set4(data, n, lane, a.Color); continue;
-                    case Varying.ScreenPositionRaw:
-                        // ComputeScreenPos: xy from (−w..w) to (0..w), y up; z and w as in clip space.
-                        Set4(data, n, lane, new Vector4(a.Clip.X * 0.5f + a.Clip.W * 0.5f, a.Clip.Y * 0.5f + a.Clip.W * 0.5f, a.Clip.Z, a.Clip.W));
-                        continue;
-                    case Varying.PredisplacementObjectPosition: Set3(data, n, lane, a.Predisplacement); continue;
-                    case Varying.FrontFace: data[lane] = a.FrontFace; continue;
-                    case Varying.VertexId: data[lane] = a.VertexId; continue;
-                }
-                // Geometric vectors: kind × space (Object, View, World, Tangent, Absolute World).
-                int kind = v / 5, space = v % 5;
-                Vector3 value = kind switch
-                {
-                    0 => a.Position,
-                    1 => normal,
-                    2 => tangent,
-                    3 => bitangent,
-                    _ => view,
-                };
-                bool direction = kind != 0;
-                switch (space)
-                {
-                    case 1: value = direction ? camera.DirectionToView(value) : camera.ToView(value); break;
-                    case 3: value = new Vector3(Vector3.Dot(value, tangent), Vector3.Dot(value, bitangent), Vector3.Dot(value, normal)); break;
-                }
-                Set3(data, n, lane, value);
-            }
-        }
-
-        private static void Set3(float[] data, int lanes, int lane, Vector3 value)
-        {
-            data[lane] = value.X;
-            data[lanes + lane] = value.Y;
-            data[2 * lanes + lane] = value.Z;
-        }
-
-        private static void Set4(float[] data, int lanes, int lane, Vector4 value)
-        {
-            data[lane] = value.X;
-            data[lanes + lane] = value.Y;
-            data[2 * lanes + lane] = value.Z;
-            data[3 * lanes + lane] = value.W;
         }
     }
 }

@@ -69,5 +69,23 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
             }
             Assert.That(repeats, Is.GreaterThan(5));
         }
+
+        [Test]
+        public void WhenEveryAttemptLooksAlikeTheMostDifferentStandIn()
+        {
+            // A threshold no two previews pass: every attempt is turned down, and the step still breeds.
+            string seed = "github-Christoffr-Unity_Shaders_Collection/Simple Force Field Random Noise.shadergraph";
+            var settings = new EvolutionSettings { PopulationSize = 6 };
+            var breeder = new Breeder(NodeCatalog.Default, null, new PreviewJudge());
+            var (population, _) = breeder.Start(settings, new[] { (LegacyUpgrader.LoadMultiJson(Corpus.PathOf(seed)), seed) }, new Random(3));
+            settings.LookAlikeDistance = 1.0;
+            var outcome = breeder.Step(population, settings, null, new Random(8));
+            Assert.That(outcome.Added, Has.Count.EqualTo(2));
+            Assert.That(outcome.Discarded.Count(d => d.Contains("its preview looks like") || d.Contains("its preview is wasted")),
+                Is.EqualTo(2 * Breeder.AttemptsPerOffspring - outcome.Discarded.Count(d => d.Contains("a copy of"))));
+            foreach (var id in outcome.Added)
+                Assert.That(population.Member(id)!.Operations.Last(), Does.StartWith("kept for want of a better one: the most different of its step's attempts"));
+            Assert.That(outcome.Added.Select(id => population.Member(id)!.Fingerprint).Distinct().Count(), Is.EqualTo(2), "still two new graphs");
+        }
     }
 }

@@ -1,0 +1,197 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Session;
+
+namespace Polimi.ShaderEvo.Core.Window
+{
+    /// <summary>
+    /// What the Shader Evolution window shows and does, without Unity: the paged grid, the selection,
+    /// which actions are enabled, what each click does to the session, and each tile's preview state.
+    /// The window binds its UI elements to this and reports Unity's import and compile events back;
+    /// every action either succeeds or leaves a readable <see cref="Message"/> and the session as it was.
+    /// </summary>
+    public sealed class WindowModel
+    {
+        private readonly List<int> selection = new List<int>();
+        private readonly Dictionary<int, (TileState State, string? Error)> tiles = new Dictionary<int, (TileState, string?)>();
+        private int pageSize = 12;
+        private int page;
+
+        /// <summary>A view of <paramref name="session"/>: every member starts queued for its GPU preview.</summary>
+        public WindowModel(EvolutionSession session)
+        {
+            Session = session ?? throw new ArgumentNullException(nameof(session));
+            foreach (var member in session.Members) tiles[member.Id] = (TileState.Queued, null);
+        }
+
+        /// <summary>The session shown.</summary>
+        public EvolutionSession Session { get; }
+
+        /// <summary>What the last action could not do (for the window's status line), or null.</summary>
+        public string? Message { get; private set; }
+
+        /// <summary>Tiles per page (at least 1); changing it keeps the first tile of the page in view.</summary>
+        public int PageSize
+        {
+            get => pageSize;
+            set
+            {
+                if (value < 1) throw new ArgumentOutOfRangeException(nameof(value), "a page shows at least one tile");
+                int first = page * pageSize;
+                pageSize = value;
+                page = Math.Min(first / pageSize, PageCount - 1);
+            }
+        }
+
+        /// <summary>The page shown, from 0.</summary>
+        public int Page => page;
+
+        /// <summary>How many pages the population fills (at least 1).</summary>
+        public int PageCount => Math.Max(1, (Session.Members.Count + pageSize - 1) / pageSize);
+
+        /// <summary>The members on the page shown, in the population's order.</summary>
+        public IReadOnlyList<Individual> PageMembers => Session.Members.Skip(page * pageSize).Take(pageSize).ToList();
+
+        /// <summary>Shows page <paramref name="index"/> (clamped to the pages there are).</summary>
+        public void ShowPage(int index) => page = Math.Max(0, Math.Min(index, PageCount - 1));
+
+        /// <summary>The selected members, in the order they were selected.</summary>
+        public IReadOnlyList<int> Selection => selection;
+
+        /// <summary>Selects <paramref name="id"/> or, when selected, deselects it.</summary>
+        public void ToggleSelection(int id)
+        {
+            if (!selection.Remove(id) && Session.Members.Any(m => m.Id == id)) selection.Add(id);
+        }
+
+        /// <summary>The preview state of member <paramref name="id"/>, and its shader's errors when it has some.</summary>
+        public (TileState State, string? Error) Tile(int id) => tiles.TryGetValue(id, out var tile) ? tile : (TileState.Queued, null);
+
+        /// <summary>Whether "Breed selected" is enabled: exactly two members selected.</summary>
+        public bool CanBreedSelected => selection.Count == 2;
+
+        /// <summary>Whether "Breed" (tournament) is enabled: a population to choose from.</summary>
+        public bool CanBreed => Session.Members.Count >= 2;
+
+        /// <summary>Whether "Undo" is enabled.</summary>
+        public bool CanUndo => Session.CanUndo;
+
+        /// <summary>Whether "Save selected as elite", "Open in Shader Graph" and "Show in Project" are enabled: something selected.</summary>
+        public bool CanUseSelection => selection.Count > 0;
+
+        /// <summary>A thumbs up or down (or clear) on member <paramref name="id"/>.</summary>
+        public void Rate(int id, Vote vote) => Act(() => Session.Rate(id, vote));
+
+        /// <summary>"Breed selected": the two selected members are the parents. Returns the step, or null with a <see cref="Message"/>.</summary>
+        public StepOutcome? BreedSelected()
+        {
+            if (!CanBreedSelected)
+            {
+                Message = $"select exactly two individuals to breed them ({selection.Count} selected)";
+                return null;
+            }
+            return Breed(selection.ToList());
+        }
+
+        /// <summary>"Breed": tournament selection on the scores. Returns the step, or null with a <see cref="Message"/>.</summary>
+        public StepOutcome? BreedTournament() => Breed(null);
+
+        /// <summary>"Undo": the last step back. Returns it, or null with a <see cref="Message"/>.</summary>
+        public StepOutcome? Undo()
+        {
+            StepOutcome? undone = null;
+            Act(() =>
+            {
+                undone = Session.Undo();
+                Refresh();
+            });
+            return undone;
+        }
+
+        /// <summary>"Save selected as elite": each selected member into <paramref name="folder"/>; the paths written (those saved before an error).</summary>
+        public IReadOnlyList<string> SaveSelected(string folder)
+        {
+            var saved = new List<string>();
+            if (!CanUseSelection)
+            {
+                Message = "select the individuals to save";
+                return saved;
+            }
+            Act(() =>
+            {
+                foreach (var id in selection) saved.Add(Session.SaveElite(id, folder));
+            });
+            return saved;
+        }
+
+        /// <summary>The graph file of each selected member (for "Open in Shader Graph" and "Show in Project").</summary>
+        public IReadOnlyList<string> SelectedFiles() => selection.Select(Session.FileOf).ToList();
+
+        /// <summary>Unity started importing or compiling member <paramref name="id"/>'s shader.</summary>
+        public void Compiling(int id) => SetTile(id, TileState.Compiling, null);
+
+        /// <summary>Member <paramref name="id"/>'s shader compiled without errors.</summary>
+        public void Ready(int id) => SetTile(id, TileState.Ready, null);
+
+        /// <summary>Member <paramref name="id"/>'s shader has errors (<paramref name="errors"/>, as Unity reports them).</summary>
+        public void Failed(int id, string errors) => SetTile(id, TileState.Error, errors);
+
+        /// <summary>The tooltip of member <paramref name="id"/>: its parents, its step, and the operations that made it.</summary>
+        public string Tooltip(int id)
+        {
+            var member = Session.Record(id);
+            string parents = member.Parents.Count == 0 ? "no parents" : "parents " + string.Join(", ", member.Parents.Select(p => "#" + p));
+            var lines = new List<string> { $"#{member.Id}, score {member.Score}, {parents}, born in step {member.Born}" };
+            lines.AddRange(member.Operations);
+            if (Tile(id).Error is string error) lines.Add("shader errors: " + error);
+            return string.Join("\n", lines);
+        }
+
+        /// <summary>The lineage of member <paramref name="id"/>, as the lineage view shows it.</summary>
+        public string Lineage(int id) => LineageTree.Render(Session.Records, Session.Members.Select(m => m.Id).ToList(), id);
+
+        private StepOutcome? Breed(IReadOnlyList<int>? parents)
+        {
+            StepOutcome? outcome = null;
+            Act(() =>
+            {
+                outcome = Session.Breed(parents);
+                Refresh();
+            });
+            return outcome;
+        }
+
+        /// <summary>After a step or an undo: new members queue for their previews, gone ones leave the tiles and the selection.</summary>
+        private void Refresh()
+        {
+            var members = new HashSet<int>(Session.Members.Select(m => m.Id));
+            foreach (var id in tiles.Keys.Where(id => !members.Contains(id)).ToList()) tiles.Remove(id);
+            foreach (var id in members)
+                if (!tiles.ContainsKey(id)) tiles[id] = (TileState.Queued, null);
+            selection.RemoveAll(id => !members.Contains(id));
+            page = Math.Min(page, PageCount - 1);
+        }
+
+        private void SetTile(int id, TileState state, string? error)
+        {
+            if (tiles.ContainsKey(id)) tiles[id] = (state, error);
+        }
+
+        /// <summary>Runs an action; an expected failure becomes the <see cref="Message"/> (the session keeps its state).</summary>
+        private void Act(Action action)
+        {
+            try
+            {
+                action();
+                Message = null;
+            }
+            catch (EvolutionException e)
+            {
+                Message = e.Message;
+            }
+        }
+    }
+}

@@ -1,0 +1,123 @@
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Session;
+using Polimi.ShaderEvo.Core.Tests.Support;
+using Polimi.ShaderEvo.Core.Window;
+
+namespace Polimi.ShaderEvo.Core.Tests.Window
+{
+    /// <summary>The window's view-model over a real session from the sample seed.</summary>
+    public class WindowModelTests
+    {
+        private static WindowModel Model(TempFolder temp, int population = 8)
+        {
+            var settings = new EvolutionSettings { PopulationSize = population, LookCheck = false };
+            return new WindowModel(EvolutionSession.Create(temp["session"], settings, new[] { Corpus.SeedGraph }));
+        }
+
+        [Test]
+        public void PagesShowThePopulationInOrder()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp, 8);
+            model.PageSize = 3;
+            Assert.That(model.PageCount, Is.EqualTo(3));
+            var ids = model.Session.Members.Select(m => m.Id).ToList();
+            Assert.That(model.PageMembers.Select(m => m.Id), Is.EqualTo(ids.Take(3)));
+            model.ShowPage(2);
+            Assert.That(model.PageMembers.Select(m => m.Id), Is.EqualTo(ids.Skip(6)));
+            model.ShowPage(9);
+            Assert.That(model.Page, Is.EqualTo(2), "clamped to the last page");
+            model.PageSize = 4;
+            Assert.That(model.Page, Is.EqualTo(1), "the first tile of the page (#7) stays in view");
+            Assert.That(() => model.PageSize = 0, Throws.TypeOf<System.ArgumentOutOfRangeException>());
+        }
+
+        [Test]
+        public void BreedSelectedNeedsExactlyTwo()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            var ids = model.Session.Members.Select(m => m.Id).ToList();
+            Assert.That(model.CanBreedSelected, Is.False);
+            Assert.That(model.BreedSelected(), Is.Null);
+            Assert.That(model.Message, Is.EqualTo("select exactly two individuals to breed them (0 selected)"));
+            model.ToggleSelection(ids[1]);
+            model.ToggleSelection(ids[4]);
+            Assert.That(model.CanBreedSelected, Is.True);
+            var outcome = model.BreedSelected()!;
+            Assert.That(model.Message, Is.Null);
+            Assert.That(outcome.Parents, Is.EqualTo(new[] { ids[1], ids[4] }));
+            Assert.That(outcome.ChosenByUser, Is.True);
+            foreach (var id in outcome.Added) Assert.That(model.Tile(id).State, Is.EqualTo(TileState.Queued), "offspring queue for their GPU previews");
+            Assert.That(model.Selection, Is.EqualTo(new[] { ids[1], ids[4] }), "parents are never removed, so they stay selected");
+            model.ToggleSelection(ids[1]);
+            Assert.That(model.Selection, Is.EqualTo(new[] { ids[4] }));
+            Assert.That(model.CanBreedSelected, Is.False);
+        }
+
+        [Test]
+        public void TournamentBreedingUndoAndTheirTiles()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            var before = model.Session.Members.Select(m => m.Id).ToList();
+            Assert.That(model.CanUndo, Is.False);
+            Assert.That(model.Undo(), Is.Null);
+            Assert.That(model.Message, Does.Contain("nothing to undo"));
+            var outcome = model.BreedTournament()!;
+            foreach (var gone in outcome.Removed) model.ToggleSelection(gone);
+            Assert.That(model.Selection, Is.Empty, "removed members cannot be selected");
+            model.Ready(outcome.Added[0]);
+            Assert.That(model.Tile(outcome.Added[0]).State, Is.EqualTo(TileState.Ready));
+            Assert.That(model.CanUndo, Is.True);
+            model.ToggleSelection(outcome.Added[0]);
+            Assert.That(model.Undo(), Is.Not.Null);
+            Assert.That(model.Session.Members.Select(m => m.Id), Is.EqualTo(before));
+            Assert.That(model.Selection, Is.Empty, "an undone offspring leaves the selection");
+            foreach (var removed in outcome.Removed) Assert.That(model.Tile(removed).State, Is.EqualTo(TileState.Queued), "restored members queue again");
+        }
+
+        [Test]
+        public void TileStatesFollowUnityAndErrorsShowInTheTooltip()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            int id = model.Session.Members[2].Id;
+            Assert.That(model.Tile(id).State, Is.EqualTo(TileState.Queued));
+            model.Compiling(id);
+            Assert.That(model.Tile(id).State, Is.EqualTo(TileState.Compiling));
+            model.Failed(id, "Shader error in 'individual-0003': undeclared identifier at line 12");
+            Assert.That(model.Tile(id), Is.EqualTo((TileState.Error, "Shader error in 'individual-0003': undeclared identifier at line 12")));
+            Assert.That(model.Tooltip(id), Does.Contain("shader errors: Shader error in 'individual-0003'"));
+            model.Ready(id);
+            Assert.That(model.Tile(id), Is.EqualTo((TileState.Ready, (string?)null)), "a reimport that compiles clears the error");
+        }
+
+        [Test]
+        public void RatingSavingAndTheSelectionsFiles()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            int id = model.Session.Members[3].Id;
+            model.Rate(id, Vote.Up);
+            model.Rate(id, Vote.Up);
+            Assert.That(model.Session.Member(id).Score, Is.EqualTo(2));
+            Assert.That(model.Tooltip(id), Does.StartWith($"#{id}, score 2, parents #1, born in step 0"));
+            Assert.That(model.CanUseSelection, Is.False);
+            Assert.That(model.SaveSelected(temp["elites"]), Is.Empty);
+            Assert.That(model.Message, Is.EqualTo("select the individuals to save"));
+            model.ToggleSelection(id);
+            Assert.That(model.SelectedFiles(), Is.EqualTo(new[] { model.Session.FileOf(id) }));
+            var saved = model.SaveSelected(temp["elites"]);
+            Assert.That(saved, Has.Count.EqualTo(1));
+            Assert.That(File.Exists(Path.Combine(model.Session.Folder, saved[0])) || File.Exists(saved[0]), Is.True);
+            Assert.That(model.Session.Member(id).Saved, Is.True);
+            model.Rate(999, Vote.Up);
+            Assert.That(model.Message, Does.Contain("#999"));
+            Assert.That(model.Lineage(id), Does.StartWith($"#{id}"));
+        }
+    }
+}
