@@ -168,13 +168,33 @@ namespace Polimi.ShaderEvo.Core.Session
             var kept = lasting == null ? state.Settings : Changed(state.Settings, lasting);
             var settings = kept.Clone();
             overrides?.Invoke(settings);
+            return TakeStep(parents, kept, settings, null);
+        }
+
+        /// <summary>
+        /// Replaces member <paramref name="id"/>, whose shader Unity could not compile, by one new
+        /// offspring in its place: of its own two parents when both are still members, else of a
+        /// tournament's. It is an ordinary step (recorded, undoable); a saved elite is never replaced.
+        /// </summary>
+        public StepOutcome ReplaceBroken(int id)
+        {
+            RequireUsable();
+            var broken = Member(id);
+            var parents = broken.Parents.Count == 2 && broken.Parents.All(p => state.Population.Member(p) != null) ? broken.Parents : null;
+            var settings = state.Settings.Clone();
+            settings.OffspringPerStep = 1;
+            return TakeStep(parents, state.Settings, settings, new ChosenReplacement(id));
+        }
+
+        private StepOutcome TakeStep(IReadOnlyList<int>? parents, EvolutionSettings kept, EvolutionSettings settings, IReplacement? replacement)
+        {
             var population = state.Population;
             var snapshot = new UndoSnapshot(population.Step + 1, population.Members.Select(m => m.Id).ToList(),
                 population.Members.ToDictionary(m => m.Id, m => (m.Ups, m.Downs)));
             StepOutcome outcome;
             try
             {
-                outcome = new Breeder(catalog, null, judge).Step(population, settings, parents, state.Random);
+                outcome = new Breeder(catalog, replacement, judge).Step(population, settings, parents, state.Random);
                 state.Settings = kept;
                 state.Undo.Add(snapshot);
                 state.Steps.Add(outcome);

@@ -12,5 +12,7 @@ namespace Polimi.ShaderEvo.Core.Window
         Ready,
         /// <summary>The shader has errors; the tile says so and never shows it as if fine.</summary>
         Error,
+        /// <summary>It had errors and a new offspring took its place (its id is no longer a member).</summary>
+        Replaced,
     }
 }

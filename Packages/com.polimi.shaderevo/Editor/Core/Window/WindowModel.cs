@@ -136,8 +136,31 @@ namespace Polimi.ShaderEvo.Core.Window
         /// <summary>Member <paramref name="id"/>'s shader compiled without errors.</summary>
         public void Ready(int id) => SetTile(id, TileState.Ready, null);
 
-        /// <summary>Member <paramref name="id"/>'s shader has errors (<paramref name="errors"/>, as Unity reports them).</summary>
-        public void Failed(int id, string errors) => SetTile(id, TileState.Error, errors);
+        /// <summary>
+        /// Member <paramref name="id"/>'s shader has errors (<paramref name="errors"/>, as Unity reports them):
+        /// its tile is marked, and a new offspring is bred into its place (<see cref="EvolutionSession.ReplaceBroken"/>).
+        /// Returns the replacement's id, or null when there is none (a saved elite, or breeding failed: see <see cref="Message"/>).
+        /// </summary>
+        public int? Failed(int id, string errors)
+        {
+            if (!tiles.ContainsKey(id)) return null;
+            tiles[id] = (TileState.Error, errors);
+            StepOutcome? outcome = null;
+            Act(() =>
+            {
+                outcome = Session.ReplaceBroken(id);
+                Refresh();
+            });
+            if (outcome == null)
+            {
+                Message = $"#{id}'s shader has errors and could not be replaced: {Message}";
+                return null;
+            }
+            int replacement = outcome.Added[0];
+            tiles[id] = (TileState.Replaced, errors);
+            Message = $"#{id}'s shader has errors; #{replacement} took its place";
+            return replacement;
+        }
 
         /// <summary>The tooltip of member <paramref name="id"/>: its parents, its step, and the operations that made it.</summary>
         public string Tooltip(int id)
@@ -168,7 +191,9 @@ namespace Polimi.ShaderEvo.Core.Window
         private void Refresh()
         {
             var members = new HashSet<int>(Session.Members.Select(m => m.Id));
-            foreach (var id in tiles.Keys.Where(id => !members.Contains(id)).ToList()) tiles.Remove(id);
+            // Replaced tiles stay known (the window names what replaced them) until their id comes back by an undo.
+            foreach (var id in tiles.Keys.Where(id => !members.Contains(id) && tiles[id].State != TileState.Replaced).ToList()) tiles.Remove(id);
+            foreach (var id in members.Where(id => tiles.TryGetValue(id, out var tile) && tile.State == TileState.Replaced)) tiles[id] = (TileState.Queued, null);
             foreach (var id in members)
                 if (!tiles.ContainsKey(id)) tiles[id] = (TileState.Queued, null);
             selection.RemoveAll(id => !members.Contains(id));

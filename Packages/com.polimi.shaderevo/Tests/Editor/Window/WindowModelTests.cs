@@ -81,19 +81,63 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
         }
 
         [Test]
-        public void TileStatesFollowUnityAndErrorsShowInTheTooltip()
+        public void TileStatesFollowUnityAndABrokenShaderIsReplaced()
         {
             using var temp = new TempFolder("window");
             var model = Model(temp);
-            int id = model.Session.Members[2].Id;
-            Assert.That(model.Tile(id).State, Is.EqualTo(TileState.Queued));
-            model.Compiling(id);
-            Assert.That(model.Tile(id).State, Is.EqualTo(TileState.Compiling));
-            model.Failed(id, "Shader error in 'individual-0003': undeclared identifier at line 12");
-            Assert.That(model.Tile(id), Is.EqualTo((TileState.Error, "Shader error in 'individual-0003': undeclared identifier at line 12")));
-            Assert.That(model.Tooltip(id), Does.Contain("shader errors: Shader error in 'individual-0003'"));
-            model.Ready(id);
-            Assert.That(model.Tile(id), Is.EqualTo((TileState.Ready, (string?)null)), "a reimport that compiles clears the error");
+            var ids = model.Session.Members.Select(m => m.Id).ToList();
+            int broken = ids[2];
+            Assert.That(model.Tile(broken).State, Is.EqualTo(TileState.Queued));
+            model.Compiling(broken);
+            Assert.That(model.Tile(broken).State, Is.EqualTo(TileState.Compiling));
+            model.ToggleSelection(broken);
+            int? replacement = model.Failed(broken, "Shader error in 'individual-0003': undeclared identifier at line 12");
+            Assert.That(replacement, Is.Not.Null);
+            Assert.That(model.Message, Is.EqualTo($"#{broken}'s shader has errors; #{replacement} took its place"));
+            Assert.That(model.Tile(broken), Is.EqualTo((TileState.Replaced, "Shader error in 'individual-0003': undeclared identifier at line 12")));
+            Assert.That(model.Tile(replacement!.Value).State, Is.EqualTo(TileState.Queued));
+            var members = model.Session.Members.Select(m => m.Id).ToList();
+            Assert.That(members.IndexOf(replacement.Value), Is.EqualTo(2), "the replacement takes the broken one's place in the grid");
+            Assert.That(members, Does.Not.Contain(broken));
+            Assert.That(model.Selection, Is.Empty, "the broken individual left the selection");
+            Assert.That(model.Session.Steps.Last().ChosenByUser, Is.False, "a seed's variant has one parent: the replacement's come from a tournament");
+            // An ordinary step: undo brings the broken one back, queued again for a fresh import.
+            Assert.That(model.Undo(), Is.Not.Null);
+            Assert.That(model.Session.Members.Select(m => m.Id), Is.EqualTo(ids));
+            Assert.That(model.Tile(broken).State, Is.EqualTo(TileState.Queued));
+        }
+
+        [Test]
+        public void ABrokenOffspringIsReplacedByAnotherChildOfItsParents()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            var ids = model.Session.Members.Select(m => m.Id).ToList();
+            model.ToggleSelection(ids[0]);
+            model.ToggleSelection(ids[3]);
+            var step = model.BreedSelected()!;
+            int broken = step.Added[0];
+            int replacement = model.Failed(broken, "errors")!.Value;
+            Assert.That(model.Session.Member(replacement).Parents.OrderBy(p => p), Is.EqualTo(new[] { ids[0], ids[3] }.OrderBy(p => p)));
+            Assert.That(model.Session.Steps.Last().ChosenByUser, Is.True, "the parents are the broken one's own");
+        }
+
+        [Test]
+        public void ASavedEliteWithErrorsIsMarkedButNeverReplaced()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            int elite = model.Session.Members[1].Id;
+            model.ToggleSelection(elite);
+            Assert.That(model.SaveSelected(temp["elites"]), Has.Count.EqualTo(1));
+            var before = model.Session.Members.Select(m => m.Id).ToList();
+            Assert.That(model.Failed(elite, "errors"), Is.Null);
+            Assert.That(model.Message, Does.StartWith($"#{elite}'s shader has errors and could not be replaced: ").And.Contain("saved elites are never removed"));
+            Assert.That(model.Tile(elite), Is.EqualTo((TileState.Error, "errors")));
+            Assert.That(model.Session.Members.Select(m => m.Id), Is.EqualTo(before));
+            Assert.That(model.Tooltip(elite), Does.Contain("shader errors: errors"));
+            model.Ready(elite);
+            Assert.That(model.Tile(elite), Is.EqualTo((TileState.Ready, (string?)null)), "a reimport that compiles clears the error");
         }
 
         [Test]
