@@ -67,6 +67,25 @@ namespace Polimi.ShaderEvo.Core.Window
             if (!selection.Remove(id) && Session.Members.Any(m => m.Id == id)) selection.Add(id);
         }
 
+        /// <summary>What the window remembers of this view (into <paramref name="state"/>: page, page size, selection).</summary>
+        public void Capture(WindowState state)
+        {
+            state.SessionFolder = Session.Folder;
+            state.PageSize = pageSize;
+            state.Page = page;
+            state.Selection = selection.ToList();
+        }
+
+        /// <summary>Takes back the page, page size and selection of <paramref name="state"/> (members gone since are dropped).</summary>
+        public void Restore(WindowState state)
+        {
+            pageSize = Math.Max(1, state.PageSize);
+            page = Math.Max(0, Math.Min(state.Page, PageCount - 1));
+            selection.Clear();
+            foreach (var id in state.Selection)
+                if (!selection.Contains(id) && Session.Members.Any(m => m.Id == id)) selection.Add(id);
+        }
+
         /// <summary>The preview state of member <paramref name="id"/>, and its shader's errors when it has some.</summary>
         public (TileState State, string? Error) Tile(int id) => tiles.TryGetValue(id, out var tile) ? tile : (TileState.Queued, null);
 

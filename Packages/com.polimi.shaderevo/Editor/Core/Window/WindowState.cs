@@ -1,0 +1,81 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using Newtonsoft.Json;
+
+namespace Polimi.ShaderEvo.Core.Window
+{
+    /// <summary>
+    /// What the window remembers across domain reloads and editor restarts (the session itself is on
+    /// disk): the session and elites folders, the page, the selection, the mesh and the scene. Plain
+    /// JSON through Newtonsoft, the library Unity ships for it; a damaged state is an error naming
+    /// where, and the window then starts from nothing rather than guessing.
+    /// </summary>
+    public sealed class WindowState
+    {
+        /// <summary>The session shown (a folder under Assets), or null before the first run.</summary>
+        [JsonProperty("sessionFolder")]
+        public string? SessionFolder { get; set; }
+
+        /// <summary>Where saved elites go.</summary>
+        [JsonProperty("elitesFolder")]
+        public string ElitesFolder { get; set; } = "Assets/ShaderEvo Elites";
+
+        /// <summary>Tiles per page.</summary>
+        [JsonProperty("pageSize")]
+        public int PageSize { get; set; } = 12;
+
+        /// <summary>The page shown, from 0.</summary>
+        [JsonProperty("page")]
+        public int Page { get; set; }
+
+        /// <summary>The selected members, in selection order.</summary>
+        [JsonProperty("selection")]
+        public List<int> Selection { get; set; } = new List<int>();
+
+        /// <summary>The preview mesh: sphere, cube, capsule, or a mesh asset's path.</summary>
+        [JsonProperty("mesh")]
+        public string Mesh { get; set; } = "sphere";
+
+        /// <summary>The preview scene (<see cref="Preview.PreviewScene.Named"/>).</summary>
+        [JsonProperty("scene")]
+        public string Scene { get; set; } = "default";
+
+        private static readonly JsonSerializerSettings Settings = new JsonSerializerSettings
+        {
+            MissingMemberHandling = MissingMemberHandling.Ignore,
+            NullValueHandling = NullValueHandling.Include,
+            Formatting = Formatting.Indented,
+        };
+
+        /// <summary>The state as JSON (the same state gives the same text).</summary>
+        public string ToJson() => JsonConvert.SerializeObject(this, Settings) + "\n";
+
+        /// <summary>The state in <paramref name="text"/>, read from <paramref name="origin"/> (for messages).</summary>
+        /// <exception cref="FormatException">The text is not a window state; the message names the origin, line and position.</exception>
+        public static WindowState FromJson(string text, string origin)
+        {
+            WindowState? state;
+            try
+            {
+                state = JsonConvert.DeserializeObject<WindowState>(text, Settings);
+            }
+            catch (JsonException e)
+            {
+                string where = e is JsonReaderException reader ? $"{origin}:{reader.LineNumber}:{reader.LinePosition}"
+                    : e is JsonSerializationException serialization ? $"{origin}:{serialization.LineNumber}:{serialization.LinePosition}" : origin;
+                throw new FormatException($"{where}: expected the window's state (a JSON object of its settings): {FirstSentence(e.Message)}", e);
+            }
+            if (state == null) throw new FormatException($"{origin}: expected the window's state, found nothing");
+            if (state.PageSize < 1) throw new FormatException($"{origin}: pageSize: expected at least 1, found {state.PageSize}");
+            state.Selection ??= new List<int>();
+            return state;
+        }
+
+        private static string FirstSentence(string message)
+        {
+            int end = message.IndexOf(". Path", StringComparison.Ordinal);
+            return end > 0 ? message.Substring(0, end) : message.TrimEnd('.');
+        }
+    }
+}
