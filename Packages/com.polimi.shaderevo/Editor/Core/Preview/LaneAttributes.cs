@@ -57,7 +57,8 @@ namespace Polimi.ShaderEvo.Core.Preview
                 switch (space)
                 {
                     case 1: value = direction ? camera.DirectionToView(value) : camera.ToView(value); break;
-                    case 3: value = new Vector3(Vector3.Dot(value, tangent), Vector3.Dot(value, bitangent), Vector3.Dot(value, normal)); break;
+                    // Shader Graph defines the tangent-space position as the origin of the tangent frame: zero.
+                    case 3: value = direction ? new Vector3(Vector3.Dot(value, tangent), Vector3.Dot(value, bitangent), Vector3.Dot(value, normal)) : Vector3.Zero; break;
                 }
                 Set3(data, n, lane, value);
             }

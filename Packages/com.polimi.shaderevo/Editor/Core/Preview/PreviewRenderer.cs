@@ -14,6 +14,8 @@ namespace Polimi.ShaderEvo.Core.Preview
     /// and the fragment blocks run per pixel in 2x2 quads with perspective-correct interpolation
     /// (helper lanes included, so derivatives are a GPU's). The graph is compiled once, here; each
     /// render runs the compiled programs, pixels in parallel, with the same bytes on any number of threads.
+    /// One difference from a GPU: visibility is decided before shading, so where alpha clipping discards
+    /// the nearest surface the preview shows the scene behind the object, not the object's own far side.
     /// </summary>
     public sealed class PreviewRenderer
     {
@@ -28,6 +30,7 @@ namespace Polimi.ShaderEvo.Core.Preview
         private readonly int alphaMode;
         private readonly bool alphaClip;
         private readonly int renderFace;
+        private readonly int normalSpace;
 
         /// <summary>Compiles <paramref name="document"/> (a multi-JSON graph; upgrade legacy graphs first) for previews.</summary>
         public PreviewRenderer(GraphDocument document, PreviewResources? resources = null)
@@ -48,6 +51,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                 // URP's RenderFace: 0 Both, 1 Back, 2 Front.
                 renderFace = PreviewValues.Int(target.Json["m_RenderFace"], 2);
                 specularWorkflow = target.SubTarget != null && PreviewValues.Int(target.SubTarget.Json["m_WorkflowMode"], 1) == 0;
+                normalSpace = target.SubTarget != null ? PreviewValues.Int(target.SubTarget.Json["m_NormalDropOffSpace"], 0) : 0;
             }
             else renderFace = 2;
             Warnings = vertex.Warnings.Concat(fragment.Warnings).Distinct().ToList();
@@ -55,7 +59,7 @@ namespace Polimi.ShaderEvo.Core.Preview
 
         /// <summary>
         /// When set, every quad reads the graph again (compiles it for one quad) instead of running the
-        /// program compiled once: the straightforward interpretation the benchmarks compare against. Same pixels.
+        /// program compiled once, on one thread: the straightforward interpretation the benchmarks compare against. Same pixels.
         /// </summary>
         internal bool Interpreted { get; set; }
 
@@ -112,8 +116,9 @@ namespace Polimi.ShaderEvo.Core.Preview
             var options = new ParallelOptions { MaxDegreeOfParallelism = settings.Threads > 0 ? settings.Threads : Environment.ProcessorCount };
             if (Interpreted)
             {
-                // The baseline the compiled program is measured against: the graph read again for every quad.
-                Parallel.For(0, items.Count, options, index => ShadeBatch(CompileFragment().CreateBatch(4, uniforms), items, index, mesh, vertices, raster, camera, image));
+                // The baseline the compiled program is measured against: the graph read again for every quad, on one thread
+                // (compiling reads shared caches of the document and its resources, which are not made for threads).
+                for (int index = 0; index < items.Count; index++) ShadeBatch(CompileFragment().CreateBatch(4, uniforms), items, index, mesh, vertices, raster, camera, image);
                 return image;
             }
             int batches = (items.Count + QuadsPerBatch - 1) / QuadsPerBatch;
@@ -282,11 +287,13 @@ namespace Polimi.ShaderEvo.Core.Preview
                     float b0 = s0 / sum, b1 = s1 / sum, b2 = s2 / sum;
                     int pixel = y * size + x;
                     var normal = Vector3.Normalize(vertices.Normal[i0] * b0 + vertices.Normal[i1] * b1 + vertices.Normal[i2] * b2);
-                    bool frontFace = raster.Triangle[pixel] != t || raster.Front[pixel];
+                    // The triangle's own facing, for helper lanes too: the rasterizer calls area > 0 front.
+                    bool frontFace = area > 0;
                     var attributes = new LaneAttributes
                     {
                         Position = vertices.Position[i0] * b0 + vertices.Position[i1] * b1 + vertices.Position[i2] * b2,
-                        Predisplacement = mesh.Positions[i0] * b0 + mesh.Positions[i1] * b1 + mesh.Positions[i2] * b2,
+                        // URP's fragment stage rebuilds the pre-displacement position from the displaced one.
+                        Predisplacement = vertices.Position[i0] * b0 + vertices.Position[i1] * b1 + vertices.Position[i2] * b2,
                         Normal = frontFace ? normal : -normal,
                         Tangent = vertices.Tangent[i0] * b0 + vertices.Tangent[i1] * b1 + vertices.Tangent[i2] * b2,
                         Uv0 = mesh.Uv[0][i0] * b0 + mesh.Uv[0][i1] * b1 + mesh.Uv[0][i2] * b2,
@@ -297,7 +304,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                         Clip = vertices.Clip[i0] * b0 + vertices.Clip[i1] * b1 + vertices.Clip[i2] * b2,
                         FrontFace = frontFace ? 1 : 0,
                     };
-                    attributes.Tangent = new Vector4(Vector3.Normalize(new Vector3(attributes.Tangent.X, attributes.Tangent.Y, attributes.Tangent.Z)), Math.Sign(vertices.Tangent[i0].W));
+                    attributes.Tangent = new Vector4(Vector3.Normalize(new Vector3(attributes.Tangent.X, attributes.Tangent.Y, attributes.Tangent.Z)), vertices.Tangent[i0].W < 0 ? -1 : 1);
                     LaneAttributes.Fill(batch.Program, batch, item * 4 + j, attributes, camera);
                 }
             }
@@ -331,7 +338,8 @@ namespace Polimi.ShaderEvo.Core.Preview
                 color = SurfaceShading.Lit(position, baseColor, normal, view, Scalar(batch, "Metallic", lane, 0), specular, Scalar(batch, "Smoothness", lane, 0.5f),
                     Scalar(batch, "Occlusion", lane, 1), emission, batch.Uniforms);
             }
-            else color = baseColor + emission;
+            // URP's and Built-in's Unlit have no Emission block: one left in the file from a lit past does nothing.
+            else color = baseColor;
             var previous = new Vector3(image.Pixels[pixel * 4], image.Pixels[pixel * 4 + 1], image.Pixels[pixel * 4 + 2]);
             if (transparent)
             {
@@ -340,7 +348,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                 {
                     1 => color + previous * (1 - alpha),   // premultiply
                     2 => color * alpha + previous,         // additive
-                    3 => color * previous,                 // multiply
+                    3 => Vector3.Lerp(Vector3.One, color, alpha) * previous, // multiply (URP's AlphaModulate first)
                     _ => color * alpha + previous * (1 - alpha),
                 };
             }
@@ -355,6 +363,9 @@ namespace Polimi.ShaderEvo.Core.Preview
         private Vector3 SurfaceNormal(Batch batch, int lane, Vector3 worldNormal)
         {
             var outputs = batch.Program.Outputs;
+            // The sub-target's normal drop-off space picks the block that counts (0 Tangent, 1 Object, 2 World); others stay in the file unused.
+            if (normalSpace == 1) return outputs.ContainsKey("NormalOS") ? SafeNormalize(Value(batch, "NormalOS", lane, worldNormal), worldNormal) : worldNormal;
+            if (normalSpace == 2) return outputs.ContainsKey("NormalWS") ? SafeNormalize(Value(batch, "NormalWS", lane, worldNormal), worldNormal) : worldNormal;
             if (outputs.ContainsKey("NormalTS"))
             {
                 var n = Value(batch, "NormalTS", lane, Vector3.UnitZ);
@@ -362,8 +373,6 @@ namespace Polimi.ShaderEvo.Core.Preview
                 var bitangent = ReadVarying(batch, Varying.WorldBitangent, lane);
                 return SafeNormalize(tangent * n.X + bitangent * n.Y + worldNormal * n.Z, worldNormal);
             }
-            if (outputs.ContainsKey("NormalOS")) return SafeNormalize(Value(batch, "NormalOS", lane, worldNormal), worldNormal);
-            if (outputs.ContainsKey("NormalWS")) return SafeNormalize(Value(batch, "NormalWS", lane, worldNormal), worldNormal);
             return worldNormal;
         }
 

@@ -73,6 +73,8 @@ namespace Polimi.ShaderEvo.Core.Preview
                 for (int k = 0; k < 4; k++) rgba[k] = float.NaN;
                 return;
             }
+            u = Reduced(u, sampler.Wrap);
+            v = Reduced(v, sampler.Wrap);
             if (sampler.Point)
             {
                 Texel((int)Math.Floor(u * Width), (int)Math.Floor(v * Height), sampler.Wrap, rgba, 1, true);
@@ -87,6 +89,18 @@ namespace Polimi.ShaderEvo.Core.Preview
             Texel(x0, y0 + 1, sampler.Wrap, rgba, (1 - fx) * fy, false);
             Texel(x0 + 1, y0 + 1, sampler.Wrap, rgba, fx * fy, false);
         }
+
+        /// <summary>
+        /// A finite texture coordinate brought near [0, 1] without changing what it addresses (a whole
+        /// number of periods off for repeat and mirror; clamped a texel's width out for clamp), so texel
+        /// indices never overflow whatever the coordinate.
+        /// </summary>
+        public static float Reduced(float u, int wrap) => wrap switch
+        {
+            1 or 3 => Math.Max(-1, Math.Min(2, u)),
+            2 => u - 2 * (float)Math.Floor(u / 2),
+            _ => u - (float)Math.Floor(u),
+        };
 
         /// <summary>The texel at integer coordinates after addressing, added to <paramref name="rgba"/> with weight <paramref name="weight"/> (or stored when <paramref name="store"/>).</summary>
         public void Texel(int x, int y, int wrap, float[] rgba, float weight, bool store)

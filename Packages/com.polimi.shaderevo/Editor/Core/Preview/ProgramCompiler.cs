@@ -213,7 +213,20 @@ namespace Polimi.ShaderEvo.Core.Preview
                 var context = new KernelContext(this, node, slots);
                 var kernel = NodeKernels.For(node);
                 if (kernel == null) Warn(node, "cannot be evaluated by the preview; its outputs read as 0");
-                else kernel(context);
+                else
+                {
+                    try
+                    {
+                        kernel(context);
+                    }
+                    catch (ShaderGraphFormatException e)
+                    {
+                        // A value of the wrong kind the model refuses to read (a slot's direction, a sub-graph reference):
+                        // what the kernel emitted only writes its own registers, and its outputs read as 0.
+                        Warn(node, $"has a value the preview cannot read ({e.Message}); its outputs read as 0");
+                        slots.Clear();
+                    }
+                }
                 compiling.Remove(node.Id);
                 compiled[node.Id] = slots;
             }
@@ -252,8 +265,9 @@ namespace Polimi.ShaderEvo.Core.Preview
         }
 
         /// <summary>
-        /// The screen position in one of Shader Graph's modes: 0 Default (0..1 across the screen, z and w
-        /// of clip space), 1 Raw, 2 Center (−1..1), 3 Tiled (frac of Center with the aspect), 4 Pixel.
+        /// The screen position in one of Shader Graph's modes: 0 Default (0..1 across the screen), 1 Raw
+        /// (clip space as ComputeScreenPos gives it), 2 Center (−1..1), 3 Tiled (frac of Center with the
+        /// aspect), 4 Pixel; every mode but Raw has z and w 0, as Unity writes them.
         /// </summary>
         public Operand ScreenPosition(int mode)
         {
@@ -280,7 +294,7 @@ namespace Polimi.ShaderEvo.Core.Preview
                             break;
                         case 4: x *= size.X; y *= size.Y; break;
                     }
-                    d[i] = x; d[n + i] = y; d[2 * n + i] = s[2 * n + i]; d[3 * n + i] = w;
+                    d[i] = x; d[n + i] = y; d[2 * n + i] = 0; d[3 * n + i] = 0;
                 }
             });
             return result;

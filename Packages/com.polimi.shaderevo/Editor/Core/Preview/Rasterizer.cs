@@ -30,8 +30,9 @@ namespace Polimi.ShaderEvo.Core.Preview
             // The screen's y points down, so a front face (outward normal towards the camera) winds clockwise on screen: area > 0.
             bool isFront = area > 0;
             if ((faces == 2 && !isFront) || (faces == 1 && isFront)) return;
-            int minX = Math.Max(0, (int)Math.Floor(Math.Min(p0.X, Math.Min(p1.X, p2.X)))), maxX = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.X, Math.Max(p1.X, p2.X))));
-            int minY = Math.Max(0, (int)Math.Floor(Math.Min(p0.Y, Math.Min(p1.Y, p2.Y)))), maxY = Math.Min(size - 1, (int)Math.Ceiling(Math.Max(p0.Y, Math.Max(p1.Y, p2.Y))));
+            // Clamped as floats before the casts: a vertex far off screen must not overflow int (Mono and .NET cast differently).
+            int minX = (int)Math.Max(0, Math.Floor(Math.Min(p0.X, Math.Min(p1.X, p2.X)))), maxX = (int)Math.Min(size - 1, Math.Ceiling(Math.Max(p0.X, Math.Max(p1.X, p2.X))));
+            int minY = (int)Math.Max(0, Math.Floor(Math.Min(p0.Y, Math.Min(p1.Y, p2.Y)))), maxY = (int)Math.Min(size - 1, Math.Ceiling(Math.Max(p0.Y, Math.Max(p1.Y, p2.Y))));
             for (int y = minY; y <= maxY; y++)
                 for (int x = minX; x <= maxX; x++)
                 {

@@ -100,7 +100,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
         /// <summary>How far to move towards a key: the position between two key times, saturated as a GPU does (a repeated time's 0/0 gives 0), or a step of it.</summary>
         private static float Weight(float time, float from, float to, float fixedness)
         {
-            float position = Lanes.GpuSaturate((time - from) / (to - from));
+            float position = Lanes.Saturate((time - from) / (to - from));
             return Lanes.Lerp(position, position >= 0.01f ? 1 : 0, fixedness);
         }
 

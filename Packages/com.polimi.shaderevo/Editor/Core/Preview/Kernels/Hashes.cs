@@ -13,7 +13,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
         /// <summary>Tchou 2→1 in [0, 1].</summary>
         public static float Tchou21(float px, float py)
         {
-            uint x = (uint)(int)Math.Round(px, MidpointRounding.ToEven), y = (uint)(int)Math.Round(py, MidpointRounding.ToEven);
+            uint x = (uint)ToInt(px), y = (uint)ToInt(py);
             Tchou(ref x, ref y);
             return x * (1f / 4294967295f);
         }
@@ -21,11 +21,19 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
         /// <summary>Tchou 2→2, both in [0, 1].</summary>
         public static void Tchou22(float px, float py, out float hx, out float hy)
         {
-            uint x = (uint)(int)Math.Round(px, MidpointRounding.ToEven), y = (uint)(int)Math.Round(py, MidpointRounding.ToEven);
+            uint x = (uint)ToInt(px), y = (uint)ToInt(py);
             Tchou(ref x, ref y);
             y ^= x << 3;
             hx = x * (1f / 4294967295f);
             hy = y * (1f / 4294967295f);
+        }
+
+        /// <summary>(int)round(p) as a GPU converts: NaN gives 0, values beyond the int range saturate.</summary>
+        private static int ToInt(float p)
+        {
+            if (float.IsNaN(p)) return 0;
+            double rounded = Math.Round(p, MidpointRounding.ToEven);
+            return rounded >= int.MaxValue ? int.MaxValue : rounded <= int.MinValue ? int.MinValue : (int)rounded;
         }
 
         private static void Tchou(ref uint x, ref uint y)

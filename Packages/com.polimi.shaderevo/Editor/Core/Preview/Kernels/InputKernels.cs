@@ -266,9 +266,9 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                     float green = kelvin > 6500 ? 35200000f * power + 184 : 100.04f * log - 623.6f;
                     float dim = kelvin < 1000 ? kelvin / 1000 : 1;
                     // clamp as a GPU does: the NaN of a negative temperature becomes 0.
-                    d[i] = Lanes.GpuClamp(red, 0, 255) / 255 * dim;
-                    d[n + i] = Lanes.GpuClamp(green, 0, 255) / 255 * dim;
-                    d[2 * n + i] = Lanes.GpuClamp(blue, 0, 255) / 255 * dim;
+                    d[i] = Lanes.Clamp(red, 0, 255) / 255 * dim;
+                    d[n + i] = Lanes.Clamp(green, 0, 255) / 255 * dim;
+                    d[2 * n + i] = Lanes.Clamp(blue, 0, 255) / 255 * dim;
                 }
             });
         }

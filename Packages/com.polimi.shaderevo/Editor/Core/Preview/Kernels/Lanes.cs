@@ -115,14 +115,17 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
         /// <summary>HLSL's frac: x − floor(x).</summary>
         public static float Frac(float x) => x - (float)Math.Floor(x);
 
-        /// <summary>HLSL's saturate.</summary>
-        public static float Saturate(float x) => x < 0 ? 0 : x > 1 ? 1 : x;
+        /// <summary>HLSL's saturate as a GPU computes it: NaN gives 0 (min and max return the operand that is a number).</summary>
+        public static float Saturate(float x) => x > 0 ? (x < 1 ? x : 1) : 0;
 
-        /// <summary>saturate as a GPU computes it for NaN too: 0, since min and max return the operand that is a number.</summary>
-        public static float GpuSaturate(float x) => x > 0 ? (x < 1 ? x : 1) : 0;
+        /// <summary>HLSL's clamp as a GPU computes it: min(max(x, low), high), so NaN gives <paramref name="low"/>.</summary>
+        public static float Clamp(float x, float low, float high) => Min(Max(x, low), high);
 
-        /// <summary>clamp as a GPU computes it: NaN gives <paramref name="low"/>.</summary>
-        public static float GpuClamp(float x, float low, float high) => x > low ? (x < high ? x : high) : low;
+        /// <summary>HLSL's min as a GPU computes it: when one operand is NaN, the other.</summary>
+        public static float Min(float a, float b) => float.IsNaN(a) ? b : float.IsNaN(b) ? a : Math.Min(a, b);
+
+        /// <summary>HLSL's max as a GPU computes it: when one operand is NaN, the other.</summary>
+        public static float Max(float a, float b) => float.IsNaN(a) ? b : float.IsNaN(b) ? a : Math.Max(a, b);
 
         /// <summary>HLSL's fmod: a − b·trunc(a/b), the sign following a.</summary>
         public static float Fmod(float a, float b) => a - b * (float)Math.Truncate(a / b);

@@ -59,10 +59,10 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
             kernels["SmoothstepNode"] = c => Map(c, 0, 1, 2, 3, Smoothstep);
             // Range
             kernels["StepNode"] = c => Map(c, 0, 1, 2, (edge, x) => x >= edge ? 1 : 0);
-            kernels["ClampNode"] = c => Map(c, 0, 1, 2, 3, (x, min, max) => Math.Min(Math.Max(x, min), max));
+            kernels["ClampNode"] = c => Map(c, 0, 1, 2, 3, Clamp);
             kernels["SaturateNode"] = c => Map(c, 0, 1, Saturate);
-            kernels["MinimumNode"] = c => Map(c, 0, 1, 2, Math.Min);
-            kernels["MaximumNode"] = c => Map(c, 0, 1, 2, Math.Max);
+            kernels["MinimumNode"] = c => Map(c, 0, 1, 2, Min);
+            kernels["MaximumNode"] = c => Map(c, 0, 1, 2, Max);
             kernels["FractionNode"] = c => Map(c, 0, 1, Frac);
             kernels["RemapNode"] = Remap;
             kernels["RandomRangeNode"] = RandomRange;
@@ -70,7 +70,8 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
             kernels["FloorNode"] = c => Map(c, 0, 1, x => (float)Math.Floor(x));
             kernels["CeilingNode"] = c => Map(c, 0, 1, x => (float)Math.Ceiling(x));
             kernels["RoundNode"] = c => Map(c, 0, 1, x => (float)Math.Round(x, MidpointRounding.ToEven));
-            kernels["SignNode"] = c => Map(c, 0, 1, x => Math.Sign(x));
+            // HLSL's sign: 0 for 0 and for NaN (Math.Sign would throw on NaN).
+            kernels["SignNode"] = c => Map(c, 0, 1, x => x > 0 ? 1 : x < 0 ? -1 : 0);
             kernels["TruncateNode"] = c => Map(c, 0, 1, x => (float)Math.Truncate(x));
             // Vector
             kernels["DotProductNode"] = c => Reduce(c, 0, 2, (a, b, size, n, i) => Dot(a, b, size, n, i), 1);
@@ -354,7 +355,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                     d[i] = eta * ix - along * nx;
                     d[n + i] = eta * iy - along * ny;
                     d[2 * n + i] = eta * iz - along * nz;
-                    e[i] = iorSource <= iorMedium ? GpuSaturate(SchlickTransmission(FresnelZero(iorMedium, iorSource), -cos0))
+                    e[i] = iorSource <= iorMedium ? Saturate(SchlickTransmission(FresnelZero(iorMedium, iorSource), -cos0))
                         : k >= 0 ? FresnelDielectric(iorMedium / iorSource, -cos0)
                         : safe ? 0 : 1;
                 }
@@ -380,7 +381,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
         {
             float g = (float)Math.Sqrt(ior * ior + u * u - 1);
             float a = (g - u) / (g + u), b = ((g + u) * u - 1) / ((g - u) * u + 1);
-            return 1 - GpuSaturate(1 - 0.5f * a * a * (1 + b * b));
+            return 1 - Saturate(1 - 0.5f * a * a * (1 + b * b));
         }
 
         private static void RotateAboutAxis(KernelContext c)

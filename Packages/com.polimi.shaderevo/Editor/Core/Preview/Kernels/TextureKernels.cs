@@ -167,7 +167,14 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                 for (int i = 0; i < n; i++)
                 {
                     // The red channel of the 2x2 texels a bilinear sample would read, in Gather's order: (−,+), (+,+), (+,−), (−,−).
-                    int x0 = (int)Math.Floor(t[i] * texture.Width - 0.5f) + (int)off[i], y0 = (int)Math.Floor(t[n + i] * texture.Height - 0.5f) + (int)off[n + i];
+                    if (!IsFinite(t[i]) || !IsFinite(t[n + i]) || !IsFinite(off[i]) || !IsFinite(off[n + i]))
+                    {
+                        for (int k = 0; k < 4; k++) b[outputs[k]][i] = d[k * n + i] = float.NaN;
+                        continue;
+                    }
+                    float u = PreviewTexture.Reduced(t[i], sampler.Wrap), v = PreviewTexture.Reduced(t[n + i], sampler.Wrap);
+                    int x0 = (int)Math.Floor(u * texture.Width - 0.5f) + (int)Math.Max(-64, Math.Min(64, off[i]));
+                    int y0 = (int)Math.Floor(v * texture.Height - 0.5f) + (int)Math.Max(-64, Math.Min(64, off[n + i]));
                     var corners = new[] { (x0, y0 + 1), (x0 + 1, y0 + 1), (x0 + 1, y0), (x0, y0) };
                     for (int k = 0; k < 4; k++)
                     {
@@ -178,6 +185,8 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                 }
             });
         }
+
+        private static bool IsFinite(float x) => !float.IsNaN(x) && !float.IsInfinity(x);
 
         private static void LevelOfDetail(KernelContext c)
         {
