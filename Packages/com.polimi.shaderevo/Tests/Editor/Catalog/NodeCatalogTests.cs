@@ -145,5 +145,23 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             var e = Assert.Throws<ShaderGraphFormatException>(() => NodeCatalog.Parse("{\n    \"nodes\": [\n        {\"type\": \"X\", \"title\": \"X\", \"slots\": [{\"type\": \"T\", \"id\": 0, \"name\": \"A\", \"direction\": \"up\"}]}\n    ]\n}", "nodes.json"))!;
             Assert.That(e.Message, Does.StartWith("nodes.json:3:").And.Contain("\"input\" or \"output\""));
         }
+
+        [Test]
+        public void SampleVirtualTextureMatchesShaderGraph14()
+        {
+            // Read in Shader Graph 14's SampleVirtualTextureNode: its constructor's synonyms, and UpdateLayerOutputSlots,
+            // which makes the layer outputs usable in every stage when there is no feedback and the LOD is explicit.
+            var node = NodeCatalog.Default.Find("UnityEditor.ShaderGraph.SampleVirtualTextureNode")!;
+            Assert.That(node.Synonyms, Is.EqualTo(new[] { "buffer" }));
+            JsonObject Settings(int lod, bool noFeedback) => new JsonObject()
+                .Set("m_LodCalculation", JsonNumber.FromInteger(lod)).Set("m_NoFeedback", JsonLiteral.FromBoolean(noFeedback));
+            var outputs = new[] { 11, 12, 13, 14 };
+            foreach (var (lod, noFeedback, stage) in new[] { (1, true, StageCapability.All), (1, false, StageCapability.Fragment), (0, true, StageCapability.Fragment), (2, true, StageCapability.Fragment) })
+            {
+                var slots = node.SlotsFor(Settings(lod, noFeedback));
+                Assert.That(outputs.Select(id => slots.First(s => s.Id == id).Stage), Is.All.EqualTo(stage), $"LOD calculation {lod}, no feedback {noFeedback}");
+                Assert.That(slots.Any(s => s.Id == 2), Is.EqualTo(lod == 1), "the LOD input exists in LOD mode only");
+            }
+        }
     }
 }
