@@ -19,16 +19,20 @@ namespace Polimi.ShaderEvo.Cli
             return encoded.ToArray();
         }
 
-        /// <summary>An image file as raw RGBA in 0..1, bottom row first (as UVs count); null when SkiaSharp cannot decode it (PSD, EXR, TGA...).</summary>
+        /// <summary>
+        /// An image file as raw RGBA in 0..1, not premultiplied, bottom row first (as UVs count); null when
+        /// SkiaSharp cannot decode it (PSD, EXR, TGA...).
+        /// </summary>
         public static PreviewTexture? Decode(string path)
         {
-            using var decoded = SKBitmap.Decode(path);
-            if (decoded == null) return null;
-            using var bitmap = decoded.ColorType == SKColorType.Rgba8888 && decoded.AlphaType == SKAlphaType.Unpremul
-                ? decoded.Copy()
-                : decoded.Copy(SKColorType.Rgba8888);
-            if (bitmap == null) return null;
-            int width = bitmap.Width, height = bitmap.Height;
+            using var codec = SKCodec.Create(path);
+            if (codec == null) return null;
+            // Straight into unpremultiplied RGBA: a texture's colour must not be darkened by its own alpha.
+            var info = new SKImageInfo(codec.Info.Width, codec.Info.Height, SKColorType.Rgba8888, SKAlphaType.Unpremul);
+            using var bitmap = new SKBitmap(info);
+            var result = codec.GetPixels(info, bitmap.GetPixels());
+            if (result != SKCodecResult.Success && result != SKCodecResult.IncompleteInput) return null;
+            int width = info.Width, height = info.Height;
             var bytes = new byte[width * height * 4];
             Marshal.Copy(bitmap.GetPixels(), bytes, 0, bytes.Length);
             var texels = new float[bytes.Length];

@@ -3,6 +3,9 @@ using System.IO;
 using System.Linq;
 using System.Text.RegularExpressions;
 using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Session;
 using Polimi.ShaderEvo.Core.Tests.Support;
 using SkiaSharp;
@@ -82,6 +85,40 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(exit, Is.EqualTo(0), error);
             using var bitmap = SKBitmap.Decode(output);
             Assert.That(bitmap.GetPixel(16, 16), Is.Not.EqualTo(bitmap.GetPixel(1, 1)), "the triangle covers the middle, not the corner");
+        }
+
+        [Test]
+        public void RenderReadsTheProjectsTexturesUnpremultiplied()
+        {
+            // A Unity project: Assets/Tex.png (red at half alpha, then opaque blue; linear data) and a graph sampling it.
+            Directory.CreateDirectory(Path.Combine(folder, "Assets"));
+            using (var texture = new SKBitmap(new SKImageInfo(2, 1, SKColorType.Rgba8888, SKAlphaType.Unpremul)))
+            {
+                texture.SetPixel(0, 0, new SKColor(255, 0, 0, 128));
+                texture.SetPixel(1, 0, new SKColor(0, 0, 255, 255));
+                using var png = texture.Encode(SKEncodedImageFormat.Png, 100);
+                File.WriteAllBytes(Path.Combine(folder, "Assets", "Tex.png"), png.ToArray());
+            }
+            const string guid = "fedcba9876543210fedcba9876543210";
+            File.WriteAllText(Path.Combine(folder, "Assets", "Tex.png.meta"), $"fileFormatVersion: 2\nguid: {guid}\nTextureImporter:\n  mipmaps:\n    sRGBTexture: 0\n");
+            var document = GraphTemplate.New(RenderPipeline.Universal, false, "Textured.shadergraph", new SeededIdSource(3));
+            var sample = NodeFactory.Create(document, NodeCatalog.Default.Find("UnityEditor.ShaderGraph.SampleTexture2DNode")!, -400, 0);
+            sample.FindSlot(1)!.Json.Set("m_Texture", new JsonObject()
+                .Set("m_SerializedTexture", new JsonString($"{{\"texture\":{{\"fileID\":2800000,\"guid\":\"{guid}\",\"type\":3}}}}"))
+                .Set("m_Guid", new JsonString("")));
+            var sampler = NodeFactory.Create(document, NodeCatalog.Default.Find("UnityEditor.ShaderGraph.SamplerStateNode")!, -600, 0);
+            sampler.SetSetting("m_filter", JsonNumber.FromInteger(1));
+            document.Connect(sampler.FindSlot(0)!, sample.FindSlot(3)!);
+            document.Connect(sample.FindSlot(0)!, document.OutputBlocks.First(b => b.ShortName == "BaseColor").Slot);
+            string graph = Path.Combine(folder, "Assets", "Textured.shadergraph");
+            document.Save(graph);
+            string output = Path.Combine(folder, "textured.png");
+            var (exit, _, error) = CliRunner.Run("render", graph, "-o", output, "--mesh", "quad", "--size", "8");
+            Assert.That(exit, Is.EqualTo(0), error);
+            Assert.That(error, Is.Empty);
+            using var image = SKBitmap.Decode(output);
+            Assert.That(image.GetPixel(1, 4), Is.EqualTo(new SKColor(255, 0, 0, 255)), "red at full strength: the texel's alpha does not darken it");
+            Assert.That(image.GetPixel(6, 4), Is.EqualTo(new SKColor(0, 0, 255, 255)));
         }
 
         [Test]
