@@ -284,12 +284,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                 var result = new float[3];
                 for (int i = 0; i < n; i++)
                 {
-                    int at = 0;
-                    foreach (var operand in operands)
-                    {
-                        var data = b[operand.Register];
-                        for (int k = 0; k < operand.Size; k++) p[at++] = data[k * n + i];
-                    }
+                    Gather(b, operands, i, p);
                     f(x[i], x[n + i], x[2 * n + i], p, result);
                     d[i] = result[0];
                     d[n + i] = result[1];

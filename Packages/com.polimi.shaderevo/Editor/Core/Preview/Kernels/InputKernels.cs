@@ -201,22 +201,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
 
         private static float ViewHeight(PreviewUniforms u) => 2 * u.CameraPosition.Length() * (float)Math.Tan(u.FieldOfView * Math.PI / 360);
 
-        /// <summary>An output computed from the uniforms once per run, then the same in every lane.</summary>
-        private static void Uniform(KernelContext c, Action<PreviewUniforms, float[]> compute, int slotId)
-        {
-            int size = c.OutSize(slotId);
-            var o = c.Out(slotId, size);
-            int ro = o.Register;
-            c.Emit(b =>
-            {
-                var values = new float[size];
-                compute(b.Uniforms, values);
-                var d = b[ro];
-                int n = b.Lanes;
-                for (int k = 0; k < size; k++)
-                    for (int i = 0; i < n; i++) d[k * n + i] = values[k];
-            });
-        }
+        private static void Uniform(KernelContext c, Action<PreviewUniforms, float[]> compute, int slotId) => Lanes.Uniform(c, slotId, compute);
 
         private static void Uniform(KernelContext c, Action<PreviewUniforms, float[]> compute, int first, int second)
         {

@@ -57,6 +57,33 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
             });
         }
 
+        /// <summary>Output slot <paramref name="slotId"/> (at the size it declares) computed from the uniforms once per run, the same in every lane.</summary>
+        public static void Uniform(KernelContext context, int slotId, Action<PreviewUniforms, float[]> compute)
+        {
+            int size = context.OutSize(slotId);
+            int ro = context.Out(slotId, size).Register;
+            context.Emit(b =>
+            {
+                var values = new float[size];
+                compute(b.Uniforms, values);
+                var d = b[ro];
+                int n = b.Lanes;
+                for (int k = 0; k < size; k++)
+                    for (int i = 0; i < n; i++) d[k * n + i] = values[k];
+            });
+        }
+
+        /// <summary>Copies every component of <paramref name="operands"/> at lane <paramref name="lane"/> into <paramref name="into"/>, in order.</summary>
+        public static void Gather(Batch batch, Operand[] operands, int lane, float[] into)
+        {
+            int n = batch.Lanes, at = 0;
+            foreach (var operand in operands)
+            {
+                var data = batch[operand.Register];
+                for (int k = 0; k < operand.Size; k++) into[at++] = data[k * n + lane];
+            }
+        }
+
         /// <summary>A float input stays a float (it broadcasts in the instruction); any other takes the output's width.</summary>
         private static int Fit(KernelContext context, int slotId, int size)
         {

@@ -58,12 +58,12 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                 Parallax(c, 2, 3, 4, 6, 1);
                 c.Alias(0, c.Constant(0));
             };
-            kernels["SceneColorNode"] = c => Uniform3(c, 1, u => u.Background);
+            kernels["SceneColorNode"] = c => Uniform(c, 1, (u, d) => { d[0] = u.Background.X; d[1] = u.Background.Y; d[2] = u.Background.Z; });
             kernels["SceneDepthNode"] = c =>
             {
                 // The background is at the far plane: Linear01 1, Raw 0 (reversed Z), Eye the far distance.
                 int mode = c.Int("m_DepthSamplingMode", 0);
-                Uniform1(c, 1, u => mode == 1 ? 0 : mode == 2 ? u.NearFar.Y : 1);
+                Uniform(c, 1, (u, d) => d[0] = mode == 1 ? 0 : mode == 2 ? u.NearFar.Y : 1);
             };
             kernels["SceneDepthDifferenceNode"] = SceneDepthDifference;
         }
@@ -316,24 +316,8 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
         }
 
         /// <summary>A cubemap sample: the preview has no cubemap images, so the flat ambient environment in every direction.</summary>
-        private static void Environment(KernelContext c, int output)
-        {
-            var o = c.Out(output, 4);
-            int ro = o.Register;
-            c.Emit(b =>
-            {
-                int n = b.Lanes;
-                var ambient = b.Uniforms.Ambient;
-                float[] d = b[ro];
-                for (int i = 0; i < n; i++)
-                {
-                    d[i] = ambient.X;
-                    d[n + i] = ambient.Y;
-                    d[2 * n + i] = ambient.Z;
-                    d[3 * n + i] = 1;
-                }
-            });
-        }
+        private static void Environment(KernelContext c, int output) =>
+            Uniform(c, output, (u, d) => { d[0] = u.Ambient.X; d[1] = u.Ambient.Y; d[2] = u.Ambient.Z; d[3] = 1; });
 
         private static void SceneDepthDifference(KernelContext c)
         {
@@ -354,35 +338,6 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                     float depth = System.Numerics.Vector3.Dot(new System.Numerics.Vector3(p[i], p[n + i], p[2 * n + i]) - eye, forward);
                     d[i] = mode == 2 ? far - depth : (far - depth) / far;
                 }
-            });
-        }
-
-        private static void Uniform3(KernelContext c, int slot, Func<PreviewUniforms, System.Numerics.Vector3> value)
-        {
-            var o = c.Out(slot, 3);
-            int ro = o.Register;
-            c.Emit(b =>
-            {
-                int n = b.Lanes;
-                var v = value(b.Uniforms);
-                float[] d = b[ro];
-                for (int i = 0; i < n; i++)
-                {
-                    d[i] = v.X;
-                    d[n + i] = v.Y;
-                    d[2 * n + i] = v.Z;
-                }
-            });
-        }
-
-        private static void Uniform1(KernelContext c, int slot, Func<PreviewUniforms, float> value)
-        {
-            var o = c.Out(slot, 1);
-            int ro = o.Register;
-            c.Emit(b =>
-            {
-                float v = value(b.Uniforms);
-                Array.Fill(b[ro], v, 0, b.Lanes);
             });
         }
     }

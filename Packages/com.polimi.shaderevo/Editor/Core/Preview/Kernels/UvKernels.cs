@@ -72,12 +72,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Kernels
                 var p = new float[total];
                 for (int i = 0; i < n; i++)
                 {
-                    int at = 0;
-                    foreach (var operand in operands)
-                    {
-                        var data = b[operand.Register];
-                        for (int k = 0; k < operand.Size; k++) p[at++] = data[k * n + i];
-                    }
+                    Lanes.Gather(b, operands, i, p);
                     warp(t[i], t[n + i], p, out float x, out float y);
                     d[i] = x;
                     d[n + i] = y;
