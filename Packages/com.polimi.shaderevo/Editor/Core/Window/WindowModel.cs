@@ -149,6 +149,53 @@ namespace Polimi.ShaderEvo.Core.Window
         /// <summary>The graph file of each selected member (for "Open in Shader Graph" and "Show in Project").</summary>
         public IReadOnlyList<string> SelectedFiles() => selection.Select(Session.FileOf).ToList();
 
+        /// <summary>
+        /// The next member whose GPU preview Unity should make: a queued tile of the page shown first,
+        /// then the other pages in order; null when none waits or the user cancelled the previews.
+        /// </summary>
+        public int? NextPreview()
+        {
+            if (PreviewsCancelled) return null;
+            foreach (var member in PageMembers.Concat(Session.Members))
+                if (Tile(member.Id).State == TileState.Queued) return member.Id;
+            return null;
+        }
+
+        /// <summary>How many members have their GPU preview settled (ready, error or replaced), of how many.</summary>
+        public (int Done, int Total) PreviewProgress
+        {
+            get
+            {
+                int done = Session.Members.Count(m => Tile(m.Id).State != TileState.Queued && Tile(m.Id).State != TileState.Compiling);
+                return (done, Session.Members.Count);
+            }
+        }
+
+        /// <summary>What the window's progress report says while previews are made, e.g. "GPU previews: 3 of 8 ready".</summary>
+        public string ProgressText
+        {
+            get
+            {
+                var (done, total) = PreviewProgress;
+                return $"GPU previews: {done} of {total} ready";
+            }
+        }
+
+        /// <summary>Whether the user cancelled the GPU previews (the tiles keep their instant pictures until the next step).</summary>
+        public bool PreviewsCancelled { get; private set; }
+
+        /// <summary>Cancels the GPU previews still queued or compiling: their tiles go back to waiting and keep the instant picture.</summary>
+        public void CancelPreviews()
+        {
+            PreviewsCancelled = true;
+            foreach (var id in tiles.Keys.Where(id => tiles[id].State == TileState.Compiling).ToList()) tiles[id] = (TileState.Queued, null);
+            int waiting = tiles.Values.Count(t => t.State == TileState.Queued);
+            Message = $"GPU previews cancelled: {waiting} tiles show the instant preview until the next step";
+        }
+
+        /// <summary>Changes the settings from the next step on (strength, locks, …); bad settings leave a <see cref="Message"/>.</summary>
+        public void ChangeSettings(Action<EvolutionSettings> change) => Act(() => Session.ChangeSettings(change));
+
         /// <summary>Unity started importing or compiling member <paramref name="id"/>'s shader.</summary>
         public void Compiling(int id) => SetTile(id, TileState.Compiling, null);
 
@@ -206,9 +253,10 @@ namespace Polimi.ShaderEvo.Core.Window
             return outcome;
         }
 
-        /// <summary>After a step or an undo: new members queue for their previews, gone ones leave the tiles and the selection.</summary>
+        /// <summary>After a step or an undo: new members queue for their previews (cancelled previews resume), gone ones leave the tiles and the selection.</summary>
         private void Refresh()
         {
+            PreviewsCancelled = false;
             var members = new HashSet<int>(Session.Members.Select(m => m.Id));
             // Replaced tiles stay known (the window names what replaced them) until their id comes back by an undo.
             foreach (var id in tiles.Keys.Where(id => !members.Contains(id) && tiles[id].State != TileState.Replaced).ToList()) tiles.Remove(id);

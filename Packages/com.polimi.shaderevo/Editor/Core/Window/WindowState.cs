@@ -1,6 +1,9 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using System.IO;
+using System.Text;
+using Polimi.ShaderEvo.Core.Graph;
 using Newtonsoft.Json;
 
 namespace Polimi.ShaderEvo.Core.Window
@@ -47,6 +50,21 @@ namespace Polimi.ShaderEvo.Core.Window
             NullValueHandling = NullValueHandling.Include,
             Formatting = Formatting.Indented,
         };
+
+        /// <summary>Where a project keeps the window's state: per user and out of version control, as Unity keeps its own.</summary>
+        public const string ProjectFile = "UserSettings/ShaderEvo/Window.json";
+
+        /// <summary>Writes the state to <paramref name="path"/> atomically (a crash leaves the old state or the new one).</summary>
+        public void Save(string path)
+        {
+            string? folder = Path.GetDirectoryName(path);
+            if (!string.IsNullOrEmpty(folder)) Directory.CreateDirectory(folder);
+            AtomicFile.WriteAllBytes(path, new UTF8Encoding(false).GetBytes(ToJson()));
+        }
+
+        /// <summary>The state saved in <paramref name="path"/>, or a new one when there is none yet.</summary>
+        /// <exception cref="FormatException">The file is not a window state; the message names the file, line and position.</exception>
+        public static WindowState Load(string path) => File.Exists(path) ? FromJson(File.ReadAllText(path), path) : new WindowState();
 
         /// <summary>The state as JSON (the same state gives the same text).</summary>
         public string ToJson() => JsonConvert.SerializeObject(this, Settings) + "\n";

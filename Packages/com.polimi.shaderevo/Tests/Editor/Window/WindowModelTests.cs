@@ -2,6 +2,7 @@ using System.IO;
 using System.Linq;
 using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Operators;
 using Polimi.ShaderEvo.Core.Session;
 using Polimi.ShaderEvo.Core.Tests.Support;
 using Polimi.ShaderEvo.Core.Window;
@@ -162,6 +163,65 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
             model.Rate(999, Vote.Up);
             Assert.That(model.Message, Does.Contain("#999"));
             Assert.That(model.Lineage(id), Does.StartWith($"#{id}"));
+        }
+    
+
+        [Test]
+        public void PreviewsAreMadePageFirstAndReportTheirProgress()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp, 8);
+            var ids = model.Session.Members.Select(m => m.Id).ToList();
+            model.PageSize = 3;
+            model.ShowPage(1);
+            Assert.That(model.NextPreview(), Is.EqualTo(ids[3]), "the page in view first");
+            Assert.That(model.ProgressText, Is.EqualTo("GPU previews: 0 of 8 ready"));
+            model.Compiling(ids[3]);
+            Assert.That(model.NextPreview(), Is.EqualTo(ids[4]), "one compiling is not asked for again");
+            Assert.That(model.PreviewProgress, Is.EqualTo((0, 8)), "compiling is not done");
+            model.Ready(ids[3]);
+            model.Ready(ids[4]);
+            model.Ready(ids[5]);
+            Assert.That(model.NextPreview(), Is.EqualTo(ids[0]), "then the other pages in order");
+            Assert.That(model.PreviewProgress, Is.EqualTo((3, 8)));
+            foreach (var id in ids) model.Ready(id);
+            Assert.That(model.NextPreview(), Is.Null);
+            Assert.That(model.ProgressText, Is.EqualTo("GPU previews: 8 of 8 ready"));
+        }
+
+        [Test]
+        public void CancelledPreviewsWaitForTheNextStep()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp, 8);
+            var ids = model.Session.Members.Select(m => m.Id).ToList();
+            model.Ready(ids[0]);
+            model.Compiling(ids[1]);
+            model.CancelPreviews();
+            Assert.That(model.PreviewsCancelled, Is.True);
+            Assert.That(model.NextPreview(), Is.Null);
+            Assert.That(model.Tile(ids[1]).State, Is.EqualTo(TileState.Queued), "a compile in flight is given up");
+            Assert.That(model.Tile(ids[0]).State, Is.EqualTo(TileState.Ready), "finished previews stay");
+            Assert.That(model.Message, Is.EqualTo("GPU previews cancelled: 7 tiles show the instant preview until the next step"));
+            var step = model.BreedTournament()!;
+            Assert.That(model.PreviewsCancelled, Is.False, "a step asks for previews again");
+            Assert.That(model.NextPreview(), Is.Not.Null);
+            Assert.That(step.Added.All(id => model.Tile(id).State == TileState.Queued), Is.True);
+        }
+
+        [Test]
+        public void StrengthAndLocksChangeBetweenStepsAndBadOnesAreMessages()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp, 8);
+            model.ChangeSettings(s => s.Strength = MutationStrength.High);
+            Assert.That(model.Message, Is.Null);
+            Assert.That(model.Session.Settings.Strength, Is.EqualTo(MutationStrength.High));
+            model.ChangeSettings(s => s.Locks = new[] { "NoSuchBlock" });
+            Assert.That(model.Message, Does.Contain("NoSuchBlock"));
+            Assert.That(model.Session.Settings.Locks, Is.Empty, "a refused change changes nothing");
+            model.ChangeSettings(s => s.OffspringPerStep = 0);
+            Assert.That(model.Message, Does.StartWith("bad settings: offspring per step must be at least 1"));
         }
     }
 }

@@ -57,5 +57,60 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
             Assert.That(reloaded.Session.Members.Select(m => m.Id), Is.EqualTo(model.Session.Members.Select(m => m.Id)));
             foreach (var id in step.Added) Assert.That(reloaded.Tile(id).State, Is.EqualTo(TileState.Queued), "previews are asked for again after a reload");
         }
+    
+
+        [Test]
+        public void TheStateFileIsWrittenWholeAndAMissingOneIsAFreshStart()
+        {
+            using var temp = new TempFolder("window-state");
+            string path = temp[WindowState.ProjectFile];
+            Assert.That(WindowState.Load(path).ToJson(), Is.EqualTo(new WindowState().ToJson()));
+            var state = new WindowState { SessionFolder = "Assets/ShaderEvo Sessions/Run 4", Scene = "darkroom" };
+            state.Save(path);
+            Assert.That(WindowState.Load(path).ToJson(), Is.EqualTo(state.ToJson()));
+            Assert.That(System.IO.Directory.GetFiles(System.IO.Path.GetDirectoryName(path)!), Is.EqualTo(new[] { path }), "no temporary file left");
+            System.IO.File.WriteAllText(path, "{ \"page\": [");
+            Assert.That(() => WindowState.Load(path), Throws.TypeOf<FormatException>().With.Message.StartsWith(path + ":1:"));
+        }
+
+        [Test]
+        public void AReloadInTheMiddleOfABreedShowsTheSessionBeforeOrAfterIt()
+        {
+            using var temp = new TempFolder("window-reload");
+            var settings = new EvolutionSettings { PopulationSize = 8, LookCheck = false };
+            var reference = EvolutionSession.Create(temp["reference"], settings, new[] { Corpus.SeedGraph });
+            var before = reference.Members.Select(m => m.Id).ToList();
+            int changes = 0;
+            reference.Store.BeforeChange = _ => changes++;
+            reference.Breed(new[] { before[0], before[5] });
+            var after = reference.Members.Select(m => m.Id).ToList();
+            Assert.That(changes, Is.GreaterThan(1), "a breed changes the disk in several places");
+
+            for (int k = 1; k <= changes; k++)
+            {
+                var model = new WindowModel(EvolutionSession.Create(temp[$"run{k}"], settings, new[] { Corpus.SeedGraph }));
+                model.ToggleSelection(before[0]);
+                model.ToggleSelection(before[5]);
+                foreach (var id in before) model.Ready(id);
+                var state = new WindowState();
+                model.Capture(state);
+                string saved = state.ToJson();
+                int seen = 0;
+                // The domain reload: the managed world stops at the k-th change on disk and is rebuilt from disk.
+                model.Session.Store.BeforeChange = _ => { if (++seen == k) throw new ReloadInterrupt(); };
+                Assert.Throws<ReloadInterrupt>(() => model.BreedSelected());
+
+                var restored = WindowState.FromJson(saved, "state");
+                var reloaded = new WindowModel(EvolutionSession.Open(restored.SessionFolder!));
+                reloaded.Restore(restored);
+                var members = reloaded.Session.Members.Select(m => m.Id).ToList();
+                Assert.That(members, Is.EqualTo(before).Or.EqualTo(after), $"interrupted before change {k}");
+                Assert.That(reloaded.Selection, Is.EqualTo(new[] { before[0], before[5] }), "the parents stay members either way");
+                Assert.That(members.All(id => reloaded.Tile(id).State == TileState.Queued), Is.True, "every preview is asked for again");
+                Assert.That(reloaded.BreedSelected(), Is.Not.Null, "and the window goes on");
+            }
+        }
+
+        private sealed class ReloadInterrupt : Exception { }
     }
 }
