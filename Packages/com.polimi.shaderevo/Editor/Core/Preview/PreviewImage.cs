@@ -27,16 +27,21 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>Whether the object covers each pixel (the rest is background).</summary>
         public bool[] Covered { get; }
 
-        /// <summary>The pixels as 8-bit sRGB RGBA (what a linear project shows on screen), NaN as black.</summary>
-        public byte[] ToSrgbBytes()
+        /// <summary>
+        /// The pixels as 8-bit sRGB RGBA (what a linear project shows on screen), NaN as black, top row
+        /// first, or bottom row first as Unity's textures hold them when <paramref name="bottomRowFirst"/>.
+        /// </summary>
+        public byte[] ToSrgbBytes(bool bottomRowFirst = false)
         {
             var bytes = new byte[Pixels.Length];
+            int row = Width * 4;
             for (int i = 0; i < Pixels.Length; i++)
             {
                 float value = Pixels[i];
                 if (float.IsNaN(value)) value = 0;
                 if (i % 4 != 3) value = ColorMath.LinearToSrgb(Math.Max(0, Math.Min(1, value)));
-                bytes[i] = (byte)Math.Round(Math.Max(0, Math.Min(1, value)) * 255);
+                int to = bottomRowFirst ? (Height - 1 - i / row) * row + i % row : i;
+                bytes[to] = (byte)Math.Round(Math.Max(0, Math.Min(1, value)) * 255);
             }
             return bytes;
         }

@@ -78,7 +78,7 @@ namespace Polimi.ShaderEvo.Core.Preview
             int size = settings.Size;
             var mesh = settings.Mesh;
             var scene = settings.Scene;
-            var (camera, radius) = CameraFor(mesh);
+            var (camera, radius) = PreviewFraming.Camera(mesh);
             var uniforms = new PreviewUniforms
             {
                 Time = settings.Time,
@@ -128,19 +128,6 @@ namespace Polimi.ShaderEvo.Core.Preview
                 return batch;
             }, _ => { });
             return image;
-        }
-
-        /// <summary>The camera framing <paramref name="mesh"/>, and the mesh's bounding radius (the scene's unit).</summary>
-        private static (PreviewCamera Camera, float Radius) CameraFor(PreviewMesh mesh)
-        {
-            const float fieldOfView = 30;
-            float radius = 0;
-            foreach (var p in mesh.Positions) radius = Math.Max(radius, mesh.FillsView ? Math.Max(Math.Abs(p.X), Math.Abs(p.Y)) : p.Length());
-            if (radius <= 0) radius = 0.5f;
-            float half = (float)(fieldOfView * Math.PI / 360);
-            float distance = mesh.FillsView ? radius / (float)Math.Tan(half) : radius / (float)Math.Sin(half) * 1.1f;
-            var direction = Vector3.Normalize(mesh.CameraDirection);
-            return (new PreviewCamera(direction * distance, Vector3.Zero, fieldOfView, 1), radius);
         }
 
         /// <summary>
