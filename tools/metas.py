@@ -23,6 +23,10 @@ def body(path):
         return "AssemblyDefinitionImporter:\n" + TRAILER
     if name == "package.json":
         return "PackageManifestImporter:\n" + TRAILER
+    if ext == ".uss":
+        return ("ScriptedImporter:\n  internalIDToNameTable: []\n  externalObjects: {}\n  serializedVersion: 2\n"
+                "  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
+                "  script: {fileID: 12385, guid: 0000000000000000e000000000000000, type: 0}\n  disableValidation: 0\n")
     if ext in (".json", ".md", ".txt", ".tsv", ".bytes"):
         return "TextScriptImporter:\n" + TRAILER
     if ext in (".shadergraph", ".shadersubgraph"):

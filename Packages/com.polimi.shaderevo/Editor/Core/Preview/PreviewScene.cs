@@ -15,10 +15,11 @@ namespace Polimi.ShaderEvo.Core.Preview
     {
         private readonly Func<float, Vector3>? lightPosition;
 
-        private PreviewScene(string name, Vector3 background, Vector3 ambient, Vector3 lightColor, Vector3 lightDirection,
+        private PreviewScene(string name, string title, Vector3 background, Vector3 ambient, Vector3 lightColor, Vector3 lightDirection,
             Func<float, Vector3>? lightPosition, IReadOnlyList<SceneSurface> surfaces)
         {
             Name = name;
+            Title = title;
             Background = background;
             Ambient = ambient;
             LightColor = lightColor;
@@ -29,6 +30,9 @@ namespace Polimi.ShaderEvo.Core.Preview
 
         /// <summary>The scene's name, as <see cref="Named"/> takes it.</summary>
         public string Name { get; }
+
+        /// <summary>The scene's name as menus show it.</summary>
+        public string Title { get; }
 
         /// <summary>The colour behind everything, linear.</summary>
         public Vector3 Background { get; }
@@ -52,19 +56,19 @@ namespace Polimi.ShaderEvo.Core.Preview
         public Vector3 LightPosition(float time) => lightPosition?.Invoke(time) ?? Vector3.Zero;
 
         /// <summary>The material preview's lighting: a white key light from the upper left, a cool ambient, a dark grey background.</summary>
-        public static readonly PreviewScene Default = new PreviewScene("default", new Vector3(0.02f), new Vector3(0.21f, 0.23f, 0.26f),
+        public static readonly PreviewScene Default = new PreviewScene("default", "Default", new Vector3(0.02f), new Vector3(0.21f, 0.23f, 0.26f),
             Vector3.One, new Vector3(-0.4f, 0.7f, -0.6f), null, Array.Empty<SceneSurface>());
 
         /// <summary>A box open towards the camera, red on the left, green on the right, white elsewhere, lit from just under its ceiling.</summary>
-        public static readonly PreviewScene CornellBox = new PreviewScene("cornell", new Vector3(0), new Vector3(0.08f),
+        public static readonly PreviewScene CornellBox = new PreviewScene("cornell", "Cornell box", new Vector3(0), new Vector3(0.08f),
             new Vector3(2.5f), Vector3.UnitY, _ => new Vector3(0, 1.1f, -1.0f), Box(1.2f));
 
         /// <summary>A black room with a warm point light circling the object once every 2π seconds (the preview's time).</summary>
-        public static readonly PreviewScene DarkRoom = new PreviewScene("darkroom", new Vector3(0.005f), new Vector3(0.01f),
+        public static readonly PreviewScene DarkRoom = new PreviewScene("darkroom", "Dark room", new Vector3(0.005f), new Vector3(0.01f),
             new Vector3(4f, 3.5f, 2.9f), Vector3.UnitY, t => new Vector3((float)Math.Cos(t) * 1.8f, 0.6f, (float)Math.Sin(t) * 1.8f), Array.Empty<SceneSurface>());
 
         /// <summary>The default light over a checkerboard floor that the object stands on.</summary>
-        public static readonly PreviewScene CheckerFloor = new PreviewScene("checker", new Vector3(0.02f), new Vector3(0.21f, 0.23f, 0.26f),
+        public static readonly PreviewScene CheckerFloor = new PreviewScene("checker", "Checkerboard floor", new Vector3(0.02f), new Vector3(0.21f, 0.23f, 0.26f),
             Vector3.One, new Vector3(-0.4f, 0.7f, -0.6f), null, new[] { Floor() });
 
         /// <summary>The scenes by name: default, cornell, darkroom, checker.</summary>

@@ -34,6 +34,19 @@ namespace Polimi.ShaderEvo.Core.Window
             Path.Combine(projectRoot, Normalized(assetPath).Replace('/', Path.DirectorySeparatorChar));
 
         /// <summary>
+        /// The asset path of file system path <paramref name="fullPath"/> in the project at
+        /// <paramref name="projectRoot"/>, or null when it is not in the project's Assets folder.
+        /// </summary>
+        public static string? FromFull(string projectRoot, string fullPath)
+        {
+            string root = Normalized(Path.GetFullPath(projectRoot)) + "/";
+            string full = Normalized(Path.GetFullPath(fullPath));
+            if (!full.StartsWith(root, StringComparison.Ordinal)) return null;
+            string relative = full.Substring(root.Length);
+            return relative == "Assets" || relative.StartsWith("Assets/", StringComparison.Ordinal) ? relative : null;
+        }
+
+        /// <summary>
         /// The first of <c><paramref name="parent"/>/<paramref name="stem"/> 1</c>, <c>… 2</c>, … that does not
         /// exist yet in the project at <paramref name="projectRoot"/>: the default folder of a new run.
         /// </summary>

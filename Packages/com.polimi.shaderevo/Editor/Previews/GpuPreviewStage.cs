@@ -1,0 +1,168 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Preview;
+using UnityEditor;
+using UnityEngine;
+using UnityEngine.Rendering;
+using Object = UnityEngine.Object;
+
+namespace Polimi.ShaderEvo.Editor.Previews
+{
+    /// <summary>
+    /// Draws one material on a mesh in one of the preview scenes with Unity's <see cref="PreviewRenderUtility"/>,
+    /// through the project's render pipeline (<c>Render(true)</c>, so URP and HDRP graphs draw). The
+    /// scene (camera, lights, walls, floor) is the software renderer's (<see cref="PreviewScene"/>,
+    /// <see cref="PreviewFraming"/>), so a tile keeps its framing when the GPU picture replaces the instant one.
+    /// </summary>
+    internal sealed class GpuPreviewStage : IDisposable
+    {
+        private const int SurfaceTexels = 96;
+        private PreviewRenderUtility? utility;
+        private Light? pointLight;
+        private readonly Dictionary<(string Scene, float Radius), List<(Mesh Mesh, Material Material)>> surroundings =
+            new Dictionary<(string, float), List<(Mesh, Material)>>();
+        private readonly List<Object> owned = new List<Object>();
+
+        /// <summary>
+        /// <paramref name="material"/> on <paramref name="mesh"/> (whose bounding radius is <paramref name="radius"/>,
+        /// seen from <paramref name="eye"/>) in <paramref name="scene"/> at <paramref name="time"/> seconds,
+        /// as a new texture of <paramref name="size"/> pixels square that the caller destroys.
+        /// </summary>
+        public Texture2D Render(Material material, Mesh mesh, float radius, System.Numerics.Vector3 eye, PreviewScene scene, float time, int size)
+        {
+            var stage = Utility();
+            stage.BeginStaticPreview(new Rect(0, 0, size, size));
+            Texture2D picture;
+            try
+            {
+                var camera = stage.camera;
+                var position = new Vector3(eye.X, eye.Y, eye.Z);
+                float distance = position.magnitude;
+                camera.fieldOfView = PreviewFraming.FieldOfView;
+                camera.transform.position = position;
+                camera.transform.rotation = Quaternion.LookRotation(-position);
+                camera.nearClipPlane = distance * 0.02f;
+                camera.farClipPlane = distance + 40 * radius;
+                camera.clearFlags = CameraClearFlags.SolidColor;
+                camera.backgroundColor = Linear(scene.Background);
+                EditorUtility.SetCameraAnimateMaterialsTime(camera, time);
+                Light(stage, scene, radius, time);
+                foreach (var (surface, surfaceMaterial) in Surroundings(scene, radius)) stage.DrawMesh(surface, Matrix4x4.identity, surfaceMaterial, 0);
+                for (int sub = 0; sub < Math.Max(1, mesh.subMeshCount); sub++) stage.DrawMesh(mesh, Matrix4x4.identity, material, sub);
+                // Scriptable pipelines draw only when allowed; the field of view is the framing's, not widened.
+                stage.Render(true, false);
+            }
+            finally
+            {
+                picture = stage.EndStaticPreview();
+            }
+            picture.hideFlags = HideFlags.HideAndDontSave;
+            return picture;
+        }
+
+        /// <summary>Releases the preview scene and everything made for it.</summary>
+        public void Dispose()
+        {
+            utility?.Cleanup();
+            utility = null;
+            pointLight = null;
+            foreach (var made in owned)
+                if (made != null) Object.DestroyImmediate(made);
+            owned.Clear();
+            surroundings.Clear();
+        }
+
+        private PreviewRenderUtility Utility()
+        {
+            if (utility != null) return utility;
+            utility = new PreviewRenderUtility();
+            EditorUtility.SetCameraAnimateMaterials(utility.camera, true);
+            // The dark room's and the Cornell box's light; the utility destroys it in Cleanup.
+            var holder = EditorUtility.CreateGameObjectWithHideFlags("ShaderEvo Point Light", HideFlags.HideAndDontSave, typeof(Light));
+            pointLight = holder.GetComponent<Light>();
+            pointLight.type = LightType.Point;
+            utility.AddSingleGO(holder);
+            return utility;
+        }
+
+        private void Light(PreviewRenderUtility stage, PreviewScene scene, float radius, float time)
+        {
+            var lights = stage.lights;
+            var (color, intensity) = ColorAndIntensity(scene.LightColor);
+            lights[1].intensity = 0;
+            stage.ambientColor = Linear(scene.Ambient);
+            if (scene.PointLight)
+            {
+                lights[0].intensity = 0;
+                var at = scene.LightPosition(time) * radius;
+                pointLight!.transform.position = new Vector3(at.X, at.Y, at.Z);
+                pointLight.color = color;
+                pointLight.intensity = intensity;
+                pointLight.range = 20 * radius;
+            }
+            else
+            {
+                pointLight!.intensity = 0;
+                var from = scene.LightDirection;
+                lights[0].transform.rotation = Quaternion.LookRotation(new Vector3(-from.X, -from.Y, -from.Z));
+                lights[0].color = color;
+                lights[0].intensity = intensity;
+            }
+        }
+
+        /// <summary>The scene's walls and floor at the object's scale: baked textures on copies of the pipeline's default material.</summary>
+        private List<(Mesh Mesh, Material Material)> Surroundings(PreviewScene scene, float radius)
+        {
+            if (surroundings.TryGetValue((scene.Name, radius), out var known)) return known;
+            var made = new List<(Mesh, Material)>();
+            foreach (var surface in scene.Surfaces)
+            {
+                var baked = SurfaceTexture.Bake(surface, SurfaceTexels);
+                var normal = new Vector3(surface.Normal.X, surface.Normal.Y, surface.Normal.Z);
+                var mesh = Own(new Mesh
+                {
+                    vertices = surface.Corners.Select(c => new Vector3(c.X * radius, c.Y * radius, c.Z * radius)).ToArray(),
+                    normals = surface.Corners.Select(_ => normal).ToArray(),
+                    uv = baked.Uv.Select(uv => new Vector2(uv.X, uv.Y)).ToArray(),
+                    triangles = surface.Triangles.ToArray(),
+                });
+                var texture = Own(new Texture2D(baked.Size, baked.Size, TextureFormat.RGBA32, false, true) { filterMode = FilterMode.Point, wrapMode = TextureWrapMode.Clamp });
+                var texels = new Color[baked.Size * baked.Size];
+                for (int i = 0; i < texels.Length; i++) texels[i] = new Color(baked.Texels[i * 4], baked.Texels[i * 4 + 1], baked.Texels[i * 4 + 2], 1);
+                texture.SetPixels(texels);
+                texture.Apply();
+                var material = Own(new Material(SurfaceMaterial()) { mainTexture = texture, color = Color.white });
+                made.Add((mesh, material));
+            }
+            surroundings[(scene.Name, radius)] = made;
+            return made;
+        }
+
+        /// <summary>The pipeline's default lit material (URP's and HDRP's Lit), or the built-in pipeline's diffuse.</summary>
+        private static Material SurfaceMaterial()
+        {
+            var pipeline = GraphicsSettings.currentRenderPipeline;
+            var material = pipeline != null ? pipeline.defaultMaterial : null;
+            return material != null ? material : AssetDatabase.GetBuiltinExtraResource<Material>("Default-Diffuse.mat");
+        }
+
+        private T Own<T>(T made) where T : Object
+        {
+            made.hideFlags = HideFlags.HideAndDontSave;
+            owned.Add(made);
+            return made;
+        }
+
+        /// <summary>A linear colour as a Unity <see cref="Color"/> (which holds sRGB values and linearizes them in a linear project).</summary>
+        private static Color Linear(System.Numerics.Vector3 linear) => new Color(linear.X, linear.Y, linear.Z, 1).gamma;
+
+        /// <summary>A light's linear colour times intensity as Unity's colour (at most 1) and intensity.</summary>
+        private static (Color Color, float Intensity) ColorAndIntensity(System.Numerics.Vector3 light)
+        {
+            float intensity = Math.Max(light.X, Math.Max(light.Y, light.Z));
+            return intensity <= 0 ? (Color.black, 0) : (Linear(light / intensity), intensity);
+        }
+    }
+}

@@ -1,0 +1,62 @@
+#nullable enable
+using System.Collections.Generic;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Preview;
+using UnityEngine;
+using UnityEditor;
+
+namespace Polimi.ShaderEvo.Editor.Previews
+{
+    /// <summary>
+    /// The preview mesh a tile shows, as Unity draws it and as the software renderer draws it:
+    /// Unity's built-in sphere, cube and capsule (the software renderer's meshes of the same shapes),
+    /// or a mesh asset of the project (read as it is when the importer keeps it readable).
+    /// </summary>
+    internal sealed class PreviewMeshes
+    {
+        private readonly Dictionary<string, (Mesh? Unity, PreviewMesh Core)> meshes = new Dictionary<string, (Mesh?, PreviewMesh)>();
+
+        /// <summary>The names of the built-in meshes, as the window's state and menu use them.</summary>
+        public static readonly string[] BuiltIn = { "sphere", "cube", "capsule" };
+
+        /// <summary>
+        /// The meshes called <paramref name="name"/> (a built-in name or a mesh asset's path), and why the
+        /// software renderer shows a sphere instead when it cannot read the asset (else null).
+        /// </summary>
+        public (Mesh? Unity, PreviewMesh Core, string? Problem) Get(string name)
+        {
+            if (meshes.TryGetValue(name, out var known)) return (known.Unity, known.Core, null);
+            string? problem = null;
+            (Mesh?, PreviewMesh) made;
+            switch (name)
+            {
+                case "sphere": made = (Resources.GetBuiltinResource<Mesh>("New-Sphere.fbx"), Meshes.Sphere()); break;
+                case "cube": made = (Resources.GetBuiltinResource<Mesh>("Cube.fbx"), Meshes.Cube()); break;
+                case "capsule": made = (Resources.GetBuiltinResource<Mesh>("New-Capsule.fbx"), Meshes.Capsule()); break;
+                default:
+                    var asset = AssetDatabase.LoadAssetAtPath<Mesh>(name);
+                    if (asset == null) return (Resources.GetBuiltinResource<Mesh>("New-Sphere.fbx"), Meshes.Sphere(), $"{name} is not a mesh asset; showing the sphere");
+                    if (!asset.isReadable) problem = $"{name} is not readable (enable Read/Write in its import settings): the instant preview shows a sphere";
+                    made = (asset, asset.isReadable ? Convert(asset, name) : Meshes.Sphere());
+                    break;
+            }
+            meshes[name] = made;
+            return (made.Item1, made.Item2, problem);
+        }
+
+        /// <summary>The software renderer's copy of a readable Unity mesh (its first UV set, its tangents when it has them).</summary>
+        private static PreviewMesh Convert(Mesh mesh, string name)
+        {
+            var positions = mesh.vertices.Select(v => new System.Numerics.Vector3(v.x, v.y, v.z)).ToList();
+            var normals = mesh.normals.Select(n => new System.Numerics.Vector3(n.x, n.y, n.z)).ToList();
+            var tangents = mesh.tangents.Select(t => new System.Numerics.Vector4(t.x, t.y, t.z, t.w)).ToList();
+            var uv = mesh.uv.Select(u => new System.Numerics.Vector4(u.x, u.y, 0, 0)).ToList();
+            int count = positions.Count;
+            // Unity fills in no data a mesh lacks: the software renderer needs every list per vertex.
+            if (normals.Count != count) normals = positions.Select(p => p.Length() > 0 ? System.Numerics.Vector3.Normalize(p) : System.Numerics.Vector3.UnitY).ToList();
+            if (tangents.Count != count) tangents = Enumerable.Repeat(new System.Numerics.Vector4(1, 0, 0, 1), count).ToList();
+            if (uv.Count != count) uv = Enumerable.Repeat(System.Numerics.Vector4.Zero, count).ToList();
+            return new PreviewMesh(name, positions, normals, tangents, uv, mesh.triangles);
+        }
+    }
+}

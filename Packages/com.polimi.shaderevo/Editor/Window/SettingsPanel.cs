@@ -1,0 +1,172 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Genome;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Window;
+using Polimi.ShaderEvo.Editor.Previews;
+using UnityEditor;
+using UnityEditor.UIElements;
+using UnityEngine;
+using UnityEngine.UIElements;
+
+namespace Polimi.ShaderEvo.Editor.Window
+{
+    /// <summary>
+    /// The window's settings: "New run" (seeds or a random start, the session folder, the population
+    /// size), "Breeding" (what may change at every step: offspring, mutations, strength, expansion,
+    /// tournament size, block locks) and "View" (previews per page, the elites folder, a mesh asset).
+    /// Breeding settings go to the next run's form and, when a session is open, to the session.
+    /// </summary>
+    internal sealed class SettingsPanel : VisualElement
+    {
+        private readonly RunSetup setup;
+        private readonly Action<Action<EvolutionSettings>> changeBreeding;
+        private readonly Label seeds = new Label();
+        private readonly IntegerField offspring = new IntegerField("Offspring per step");
+        private readonly IntegerField mutations = new IntegerField("Mutations per offspring");
+        private readonly EnumField strength = new EnumField("Mutation strength", MutationStrength.Medium);
+        private readonly Toggle expansion = new Toggle("Graph expansion");
+        private readonly Slider probability = new Slider("Expansion probability", 0, 1);
+        private readonly IntegerField tournament = new IntegerField("Tournament size");
+        private readonly TextField locks = new TextField("Locked blocks");
+
+        /// <summary>
+        /// The panel over <paramref name="setup"/> and <paramref name="state"/>. <paramref name="changeBreeding"/>
+        /// applies a breeding change to the open session; <paramref name="newRun"/> starts a run from the form;
+        /// <paramref name="viewChanged"/> follows a change of page size or mesh.
+        /// </summary>
+        public SettingsPanel(RunSetup setup, WindowState state, Action<Action<EvolutionSettings>> changeBreeding, Action newRun, Action viewChanged)
+        {
+            this.setup = setup;
+            this.changeBreeding = changeBreeding;
+            AddToClassList("shaderevo-settings");
+            var settings = setup.Settings;
+
+            var run = new Foldout { text = "New run", value = true };
+            run.Add(new Label("Seeds"));
+            seeds.AddToClassList("shaderevo-seeds");
+            run.Add(seeds);
+            var seedField = new ObjectField("Add seed") { objectType = typeof(Shader), allowSceneObjects = false, tooltip = "A shader graph of this project to start from" };
+            seedField.RegisterValueChangedCallback(change =>
+            {
+                if (change.newValue != null) AddSeeds(new[] { AssetDatabase.GetAssetPath(change.newValue) });
+                seedField.SetValueWithoutNotify(null);
+            });
+            run.Add(seedField);
+            var seedButtons = new VisualElement();
+            seedButtons.AddToClassList("shaderevo-row");
+            seedButtons.Add(new Button(() => AddSeeds(Selection.objects.Select(AssetDatabase.GetAssetPath))) { text = "Add selected", tooltip = "Add the shader graphs selected in the Project window" });
+            seedButtons.Add(new Button(() => { setup.Seeds.Clear(); ShowSeeds(); }) { text = "Clear" });
+            run.Add(seedButtons);
+            var random = new Toggle("Random start") { value = settings.Start == StartMode.Random, tooltip = "Start from random graphs instead of seeds" };
+            var lit = new Toggle("Lit") { value = settings.Lit, tooltip = "Random graphs are lit (else unlit)" };
+            var pipeline = new EnumField("Pipeline", settings.Pipeline) { tooltip = "The render pipeline random graphs target" };
+            random.RegisterValueChangedCallback(change =>
+            {
+                settings.Start = change.newValue ? StartMode.Random : StartMode.Seeded;
+                lit.SetEnabled(change.newValue);
+                pipeline.SetEnabled(change.newValue);
+            });
+            lit.RegisterValueChangedCallback(change => settings.Lit = change.newValue);
+            pipeline.RegisterValueChangedCallback(change => settings.Pipeline = (RenderPipeline)change.newValue);
+            lit.SetEnabled(random.value);
+            pipeline.SetEnabled(random.value);
+            run.Add(random);
+            run.Add(lit);
+            run.Add(pipeline);
+            var folder = new TextField("Session folder") { value = setup.SessionFolder, tooltip = "A new or empty folder under Assets" };
+            folder.RegisterValueChangedCallback(change => setup.SessionFolder = change.newValue);
+            run.Add(folder);
+            var population = new IntegerField("Population size") { value = settings.PopulationSize };
+            population.RegisterValueChangedCallback(change => settings.PopulationSize = change.newValue);
+            run.Add(population);
+            run.Add(new Button(newRun) { text = "New run", tooltip = "Start a session from these settings" });
+            Add(run);
+
+            var breeding = new Foldout { text = "Breeding", value = true };
+            Bind(offspring, s => s.OffspringPerStep, (s, v) => s.OffspringPerStep = v);
+            Bind(mutations, s => s.MutationsPerOffspring, (s, v) => s.MutationsPerOffspring = v);
+            Bind(tournament, s => s.TournamentSize, (s, v) => s.TournamentSize = v);
+            strength.tooltip = "Low: small steps of constants, more on the low-impact blocks. Medium: node swaps, noise and animation anywhere. High: subtrees grow and shrink on every block.";
+            strength.RegisterValueChangedCallback(change => Change(s => s.Strength = (MutationStrength)change.newValue));
+            expansion.RegisterValueChangedCallback(change => Change(s => s.Expansion = change.newValue));
+            probability.RegisterValueChangedCallback(change => Change(s => s.ExpansionProbability = change.newValue));
+            locks.tooltip = "Blocks no mutation or crossover changes, comma-separated, as the tooltip of a tile's graph names them: e.g. BaseColor, NormalTS";
+            locks.isDelayed = true;
+            locks.RegisterValueChangedCallback(change => Change(s => s.Locks = BlockLocks.Split(change.newValue)));
+            breeding.Add(offspring);
+            breeding.Add(mutations);
+            breeding.Add(strength);
+            breeding.Add(expansion);
+            breeding.Add(probability);
+            breeding.Add(tournament);
+            breeding.Add(locks);
+            Add(breeding);
+
+            var view = new Foldout { text = "View", value = false };
+            var perPage = new IntegerField("Previews per page") { value = state.PageSize, isDelayed = true };
+            perPage.RegisterValueChangedCallback(change =>
+            {
+                state.PageSize = Math.Max(1, change.newValue);
+                perPage.SetValueWithoutNotify(state.PageSize);
+                viewChanged();
+            });
+            view.Add(perPage);
+            var elites = new TextField("Elites folder") { value = state.ElitesFolder, isDelayed = true, tooltip = "Where \"Save selected as elite\" writes .shadergraph files (under Assets)" };
+            elites.RegisterValueChangedCallback(change => state.ElitesFolder = change.newValue);
+            view.Add(elites);
+            var mesh = new ObjectField("Preview mesh asset") { objectType = typeof(Mesh), allowSceneObjects = false, tooltip = "A mesh of the project to preview on (then choose it in the grid's right-click menu)" };
+            if (!PreviewMeshes.BuiltIn.Contains(state.Mesh)) mesh.SetValueWithoutNotify(AssetDatabase.LoadAssetAtPath<Mesh>(state.Mesh));
+            mesh.RegisterValueChangedCallback(change =>
+            {
+                state.Mesh = change.newValue != null ? AssetDatabase.GetAssetPath(change.newValue) : "sphere";
+                viewChanged();
+            });
+            view.Add(mesh);
+            Add(view);
+
+            ShowBreeding(settings);
+            ShowSeeds();
+        }
+
+        /// <summary>Shows <paramref name="settings"/> (the open session's) in the breeding fields, without applying them again.</summary>
+        public void ShowBreeding(EvolutionSettings settings)
+        {
+            offspring.SetValueWithoutNotify(settings.OffspringPerStep);
+            mutations.SetValueWithoutNotify(settings.MutationsPerOffspring);
+            strength.SetValueWithoutNotify(settings.Strength);
+            expansion.SetValueWithoutNotify(settings.Expansion);
+            probability.SetValueWithoutNotify((float)settings.ExpansionProbability);
+            tournament.SetValueWithoutNotify(settings.TournamentSize);
+            locks.SetValueWithoutNotify(string.Join(", ", settings.Locks));
+        }
+
+        /// <summary>Adds the shader graphs among <paramref name="paths"/> to the seeds (others are ignored).</summary>
+        public void AddSeeds(IEnumerable<string> paths)
+        {
+            foreach (var path in paths)
+                if (path.EndsWith(".shadergraph", StringComparison.OrdinalIgnoreCase) && !setup.Seeds.Contains(path)) setup.Seeds.Add(path);
+            ShowSeeds();
+        }
+
+        private void ShowSeeds() => seeds.text = setup.Seeds.Count == 0 ? "(none: add shader graphs, or choose a random start)" : string.Join("\n", setup.Seeds);
+
+        private void Bind(IntegerField field, Func<EvolutionSettings, int> get, Action<EvolutionSettings, int> set)
+        {
+            field.isDelayed = true;
+            field.SetValueWithoutNotify(get(setup.Settings));
+            field.RegisterValueChangedCallback(change => Change(s => set(s, change.newValue)));
+        }
+
+        /// <summary>A breeding change: into the next run's form, and to the open session.</summary>
+        private void Change(Action<EvolutionSettings> change)
+        {
+            change(setup.Settings);
+            changeBreeding(change);
+        }
+    }
+}

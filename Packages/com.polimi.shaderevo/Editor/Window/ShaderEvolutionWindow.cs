@@ -1,0 +1,390 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using Polimi.ShaderEvo.Core;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Preview;
+using Polimi.ShaderEvo.Core.Session;
+using Polimi.ShaderEvo.Core.Window;
+using Polimi.ShaderEvo.Editor.Previews;
+using UnityEditor;
+using UnityEngine;
+using UnityEngine.UIElements;
+using Object = UnityEngine.Object;
+
+namespace Polimi.ShaderEvo.Editor.Window
+{
+    /// <summary>
+    /// Tools > Shader Evolution: a view of one session on disk. Its logic is the core's
+    /// <see cref="WindowModel"/> and <see cref="RunSetup"/>; this class binds UI Toolkit elements to
+    /// them, calls Unity's asset database and previews, and remembers what it shows in the project's
+    /// <c>UserSettings</c>, so it comes back on the same session after a domain reload or a restart.
+    /// </summary>
+    public sealed class ShaderEvolutionWindow : EditorWindow
+    {
+        private const string Title = "Shader Evolution";
+        private const string StyleSheetPath = "Packages/com.polimi.shaderevo/Editor/Window/ShaderEvolution.uss";
+
+        private string projectRoot = "";
+        private WindowState state = new WindowState();
+        private RunSetup? setup;
+        private WindowModel? model;
+        private TilePreviews? previews;
+        private SettingsPanel? settings;
+        private readonly Dictionary<int, TileElement> tiles = new Dictionary<int, TileElement>();
+        private readonly Dictionary<string, Button> actions = new Dictionary<string, Button>();
+        private VisualElement? grid;
+        private Label? page;
+        private Label? status;
+        private Label? lineage;
+        private string? problem;
+        private bool visible = true;
+        private int progress = -1;
+
+        /// <summary>Opens the window (menu Tools > Shader Evolution).</summary>
+        [MenuItem("Tools/Shader Evolution", false, 2000)]
+        public static void ShowWindow() => GetWindow<ShaderEvolutionWindow>(Title);
+
+        /// <summary>Opens the window and starts a run from the shader graphs at <paramref name="seeds"/> (asset paths) with the window's settings.</summary>
+        public static void EvolveFrom(IReadOnlyList<string> seeds)
+        {
+            var window = GetWindow<ShaderEvolutionWindow>(Title);
+            window.setup!.Seeds.Clear();
+            window.setup.Settings.Start = StartMode.Seeded;
+            window.setup.Seeds.AddRange(seeds);
+            window.NewRun();
+        }
+
+        private void OnEnable()
+        {
+            projectRoot = Path.GetDirectoryName(Application.dataPath) ?? ".";
+            setup = new RunSetup(projectRoot);
+            try
+            {
+                state = WindowState.Load(StatePath);
+            }
+            catch (Exception e) when (e is FormatException || e is IOException || e is UnauthorizedAccessException)
+            {
+                Debug.LogWarning($"Shader Evolution starts afresh: {e.Message}");
+                state = new WindowState();
+            }
+            if (state.SessionFolder != null) Open(state.SessionFolder);
+            EditorApplication.update += OnEditorUpdate;
+        }
+
+        private void OnDisable()
+        {
+            EditorApplication.update -= OnEditorUpdate;
+            SaveState();
+            EndProgress(Progress.Status.Canceled);
+            previews?.Dispose();
+            previews = null;
+        }
+
+        private void OnBecameVisible() => visible = true;
+
+        private void OnBecameInvisible() => visible = false;
+
+        private void CreateGUI()
+        {
+            var root = rootVisualElement;
+            var style = AssetDatabase.LoadAssetAtPath<StyleSheet>(StyleSheetPath);
+            if (style != null) root.styleSheets.Add(style);
+            root.AddToClassList("shaderevo-window");
+
+            var toolbar = new VisualElement();
+            toolbar.AddToClassList("shaderevo-row");
+            AddAction(toolbar, "Breed selected", "Two parents you selected make the offspring", () => Step(m => m.BreedSelected()));
+            AddAction(toolbar, "Breed", "Tournament selection on the scores picks the parents", () => Step(m => m.BreedTournament()));
+            AddAction(toolbar, "Undo", "Take the last step back", () => Step(m => m.Undo()));
+            AddAction(toolbar, "Save selected as elite", "Write the selected individuals into the elites folder as .shadergraph files", SaveSelected);
+            AddAction(toolbar, "Open in Shader Graph", "Open the selected individuals' graphs", () => ForSelectedAssets(o => AssetDatabase.OpenAsset(o)));
+            AddAction(toolbar, "Show in Project", "Select the selected individuals' graphs in the Project window", ShowInProject);
+            AddAction(toolbar, "Cancel previews", "Stop compiling shaders; tiles keep their instant pictures until the next step", () => Act(m => m.CancelPreviews()));
+            root.Add(toolbar);
+
+            var body = new VisualElement();
+            body.AddToClassList("shaderevo-body");
+            var side = new ScrollView();
+            side.AddToClassList("shaderevo-side");
+            settings = new SettingsPanel(setup!, state, ChangeBreeding, NewRun, ViewChanged);
+            side.Add(settings);
+            var lineageFold = new Foldout { text = "Lineage of the selected individual", value = true };
+            lineage = new Label();
+            lineage.AddToClassList("shaderevo-lineage");
+            lineageFold.Add(lineage);
+            side.Add(lineageFold);
+            body.Add(side);
+
+            var main = new VisualElement();
+            main.AddToClassList("shaderevo-main");
+            var scroll = new ScrollView();
+            scroll.AddToClassList("shaderevo-grid-scroll");
+            grid = new VisualElement();
+            grid.AddToClassList("shaderevo-grid");
+            grid.AddManipulator(new ContextualMenuManipulator(FillViewMenu));
+            scroll.Add(grid);
+            main.Add(scroll);
+            var pager = new VisualElement();
+            pager.AddToClassList("shaderevo-row");
+            pager.Add(new Button(() => Act(m => m.ShowPage(m.Page - 1))) { text = "◀", tooltip = "Previous page" });
+            page = new Label();
+            pager.Add(page);
+            pager.Add(new Button(() => Act(m => m.ShowPage(m.Page + 1))) { text = "▶", tooltip = "Next page" });
+            main.Add(pager);
+            body.Add(main);
+            root.Add(body);
+
+            status = new Label();
+            status.AddToClassList("shaderevo-status");
+            root.Add(status);
+            if (model != null) settings.ShowBreeding(model.Session.Settings);
+            Refresh();
+        }
+
+        private string StatePath => Path.Combine(projectRoot, WindowState.ProjectFile);
+
+        /// <summary>Opens the session in <paramref name="folder"/> (an asset path, or a full path).</summary>
+        private void Open(string folder)
+        {
+            try
+            {
+                Show(EvolutionSession.Open(AssetPaths.Full(projectRoot, folder), null, Resources(folder)));
+            }
+            catch (Exception e) when (e is EvolutionException || e is ShaderGraphFormatException || e is IOException || e is UnauthorizedAccessException)
+            {
+                problem = $"Could not reopen the last session: {e.Message}";
+                state.SessionFolder = null;
+            }
+        }
+
+        private void NewRun()
+        {
+            try
+            {
+                Show(setup!.Start(Resources(setup.SessionFolder)));
+                setup.SessionFolder = AssetPaths.FreeFolder(projectRoot, RunSetup.DefaultParent, "Run");
+                CreateGUIAgain();
+            }
+            catch (Exception e) when (e is EvolutionException || e is IOException || e is UnauthorizedAccessException)
+            {
+                problem = e.Message;
+                Refresh();
+            }
+        }
+
+        private void Show(EvolutionSession session)
+        {
+            previews?.Dispose();
+            previews = new TilePreviews(projectRoot, Resources(session.Folder));
+            model = new WindowModel(session);
+            model.Restore(state.SessionFolder != null && SameFolder(state.SessionFolder, session.Folder) ? state : new WindowState { PageSize = state.PageSize });
+            previews.View(state.Mesh, PreviewScene.Named(state.Scene) ?? PreviewScene.Default);
+            problem = null;
+            foreach (var tile in tiles.Values) tile.RemoveFromHierarchy();
+            tiles.Clear();
+            settings?.ShowBreeding(session.Settings);
+            SaveState();
+        }
+
+        /// <summary>The textures and sub-graphs of the project, for instant previews of graphs in <paramref name="folder"/>.</summary>
+        private ProjectResources Resources(string folder) => new ProjectResources(Path.Combine(AssetPaths.Full(projectRoot, folder), "population.json"), UnityImageDecoder.Decode);
+
+        private bool SameFolder(string a, string b) => Path.GetFullPath(AssetPaths.Full(projectRoot, a)) == Path.GetFullPath(AssetPaths.Full(projectRoot, b));
+
+        /// <summary>The settings panel shows the new run folder after a start.</summary>
+        private void CreateGUIAgain()
+        {
+            rootVisualElement.Clear();
+            tiles.Clear();
+            actions.Clear();
+            CreateGUI();
+        }
+
+        private void ChangeBreeding(Action<EvolutionSettings> change)
+        {
+            if (model == null) return;
+            model.ChangeSettings(change);
+            if (model.Message != null) settings?.ShowBreeding(model.Session.Settings);
+            Refresh();
+        }
+
+        private void ViewChanged()
+        {
+            if (model != null) model.PageSize = state.PageSize;
+            previews?.View(state.Mesh, PreviewScene.Named(state.Scene) ?? PreviewScene.Default);
+            SaveState();
+            Refresh();
+        }
+
+        private void FillViewMenu(ContextualMenuPopulateEvent menu)
+        {
+            var meshes = PreviewMeshes.BuiltIn.ToList();
+            if (!meshes.Contains(state.Mesh)) meshes.Add(state.Mesh);
+            foreach (var mesh in meshes)
+            {
+                string label = PreviewMeshes.BuiltIn.Contains(mesh) ? char.ToUpperInvariant(mesh[0]) + mesh.Substring(1) : Path.GetFileNameWithoutExtension(mesh);
+                menu.menu.AppendAction("Mesh/" + label, _ => { state.Mesh = mesh; ViewChanged(); },
+                    _ => state.Mesh == mesh ? DropdownMenuAction.Status.Checked : DropdownMenuAction.Status.Normal);
+            }
+            menu.menu.AppendAction("Mesh/Choose a mesh asset in View settings", _ => { }, _ => DropdownMenuAction.Status.Disabled);
+            foreach (var scene in PreviewScene.All)
+                menu.menu.AppendAction("Scene/" + scene.Title, _ => { state.Scene = scene.Name; ViewChanged(); },
+                    _ => state.Scene == scene.Name ? DropdownMenuAction.Status.Checked : DropdownMenuAction.Status.Normal);
+        }
+
+        private void AddAction(VisualElement bar, string label, string tip, Action click)
+        {
+            var button = new Button(click) { text = label, tooltip = tip };
+            actions[label] = button;
+            bar.Add(button);
+        }
+
+        /// <summary>A click that changes the population: the model takes the step, Unity imports the offspring on the next frame.</summary>
+        private void Step(Func<WindowModel, StepOutcome?> step)
+        {
+            if (model == null) return;
+            problem = null;
+            step(model);
+            SaveState();
+            Refresh();
+        }
+
+        private void Act(Action<WindowModel> action)
+        {
+            if (model == null) return;
+            problem = null;
+            action(model);
+            SaveState();
+            Refresh();
+        }
+
+        private void SaveSelected()
+        {
+            if (model == null) return;
+            if (AssetPaths.FolderProblem(state.ElitesFolder, "elites folder") is string bad)
+            {
+                problem = bad;
+                Refresh();
+                return;
+            }
+            var saved = model.SaveSelected(AssetPaths.Full(projectRoot, state.ElitesFolder));
+            foreach (var path in saved)
+                if (AssetPaths.FromFull(projectRoot, path) is string asset) AssetDatabase.ImportAsset(asset);
+            SaveState();
+            Refresh();
+        }
+
+        private void ShowInProject()
+        {
+            var found = new List<Object>();
+            ForSelectedAssets(found.Add);
+            if (found.Count == 0) return;
+            Selection.objects = found.ToArray();
+            EditorGUIUtility.PingObject(found[0]);
+        }
+
+        private void ForSelectedAssets(Action<Object> use)
+        {
+            if (model == null || !model.CanUseSelection) return;
+            foreach (var file in model.SelectedFiles())
+            {
+                var asset = AssetPaths.FromFull(projectRoot, file) is string path ? AssetDatabase.LoadMainAssetAtPath(path) : null;
+                if (asset != null) use(asset);
+            }
+        }
+
+        private void OnEditorUpdate()
+        {
+            if (model == null || previews == null) return;
+            bool changed = previews.Tick(model, visible ? EditorApplication.timeSinceStartup : 0);
+            ReportProgress();
+            if (changed) Refresh();
+        }
+
+        /// <summary>Unity's progress report of the GPU previews, cancellable from the Background Tasks window.</summary>
+        private void ReportProgress()
+        {
+            var (done, total) = model!.PreviewProgress;
+            bool working = !model.PreviewsCancelled && done < total;
+            if (working && progress < 0)
+            {
+                progress = Progress.Start(Title, model.ProgressText);
+                Progress.RegisterCancelCallback(progress, () =>
+                {
+                    model?.CancelPreviews();
+                    progress = -1;
+                    Refresh();
+                    return true;
+                });
+            }
+            if (progress < 0) return;
+            if (working) Progress.Report(progress, done, total, model.ProgressText);
+            else EndProgress(model.PreviewsCancelled ? Progress.Status.Canceled : Progress.Status.Succeeded);
+        }
+
+        private void EndProgress(Progress.Status how)
+        {
+            if (progress < 0) return;
+            Progress.Finish(progress, how);
+            progress = -1;
+        }
+
+        private void SaveState()
+        {
+            if (model != null)
+            {
+                model.Capture(state);
+                state.SessionFolder = AssetPaths.FromFull(projectRoot, model.Session.Folder) ?? model.Session.Folder;
+            }
+            try
+            {
+                state.Save(StatePath);
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                Debug.LogWarning($"Shader Evolution could not save its state to {StatePath}: {e.Message}");
+            }
+        }
+
+        /// <summary>Shows the model: the page's tiles, the enabled actions, the status line and the lineage.</summary>
+        private void Refresh()
+        {
+            if (grid == null || status == null || page == null || lineage == null) return;
+            foreach (var button in actions.Values) button.SetEnabled(false);
+            if (model == null || previews == null)
+            {
+                page.text = "No session: choose seeds or a random start, then New run";
+                status.text = problem ?? "";
+                return;
+            }
+            actions["Breed selected"].SetEnabled(model.CanBreedSelected);
+            actions["Breed"].SetEnabled(model.CanBreed);
+            actions["Undo"].SetEnabled(model.CanUndo);
+            foreach (var label in new[] { "Save selected as elite", "Open in Shader Graph", "Show in Project" }) actions[label].SetEnabled(model.CanUseSelection);
+            actions["Cancel previews"].SetEnabled(!model.PreviewsCancelled && model.PreviewProgress.Done < model.PreviewProgress.Total);
+
+            var shown = model.PageMembers.Select(m => m.Id).ToList();
+            foreach (var id in tiles.Keys.Where(id => !shown.Contains(id)).ToList())
+            {
+                tiles[id].RemoveFromHierarchy();
+                tiles.Remove(id);
+            }
+            foreach (var id in shown)
+            {
+                if (!tiles.TryGetValue(id, out var tile))
+                {
+                    tile = new TileElement(id, clicked => Act(m => m.ToggleSelection(clicked)), (rated, vote) => Act(m => m.Rate(rated, vote)));
+                    tiles[id] = tile;
+                }
+                grid.Add(tile); // in page order
+                tile.Show(model, previews.Picture(model, id));
+            }
+            page.text = $"Page {model.Page + 1} of {model.PageCount} · {model.Session.Members.Count} individuals · step {model.Session.Step}";
+            status.text = problem ?? model.Message ?? previews.MeshProblem ?? model.ProgressText;
+            lineage.text = model.Selection.Count > 0 ? model.Lineage(model.Selection[model.Selection.Count - 1]) : "Select a tile to see where it comes from.";
+        }
+    }
+}

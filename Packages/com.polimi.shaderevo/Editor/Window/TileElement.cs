@@ -1,0 +1,74 @@
+#nullable enable
+using System;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Window;
+using UnityEngine;
+using UnityEngine.UIElements;
+
+namespace Polimi.ShaderEvo.Editor.Window
+{
+    /// <summary>
+    /// One individual in the grid: its preview, thumbs up and down with its score, a select toggle, a
+    /// saved mark, its preview state, and a tooltip with its operations and parents. Clicking the
+    /// picture selects it too.
+    /// </summary>
+    internal sealed class TileElement : VisualElement
+    {
+        private readonly Image picture = new Image { scaleMode = ScaleMode.ScaleToFit };
+        private readonly Label title = new Label();
+        private readonly Label score = new Label();
+        private readonly Label badge = new Label();
+        private readonly Toggle select = new Toggle();
+
+        /// <summary>The tile of member <paramref name="id"/>; its controls call back with the id.</summary>
+        public TileElement(int id, Action<int> toggleSelection, Action<int, Vote> rate)
+        {
+            Id = id;
+            AddToClassList("shaderevo-tile");
+            picture.AddToClassList("shaderevo-tile-picture");
+            picture.RegisterCallback<ClickEvent>(_ => toggleSelection(id));
+            Add(picture);
+            var header = new VisualElement();
+            header.AddToClassList("shaderevo-tile-row");
+            select.RegisterValueChangedCallback(_ => toggleSelection(id));
+            header.Add(select);
+            header.Add(title);
+            header.Add(badge);
+            Add(header);
+            var votes = new VisualElement();
+            votes.AddToClassList("shaderevo-tile-row");
+            votes.Add(new Button(() => rate(id, Vote.Up)) { text = "▲", tooltip = "Thumbs up" });
+            votes.Add(score);
+            votes.Add(new Button(() => rate(id, Vote.Down)) { text = "▼", tooltip = "Thumbs down" });
+            votes.Add(new Button(() => rate(id, Vote.Clear)) { text = "×", tooltip = "Clear this individual's votes" });
+            Add(votes);
+        }
+
+        /// <summary>The member shown.</summary>
+        public int Id { get; }
+
+        /// <summary>Shows the member as <paramref name="model"/> has it, with <paramref name="preview"/> as its picture.</summary>
+        public void Show(WindowModel model, Texture preview)
+        {
+            var member = model.Session.Member(Id);
+            var (state, _) = model.Tile(Id);
+            bool selected = model.Selection.Contains(Id);
+            picture.image = preview;
+            title.text = $"#{Id}" + (member.Saved ? "  ★ saved" : "");
+            score.text = member.Score.ToString(System.Globalization.CultureInfo.InvariantCulture);
+            badge.text = state switch
+            {
+                TileState.Queued => "instant",
+                TileState.Compiling => "compiling…",
+                TileState.Error => "shader errors",
+                TileState.Replaced => "replaced",
+                _ => "",
+            };
+            select.SetValueWithoutNotify(selected);
+            EnableInClassList("shaderevo-tile-selected", selected);
+            EnableInClassList("shaderevo-tile-error", state == TileState.Error);
+            tooltip = model.Tooltip(Id);
+        }
+    }
+}

@@ -1,0 +1,8 @@
+namespace UnityEditor.AssetImporters
+{
+    [System.Flags]
+    public enum ImportLogFlags
+    {
+        Error = 64,
+    }
+}

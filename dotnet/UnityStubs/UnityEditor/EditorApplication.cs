@@ -1,0 +1,11 @@
+namespace UnityEditor
+{
+    public sealed class EditorApplication
+    {
+        public delegate void CallbackFunction();
+
+        public static CallbackFunction update;
+
+        public static double timeSinceStartup => throw new System.NotImplementedException();
+    }
+}

@@ -1,0 +1,8 @@
+namespace UnityEditor
+{
+    [System.Flags]
+    public enum ImportAssetOptions
+    {
+        ForceSynchronousImport = 8,
+    }
+}

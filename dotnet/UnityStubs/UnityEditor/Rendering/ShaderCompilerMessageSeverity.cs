@@ -1,0 +1,7 @@
+namespace UnityEditor.Rendering
+{
+    public enum ShaderCompilerMessageSeverity
+    {
+        Error = 0,
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public class Application
+    {
+        public static string dataPath => throw new System.NotImplementedException();
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public enum CameraClearFlags
+    {
+        SolidColor = 2,
+    }
+}

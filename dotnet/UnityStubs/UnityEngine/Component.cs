@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public class Component : Object
+    {
+        public Transform transform => throw new System.NotImplementedException();
+    }
+}

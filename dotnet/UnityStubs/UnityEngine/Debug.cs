@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public class Debug
+    {
+        public static void LogWarning(object message) => throw new System.NotImplementedException();
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public sealed class GameObject : Object
+    {
+        public T GetComponent<T>() => throw new System.NotImplementedException();
+    }
+}

@@ -1,0 +1,8 @@
+namespace UnityEngine
+{
+    [System.Flags]
+    public enum HideFlags
+    {
+        HideAndDontSave = 61,
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public enum LightType
+    {
+        Point = 2,
+    }
+}

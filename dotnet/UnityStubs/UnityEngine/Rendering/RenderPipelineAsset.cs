@@ -1,0 +1,7 @@
+namespace UnityEngine.Rendering
+{
+    public abstract class RenderPipelineAsset : ScriptableObject
+    {
+        public virtual Material defaultMaterial => throw new System.NotImplementedException();
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine
+{
+    public enum TextureWrapMode
+    {
+        Clamp = 1,
+    }
+}

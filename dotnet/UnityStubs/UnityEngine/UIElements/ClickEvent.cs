@@ -1,0 +1,6 @@
+namespace UnityEngine.UIElements
+{
+    public sealed class ClickEvent : PointerEventBase<ClickEvent>
+    {
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine.UIElements
+{
+    public class ContextualMenuManipulator : MouseManipulator
+    {
+        public ContextualMenuManipulator(System.Action<ContextualMenuPopulateEvent> menuBuilder) => throw new System.NotImplementedException();
+    }
+}

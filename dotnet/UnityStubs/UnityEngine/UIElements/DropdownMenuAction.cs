@@ -1,0 +1,13 @@
+namespace UnityEngine.UIElements
+{
+    public class DropdownMenuAction : DropdownMenuItem
+    {
+        [System.Flags]
+        public enum Status
+        {
+            Normal = 1,
+            Disabled = 2,
+            Checked = 4,
+        }
+    }
+}

@@ -1,0 +1,6 @@
+namespace UnityEngine.UIElements
+{
+    public abstract class Focusable : CallbackEventHandler
+    {
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine.UIElements
+{
+    public static class INotifyValueChangedExtensions
+    {
+        public static bool RegisterValueChangedCallback<T>(this INotifyValueChanged<T> control, EventCallback<ChangeEvent<T>> callback) => throw new System.NotImplementedException();
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine.UIElements
+{
+    public class ScrollView : VisualElement
+    {
+        public ScrollView() => throw new System.NotImplementedException();
+    }
+}

@@ -1,0 +1,7 @@
+namespace UnityEngine.UIElements
+{
+    public struct VisualElementStyleSheetSet
+    {
+        public void Add(StyleSheet styleSheet) => throw new System.NotImplementedException();
+    }
+}
