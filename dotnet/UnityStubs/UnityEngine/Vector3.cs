@@ -7,6 +7,7 @@ namespace UnityEngine
         public float z;
         public Vector3(float x, float y, float z) => throw new System.NotImplementedException();
         public float magnitude => throw new System.NotImplementedException();
+        public static Vector3 operator +(Vector3 a, Vector3 b) => throw new System.NotImplementedException();
         public static Vector3 operator -(Vector3 a) => throw new System.NotImplementedException();
     }
 }
