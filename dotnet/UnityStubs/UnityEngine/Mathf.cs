@@ -1,6 +1,6 @@
 namespace UnityEngine
 {
-    public partial struct Mathf
+    public struct Mathf
     {
         public const float PI = (float)System.Math.PI;
 
