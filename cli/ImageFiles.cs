@@ -20,6 +20,29 @@ namespace Polimi.ShaderEvo.Cli
         }
 
         /// <summary>
+        /// <paramref name="images"/> (of one size) as one PNG, <paramref name="columns"/> a row in their order,
+        /// <paramref name="gap"/> pixels apart on the editor's dark grey.
+        /// </summary>
+        public static byte[] Grid(System.Collections.Generic.IReadOnlyList<PreviewImage> images, int columns, int gap)
+        {
+            if (images.Count == 0) throw new ArgumentException("a grid needs at least one image");
+            int tile = images[0].Width, across = Math.Min(columns, images.Count), rows = (images.Count + columns - 1) / columns;
+            int width = gap + across * (tile + gap), height = gap + rows * (tile + gap);
+            var pixels = new byte[width * height * 4];
+            for (int i = 0; i < pixels.Length; i++) pixels[i] = i % 4 == 3 ? (byte)255 : (byte)56;
+            for (int n = 0; n < images.Count; n++)
+            {
+                var bytes = images[n].ToSrgbBytes();
+                int left = gap + n % columns * (tile + gap), top = gap + n / columns * (tile + gap);
+                for (int y = 0; y < tile; y++) Array.Copy(bytes, y * tile * 4, pixels, ((top + y) * width + left) * 4, tile * 4);
+            }
+            using var grid = new SKBitmap(new SKImageInfo(width, height, SKColorType.Rgba8888, SKAlphaType.Unpremul));
+            Marshal.Copy(pixels, 0, grid.GetPixels(), pixels.Length);
+            using var encoded = grid.Encode(SKEncodedImageFormat.Png, 100);
+            return encoded.ToArray();
+        }
+
+        /// <summary>
         /// An image file as raw RGBA in 0..1, not premultiplied, bottom row first (as UVs count); null when
         /// SkiaSharp cannot decode it (PSD, EXR, TGA...).
         /// </summary>

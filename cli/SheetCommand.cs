@@ -16,31 +16,38 @@ namespace Polimi.ShaderEvo.Cli
         {
             var folder = ListCommand.SessionFolder();
             var size = new Option<int>("--size") { Description = "Tile size in pixels (even)", DefaultValueFactory = _ => 128 };
-            var command = new Command("sheet", "Write DIR/index.html: the population as a grid of software previews with ids, scores, parents, operations and lineage; open it in a browser.") { folder, size };
+            var png = new Option<string?>("--png") { Description = "Also write the grid of previews as one PNG image to this file (four tiles a row)" };
+            var command = new Command("sheet", "Write DIR/index.html: the population as a grid of software previews with ids, scores, parents, operations and lineage; open it in a browser.") { folder, size, png };
             command.SetAction(result => SessionOptions.Guard(() =>
             {
-                string path = Write(result.GetValue(folder)!, result.GetValue(size));
+                string path = Write(result.GetValue(folder)!, result.GetValue(size), result.GetValue(png));
                 Console.WriteLine(path);
                 return 0;
             }));
             return command;
         }
 
-        /// <summary>Renders every member of the session in <paramref name="folder"/> and writes the sheet atomically; returns its path.</summary>
-        public static string Write(string folder, int size)
+        /// <summary>
+        /// Renders every member of the session in <paramref name="folder"/> and writes the sheet atomically
+        /// (and the previews' grid as a PNG to <paramref name="png"/> when given); returns the sheet's path.
+        /// </summary>
+        public static string Write(string folder, int size, string? png = null)
         {
             if (size < 2 || size > 1024 || size % 2 != 0) throw new ArgumentException($"--size {size}: expected an even number of pixels from 2 to 1024");
             var session = EvolutionSession.Open(folder);
             var resources = SessionOptions.Resources(Path.Combine(session.Folder, "population.json"));
             int done = 0, total = session.Members.Count;
+            var images = new System.Collections.Generic.List<PreviewImage>();
             string html = ContactSheet.Html(session, member =>
             {
                 var image = new PreviewRenderer(member.Document!, resources).Render(new PreviewSettings { Size = size });
+                images.Add(image);
                 Progress(++done, total);
                 return "data:image/png;base64," + Convert.ToBase64String(ImageFiles.Png(image));
             });
             string path = Path.Combine(session.Folder, "index.html");
             AtomicFile.WriteAllBytes(path, new UTF8Encoding(false).GetBytes(html));
+            if (png != null) AtomicFile.WriteAllBytes(png, ImageFiles.Grid(images, 4, size / 16));
             return path;
         }
 

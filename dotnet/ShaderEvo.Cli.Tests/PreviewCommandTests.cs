@@ -128,7 +128,8 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(CliRunner.Run("init", session, "--seed", Corpus.SeedGraph, "--population", "6").Exit, Is.EqualTo(0));
             Assert.That(CliRunner.Run("breed", session).Exit, Is.EqualTo(0));
             Assert.That(CliRunner.Run("rate", session, "7", "up").Exit, Is.EqualTo(0));
-            var (exit, text, error) = CliRunner.Run("sheet", session, "--size", "32");
+            string grid = Path.Combine(folder, "grid.png");
+            var (exit, text, error) = CliRunner.Run("sheet", session, "--size", "32", "--png", grid);
             Assert.That(exit, Is.EqualTo(0), error);
             string page = Path.Combine(session, "index.html");
             Assert.That(text.Trim(), Is.EqualTo(Path.GetFullPath(page)));
@@ -146,6 +147,10 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(html, Does.Contain("<a href=\"#i"), "parents in the population link to their tiles");
             Assert.That(html, Does.Contain("<summary>lineage</summary>"));
             Assert.That(error, Does.Contain("rendering previews: 6/6"), "progress goes to the error stream");
+            using var picture = SKBitmap.Decode(grid);
+            Assert.That((picture.Width, picture.Height), Is.EqualTo((2 + 4 * 34, 2 + 2 * 34)), "six tiles of 32 pixels, four a row, 2 pixels apart");
+            Assert.That(picture.GetPixel(1, 1), Is.EqualTo(new SKColor(56, 56, 56)), "the gap");
+            Assert.That(picture.GetPixel(2 + 16, 2 + 16), Is.EqualTo(tile.GetPixel(16, 16)), "the first tile's centre is the first preview's");
         }
     }
 }
