@@ -87,9 +87,10 @@ namespace Polimi.ShaderEvo.Editor.Previews
                 string? path = assets.AssetPath(model.Session, next);
                 if (path == null)
                 {
-                    model.Failed(next, "the session folder is outside Assets, so Unity cannot import its shaders");
+                    // Not a shader error: the window opens only sessions under Assets, so this is a moved folder.
+                    model.CancelPreviews();
                     changed = true;
-                    continue;
+                    break;
                 }
                 compilations[next] = new ShaderCompilation(path);
                 model.Compiling(next);

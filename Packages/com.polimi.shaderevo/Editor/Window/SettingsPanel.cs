@@ -37,9 +37,10 @@ namespace Polimi.ShaderEvo.Editor.Window
         /// <summary>
         /// The panel over <paramref name="setup"/> and <paramref name="state"/>. <paramref name="changeBreeding"/>
         /// applies a breeding change to the open session; <paramref name="newRun"/> starts a run from the form;
-        /// <paramref name="viewChanged"/> follows a change of page size or mesh.
+        /// <paramref name="openRun"/> opens the session already in the form's folder; <paramref name="viewChanged"/>
+        /// follows a change of page size or mesh.
         /// </summary>
-        public SettingsPanel(RunSetup setup, WindowState state, Action<Action<EvolutionSettings>> changeBreeding, Action newRun, Action viewChanged)
+        public SettingsPanel(RunSetup setup, WindowState state, Action<Action<EvolutionSettings>> changeBreeding, Action newRun, Action openRun, Action viewChanged)
         {
             this.setup = setup;
             this.changeBreeding = changeBreeding;
@@ -84,7 +85,11 @@ namespace Polimi.ShaderEvo.Editor.Window
             var population = new IntegerField("Population size") { value = settings.PopulationSize };
             population.RegisterValueChangedCallback(change => settings.PopulationSize = change.newValue);
             run.Add(population);
-            run.Add(new Button(newRun) { text = "New run", tooltip = "Start a session from these settings" });
+            var runButtons = new VisualElement();
+            runButtons.AddToClassList("shaderevo-row");
+            runButtons.Add(new Button(newRun) { text = "New run", tooltip = "Start a session in the session folder from these settings" });
+            runButtons.Add(new Button(openRun) { text = "Open session", tooltip = "Open the session already in the session folder (made by this window or the shaderevo command line)" });
+            run.Add(runButtons);
             Add(run);
 
             var breeding = new Foldout { text = "Breeding", value = true };

@@ -70,7 +70,7 @@ namespace Polimi.ShaderEvo.Editor.Window
                 Debug.LogWarning($"Shader Evolution starts afresh: {e.Message}");
                 state = new WindowState();
             }
-            if (state.SessionFolder != null) Open(state.SessionFolder);
+            if (state.SessionFolder != null && !Open(state.SessionFolder)) state.SessionFolder = null;
             EditorApplication.update += OnEditorUpdate;
         }
 
@@ -109,7 +109,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             body.AddToClassList("shaderevo-body");
             var side = new ScrollView();
             side.AddToClassList("shaderevo-side");
-            settings = new SettingsPanel(setup!, state, ChangeBreeding, NewRun, ViewChanged);
+            settings = new SettingsPanel(setup!, state, ChangeBreeding, NewRun, () => { Open(setup!.SessionFolder); Refresh(); }, ViewChanged);
             side.Add(settings);
             var lineageFold = new Foldout { text = "Lineage of the selected individual", value = true };
             lineage = new Label();
@@ -146,17 +146,24 @@ namespace Polimi.ShaderEvo.Editor.Window
 
         private string StatePath => Path.Combine(projectRoot, WindowState.ProjectFile);
 
-        /// <summary>Opens the session in <paramref name="folder"/> (an asset path, or a full path).</summary>
-        private void Open(string folder)
+        /// <summary>Opens the session in <paramref name="folder"/> (an asset path under Assets); false, with the reason in the status line, when it cannot.</summary>
+        private bool Open(string folder)
         {
+            string? asset = AssetPaths.FromFull(projectRoot, AssetPaths.Full(projectRoot, folder));
+            if (asset == null || AssetPaths.FolderProblem(asset, "session folder") != null)
+            {
+                problem = $"Cannot open \"{folder}\": the window shows sessions under Assets, where Unity imports their shaders";
+                return false;
+            }
             try
             {
-                Show(EvolutionSession.Open(AssetPaths.Full(projectRoot, folder), null, Resources(folder)));
+                Show(EvolutionSession.Open(AssetPaths.Full(projectRoot, asset), null, Resources(asset)));
+                return true;
             }
             catch (Exception e) when (e is EvolutionException || e is ShaderGraphFormatException || e is IOException || e is UnauthorizedAccessException)
             {
-                problem = $"Could not reopen the last session: {e.Message}";
-                state.SessionFolder = null;
+                problem = $"Could not open the session in \"{asset}\": {e.Message}";
+                return false;
             }
         }
 
