@@ -19,7 +19,7 @@ namespace Polimi.ShaderEvo.Editor.Window
         private static bool CanEvolve() => SelectedGraphs().Length > 0;
 
         private static string[] SelectedGraphs() => Selection.assetGUIDs
-            .Select(AssetDatabase.GUIDToAssetPath)
+            .Select(guid => AssetDatabase.GUIDToAssetPath(guid))
             .Where(path => path.EndsWith(".shadergraph", StringComparison.OrdinalIgnoreCase))
             .ToArray();
     }

@@ -60,7 +60,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             run.Add(seedField);
             var seedButtons = new VisualElement();
             seedButtons.AddToClassList("shaderevo-row");
-            seedButtons.Add(new Button(() => AddSeeds(Selection.objects.Select(AssetDatabase.GetAssetPath))) { text = "Add selected", tooltip = "Add the shader graphs selected in the Project window" });
+            seedButtons.Add(new Button(() => AddSeeds(Selection.objects.Select(o => AssetDatabase.GetAssetPath(o)))) { text = "Add selected", tooltip = "Add the shader graphs selected in the Project window" });
             seedButtons.Add(new Button(() => { setup.Seeds.Clear(); ShowSeeds(); }) { text = "Clear" });
             run.Add(seedButtons);
             var random = new Toggle("Random start") { value = settings.Start == StartMode.Random, tooltip = "Start from random graphs instead of seeds" };
