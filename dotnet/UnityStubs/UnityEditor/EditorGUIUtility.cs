@@ -2,7 +2,7 @@ using UnityEngine;
 
 namespace UnityEditor
 {
-    public class EditorGUIUtility
+    public sealed class EditorGUIUtility : GUIUtility
     {
         public static void PingObject(Object obj) => throw new System.NotImplementedException();
     }

@@ -2,6 +2,6 @@ namespace UnityEngine
 {
     public enum ScaleMode
     {
-        ScaleToFit = 1,
+        ScaleToFit = 2,
     }
 }

@@ -2,6 +2,8 @@ namespace UnityEngine.UIElements
 {
     public class DropdownMenuAction : DropdownMenuItem
     {
+        internal DropdownMenuAction() => throw new System.NotImplementedException();
+
         [System.Flags]
         public enum Status
         {

@@ -2,6 +2,6 @@ namespace UnityEngine.UIElements
 {
     public class EnumField : BaseField<System.Enum>
     {
-        public EnumField(string label, System.Enum defaultValue) => throw new System.NotImplementedException();
+        public EnumField(string label, System.Enum defaultValue = null) : base(label) => throw new System.NotImplementedException();
     }
 }

@@ -2,6 +2,6 @@ namespace UnityEngine.UIElements
 {
     public class IntegerField : TextValueField<int>
     {
-        public IntegerField(string label) => throw new System.NotImplementedException();
+        public IntegerField(string label, int maxLength = 1000) : base(label) => throw new System.NotImplementedException();
     }
 }

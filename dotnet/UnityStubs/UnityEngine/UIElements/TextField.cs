@@ -2,6 +2,6 @@ namespace UnityEngine.UIElements
 {
     public class TextField : TextInputBaseField<string>
     {
-        public TextField(string label) => throw new System.NotImplementedException();
+        public TextField(string label) : base(label) => throw new System.NotImplementedException();
     }
 }

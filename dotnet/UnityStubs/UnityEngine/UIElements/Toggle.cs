@@ -2,7 +2,7 @@ namespace UnityEngine.UIElements
 {
     public class Toggle : BaseBoolField
     {
-        public Toggle() => throw new System.NotImplementedException();
-        public Toggle(string label) => throw new System.NotImplementedException();
+        public Toggle() : base(null) => throw new System.NotImplementedException();
+        public Toggle(string label) : base(label) => throw new System.NotImplementedException();
     }
 }
