@@ -32,7 +32,7 @@ namespace Polimi.ShaderEvo.Editor.Tests
             {
                 Assert.That(row.Length, Is.EqualTo(3), row[0]);
                 Assert.That(row[1], Does.Match(@"^(Runtime|Editor|Modules|ModuleOverrides)/[^\t]+\.cs:\d+$"), $"{row[0]}: the 2022.3 source file and line");
-                Assert.That(row[2], Is.EqualTo("yes"), $"{row[0]}: Unity 6000.0 must have it too");
+                Assert.That(row[2], Does.Match(@"^yes( \(.+\))?$"), $"{row[0]}: Unity 6000.0 must have it too (a difference that keeps the package compiling is noted in brackets)");
             }
         }
     }
