@@ -49,6 +49,9 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>Whether the light is a point light (else directional).</summary>
         public bool PointLight => lightPosition != null;
 
+        /// <summary>Whether the light moves with time (the dark room's circles), so a preview changes as time runs.</summary>
+        public bool LightMoves => lightPosition != null && lightPosition(0) != lightPosition(1);
+
         /// <summary>The surfaces around the object, in units of its bounding radius.</summary>
         public IReadOnlyList<SceneSurface> Surfaces { get; }
 

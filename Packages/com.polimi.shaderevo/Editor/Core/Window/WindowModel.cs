@@ -17,6 +17,17 @@ namespace Polimi.ShaderEvo.Core.Window
     {
         private readonly List<int> selection = new List<int>();
         private readonly Dictionary<int, (TileState State, string? Error)> tiles = new Dictionary<int, (TileState, string?)>();
+        // Members whose shaders had errors, with the errors: an undo that brings one back shows it marked
+        // instead of compiling it again (and replacing it again, which would undo the undo).
+        private readonly SortedDictionary<int, string> broken = new SortedDictionary<int, string>();
+        private int replacementsInARow;
+
+        /// <summary>
+        /// How many shaders in a row may fail and be replaced automatically before the window stops replacing:
+        /// when every replacement fails too, the project lacks something (Shader Graph, the graphs' pipeline),
+        /// and more replacements would only grow the session.
+        /// </summary>
+        public const int MaxReplacementsInARow = 3;
         private int pageSize = 12;
         private int page;
 
@@ -74,11 +85,17 @@ namespace Polimi.ShaderEvo.Core.Window
             state.PageSize = pageSize;
             state.Page = page;
             state.Selection = selection.ToList();
+            state.Broken = new SortedDictionary<int, string>(broken);
         }
 
-        /// <summary>Takes back the page, page size and selection of <paramref name="state"/> (members gone since are dropped).</summary>
+        /// <summary>Takes back the page, page size, selection and known shader errors of <paramref name="state"/> (members gone since are dropped).</summary>
         public void Restore(WindowState state)
         {
+            broken.Clear();
+            foreach (var pair in state.Broken)
+                if (Session.Records.Any(r => r.Id == pair.Key)) broken[pair.Key] = pair.Value;
+            foreach (var member in Session.Members)
+                if (broken.TryGetValue(member.Id, out var errors)) tiles[member.Id] = (TileState.Error, errors);
             pageSize = Math.Max(1, state.PageSize);
             page = Math.Max(0, Math.Min(state.Page, PageCount - 1));
             selection.Clear();
@@ -199,8 +216,24 @@ namespace Polimi.ShaderEvo.Core.Window
         /// <summary>Unity started importing or compiling member <paramref name="id"/>'s shader.</summary>
         public void Compiling(int id) => SetTile(id, TileState.Compiling, null);
 
-        /// <summary>Member <paramref name="id"/>'s shader compiled without errors.</summary>
-        public void Ready(int id) => SetTile(id, TileState.Ready, null);
+        /// <summary>Member <paramref name="id"/>'s shader compiled without errors (so the project can compile these shaders).</summary>
+        public void Ready(int id)
+        {
+            SetTile(id, TileState.Ready, null);
+            broken.Remove(id);
+            replacementsInARow = 0;
+        }
+
+        /// <summary>
+        /// Unity cannot preview this session's shaders at all (<paramref name="reason"/>: Shader Graph missing,
+        /// a pipeline the graphs need...): the GPU previews stop as if cancelled, nothing is replaced, and the
+        /// reason is the <see cref="Message"/>.
+        /// </summary>
+        public void PreviewsUnavailable(string reason)
+        {
+            CancelPreviews();
+            Message = $"GPU previews unavailable: {reason}; the tiles show the instant preview";
+        }
 
         /// <summary>
         /// Member <paramref name="id"/>'s shader has errors (<paramref name="errors"/>, as Unity reports them):
@@ -211,6 +244,12 @@ namespace Polimi.ShaderEvo.Core.Window
         {
             if (!tiles.ContainsKey(id)) return null;
             tiles[id] = (TileState.Error, errors);
+            broken[id] = errors;
+            if (replacementsInARow >= MaxReplacementsInARow)
+            {
+                Message = $"#{id}'s shader has errors too and is not replaced: {MaxReplacementsInARow} replacements in a row had errors, so the project may lack what these shaders need (Shader Graph, their render pipeline)";
+                return null;
+            }
             StepOutcome? outcome = null;
             Act(() =>
             {
@@ -222,6 +261,7 @@ namespace Polimi.ShaderEvo.Core.Window
                 Message = $"#{id}'s shader has errors and could not be replaced: {Message}";
                 return null;
             }
+            replacementsInARow++;
             int replacement = outcome.Added[0];
             tiles[id] = (TileState.Replaced, errors);
             Message = $"#{id}'s shader has errors; #{replacement} took its place";
@@ -260,7 +300,9 @@ namespace Polimi.ShaderEvo.Core.Window
             var members = new HashSet<int>(Session.Members.Select(m => m.Id));
             // Replaced tiles stay known (the window names what replaced them) until their id comes back by an undo.
             foreach (var id in tiles.Keys.Where(id => !members.Contains(id) && tiles[id].State != TileState.Replaced).ToList()) tiles.Remove(id);
-            foreach (var id in members.Where(id => tiles.TryGetValue(id, out var tile) && tile.State == TileState.Replaced)) tiles[id] = (TileState.Queued, null);
+            // A broken member an undo brought back shows its errors; it is not compiled (and replaced) again.
+            foreach (var id in members.Where(id => tiles.TryGetValue(id, out var tile) && tile.State == TileState.Replaced).ToList())
+                tiles[id] = broken.TryGetValue(id, out var errors) ? (TileState.Error, errors) : (TileState.Queued, null);
             foreach (var id in members)
                 if (!tiles.ContainsKey(id)) tiles[id] = (TileState.Queued, null);
             selection.RemoveAll(id => !members.Contains(id));
@@ -283,6 +325,11 @@ namespace Polimi.ShaderEvo.Core.Window
             catch (EvolutionException e)
             {
                 Message = e.Message;
+            }
+            catch (Exception e) when (e is System.IO.IOException || e is UnauthorizedAccessException)
+            {
+                // The disk refused (a file locked by another program, a full disk): the session on disk is as it was.
+                Message = "the session's files could not be written or read: " + e.Message;
             }
         }
     }

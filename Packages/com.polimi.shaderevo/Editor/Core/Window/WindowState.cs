@@ -36,6 +36,10 @@ namespace Polimi.ShaderEvo.Core.Window
         [JsonProperty("selection")]
         public List<int> Selection { get; set; } = new List<int>();
 
+        /// <summary>Members whose shaders Unity reported errors for, with the errors (an undo may bring them back).</summary>
+        [JsonProperty("broken")]
+        public SortedDictionary<int, string> Broken { get; set; } = new SortedDictionary<int, string>();
+
         /// <summary>The preview mesh: sphere, cube, capsule, or a mesh asset's path.</summary>
         [JsonProperty("mesh")]
         public string Mesh { get; set; } = "sphere";
@@ -87,6 +91,7 @@ namespace Polimi.ShaderEvo.Core.Window
             if (state == null) throw new FormatException($"{origin}: expected the window's state, found nothing");
             if (state.PageSize < 1) throw new FormatException($"{origin}: pageSize: expected at least 1, found {state.PageSize}");
             state.Selection ??= new List<int>();
+            state.Broken ??= new SortedDictionary<int, string>();
             return state;
         }
 

@@ -62,6 +62,8 @@ namespace Polimi.ShaderEvo.Core.Tests.Preview
             Assert.That(Half(atPi, 0), Is.GreaterThan(10 * Half(atPi, 32)), "lit from the left at t = π");
             Assert.That(PreviewScene.Named("DarkRoom"), Is.SameAs(PreviewScene.DarkRoom));
             Assert.That(PreviewScene.Named("studio"), Is.Null);
+            Assert.That(PreviewScene.All.Where(s => s.LightMoves), Is.EqualTo(new[] { PreviewScene.DarkRoom }), "only the dark room's light moves (the Cornell box's is a still point light)");
+            Assert.That(PreviewScene.All.Select(s => s.Title), Is.EqualTo(new[] { "Default", "Cornell box", "Dark room", "Checkerboard floor" }));
         }
 
         [Test]

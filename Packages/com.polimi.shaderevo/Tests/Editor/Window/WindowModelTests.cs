@@ -102,10 +102,52 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
             Assert.That(members, Does.Not.Contain(broken));
             Assert.That(model.Selection, Is.Empty, "the broken individual left the selection");
             Assert.That(model.Session.Steps.Last().ChosenByUser, Is.False, "a seed's variant has one parent: the replacement's come from a tournament");
-            // An ordinary step: undo brings the broken one back, queued again for a fresh import.
+            // An ordinary step: undo brings the broken one back, shown with its errors and not compiled
+            // (and replaced) again, so the user can undo past it.
             Assert.That(model.Undo(), Is.Not.Null);
             Assert.That(model.Session.Members.Select(m => m.Id), Is.EqualTo(ids));
-            Assert.That(model.Tile(broken).State, Is.EqualTo(TileState.Queued));
+            Assert.That(model.Tile(broken), Is.EqualTo((TileState.Error, "Shader error in 'individual-0003': undeclared identifier at line 12")));
+            foreach (var id in ids.Where(id => id != broken)) model.Ready(id);
+            Assert.That(model.NextPreview(), Is.Null, "nothing left to compile");
+            Assert.That(model.PreviewProgress, Is.EqualTo((8, 8)), "an error is settled");
+            // And so after a domain reload.
+            var state = new WindowState();
+            model.Capture(state);
+            var reloaded = new WindowModel(EvolutionSession.Open(model.Session.Folder));
+            reloaded.Restore(WindowState.FromJson(state.ToJson(), "state"));
+            Assert.That(reloaded.Tile(broken).State, Is.EqualTo(TileState.Error));
+            Assert.That(reloaded.NextPreview(), Is.Not.EqualTo(broken));
+        }
+
+        [Test]
+        public void AfterThreeFailedReplacementsInARowTheWindowStopsReplacing()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            int failing = model.Session.Members[4].Id;
+            for (int n = 0; n < WindowModel.MaxReplacementsInARow; n++)
+                failing = model.Failed(failing, "Shader Graph is not installed")!.Value;
+            int steps = model.Session.Step;
+            Assert.That(model.Failed(failing, "Shader Graph is not installed"), Is.Null);
+            Assert.That(model.Message, Does.Contain("3 replacements in a row had errors"));
+            Assert.That(model.Tile(failing).State, Is.EqualTo(TileState.Error));
+            Assert.That(model.Session.Step, Is.EqualTo(steps), "no step was taken");
+            // A shader that compiles shows the project can compile them: replacing resumes.
+            model.Ready(model.Session.Members[0].Id);
+            int other = model.Session.Members[1].Id;
+            Assert.That(model.Failed(other, "undeclared identifier"), Is.Not.Null);
+        }
+
+        [Test]
+        public void PreviewsThatUnityCannotMakeAtAllStopWithoutReplacing()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            var ids = model.Session.Members.Select(m => m.Id).ToList();
+            model.PreviewsUnavailable("Assets/x.shadergraph imports as a DefaultAsset (is Shader Graph installed?)");
+            Assert.That(model.Message, Is.EqualTo("GPU previews unavailable: Assets/x.shadergraph imports as a DefaultAsset (is Shader Graph installed?); the tiles show the instant preview"));
+            Assert.That(model.NextPreview(), Is.Null);
+            Assert.That(model.Session.Members.Select(m => m.Id), Is.EqualTo(ids));
         }
 
         [Test]
