@@ -97,7 +97,9 @@ namespace Polimi.ShaderEvo.Editor.Tests
                     var any = property.GetAccessors(true)[0];
                     string stat = any.IsStatic ? "static " : "";
                     string virt = !owner.IsInterface && any.IsVirtual && !any.IsFinal && any.GetBaseDefinition() == any ? "virtual " : "";
-                    return $"{stat}{virt}{on}.{property.Name} : {Name(property.PropertyType)} {{ {string.Join(" ", accessors)} }}";
+                    var index = property.GetIndexParameters();
+                    string name = index.Length == 0 ? property.Name : "this[" + string.Join(", ", index.Select(p => $"{Name(p.ParameterType)} {p.Name}")) + "]";
+                    return $"{stat}{virt}{on}.{name} : {Name(property.PropertyType)} {{ {string.Join(" ", accessors)} }}";
                 case FieldInfo field:
                     string kind = field.IsLiteral ? "const " : field.IsStatic ? "static " : "";
                     return $"{Access(field)}{kind}{on}.{field.Name} : {Name(field.FieldType)}";

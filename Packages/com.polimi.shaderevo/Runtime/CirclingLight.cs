@@ -7,10 +7,9 @@ namespace Polimi.ShaderEvo.Runtime
     /// as the editor window's Dark Room preview moves its point light: put it on a light.
     /// </summary>
     /// <remarks>
-    /// It runs in edit mode too, so the scene view shows the light where play mode starts it, and
-    /// moving the target or changing the circle moves the light at once.
+    /// It moves in play mode only: moving in edit mode would change the saved scene (or an open
+    /// prefab) every frame. The sample scenes save the light where play mode starts it.
     /// </remarks>
-    [ExecuteAlways]
     [AddComponentMenu("ShaderEvo/Circling Light")]
     public sealed class CirclingLight : MonoBehaviour
     {

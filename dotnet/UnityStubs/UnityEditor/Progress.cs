@@ -2,6 +2,8 @@ namespace UnityEditor
 {
     public static class Progress
     {
+        public static int Remove(int id) => throw new System.NotImplementedException();
+
         public enum Status
         {
             Succeeded = 1,

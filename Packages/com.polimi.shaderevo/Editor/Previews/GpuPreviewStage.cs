@@ -28,13 +28,18 @@ namespace Polimi.ShaderEvo.Editor.Previews
         /// <summary>
         /// <paramref name="material"/> on <paramref name="mesh"/> (whose bounding radius is <paramref name="radius"/>,
         /// seen from <paramref name="eye"/>) in <paramref name="scene"/> at <paramref name="time"/> seconds,
-        /// as a new texture of <paramref name="size"/> pixels square that the caller destroys.
+        /// as a new texture of <paramref name="size"/> pixels square that the caller destroys; or null when
+        /// a shader variant the render needed was still compiling (Unity drew its placeholder instead).
         /// </summary>
-        public Texture2D Render(Material material, Mesh mesh, float radius, System.Numerics.Vector3 eye, PreviewScene scene, float time, int size)
+        public Texture2D? Render(Material material, Mesh mesh, float radius, System.Numerics.Vector3 eye, PreviewScene scene, float time, int size)
         {
             var stage = Utility();
+            bool wasAsync = ShaderUtil.allowAsyncCompilation;
+            // Asynchronous, as the Scene view compiles: a variant not compiled yet would otherwise stall the editor.
+            ShaderUtil.allowAsyncCompilation = true;
             stage.BeginStaticPreview(new Rect(0, 0, size, size));
             Texture2D picture;
+            bool drawn = false;
             try
             {
                 var camera = stage.camera;
@@ -53,13 +58,19 @@ namespace Polimi.ShaderEvo.Editor.Previews
                 for (int sub = 0; sub < Math.Max(1, mesh.subMeshCount); sub++) stage.DrawMesh(mesh, Matrix4x4.identity, material, sub);
                 // Scriptable pipelines draw only when allowed; the field of view is the framing's, not widened.
                 stage.Render(true, false);
+                drawn = true;
             }
             finally
             {
+                // Begin and End pair up even when drawing threw; the texture End makes is then dropped.
                 picture = stage.EndStaticPreview();
+                ShaderUtil.allowAsyncCompilation = wasAsync;
+                if (!drawn) Object.DestroyImmediate(picture);
             }
             picture.hideFlags = HideFlags.HideAndDontSave;
-            return picture;
+            if (!ShaderUtil.anythingCompiling) return picture;
+            Object.DestroyImmediate(picture);
+            return null;
         }
 
         /// <summary>Releases the preview scene and everything made for it.</summary>
@@ -99,7 +110,10 @@ namespace Polimi.ShaderEvo.Editor.Previews
                 var at = scene.LightPosition(time) * radius;
                 pointLight!.transform.position = new Vector3(at.X, at.Y, at.Z);
                 pointLight.color = color;
-                pointLight.intensity = intensity;
+                // The software renderer's light falls off as 1 / (1 + d²), d in radii; Unity's as 1 / distance²:
+                // equal at the object's centre for the light's distance from it.
+                float d = scene.LightPosition(time).Length();
+                pointLight.intensity = intensity * radius * radius * d * d / (1 + d * d);
                 pointLight.range = 20 * radius;
             }
             else

@@ -19,13 +19,17 @@ namespace Polimi.ShaderEvo.Editor.Previews
         /// <summary>The names of the built-in meshes, as the window's state and menu use them.</summary>
         public static readonly string[] BuiltIn = { "sphere", "cube", "capsule" };
 
+        /// <summary>How the window's state names mesh <paramref name="mesh"/> of the asset at <paramref name="assetPath"/> (a model file holds several).</summary>
+        public static string NameOf(string assetPath, Mesh mesh) => $"{assetPath}|{mesh.name}";
+
         /// <summary>
-        /// The meshes called <paramref name="name"/> (a built-in name or a mesh asset's path), and why the
-        /// software renderer shows a sphere instead when it cannot read the asset (else null).
+        /// The meshes called <paramref name="name"/> (a built-in name or <see cref="NameOf"/> a project mesh),
+        /// and why the previews show the sphere or the instant preview a sphere instead (else null).
         /// </summary>
         public (Mesh? Unity, PreviewMesh Core, string? Problem) Get(string name)
         {
-            if (meshes.TryGetValue(name, out var known)) return (known.Unity, known.Core, null);
+            // A cached asset the user deleted since compares equal to null (Unity's ==): load it again.
+            if (meshes.TryGetValue(name, out var known) && known.Unity != null) return (known.Unity, known.Core, null);
             string? problem = null;
             (Mesh?, PreviewMesh) made;
             switch (name)
@@ -34,14 +38,25 @@ namespace Polimi.ShaderEvo.Editor.Previews
                 case "cube": made = (Resources.GetBuiltinResource<Mesh>("Cube.fbx"), Meshes.Cube()); break;
                 case "capsule": made = (Resources.GetBuiltinResource<Mesh>("New-Capsule.fbx"), Meshes.Capsule()); break;
                 default:
-                    var asset = AssetDatabase.LoadAssetAtPath<Mesh>(name);
-                    if (asset == null) return (Resources.GetBuiltinResource<Mesh>("New-Sphere.fbx"), Meshes.Sphere(), $"{name} is not a mesh asset; showing the sphere");
-                    if (!asset.isReadable) problem = $"{name} is not readable (enable Read/Write in its import settings): the instant preview shows a sphere";
+                    var asset = Load(name);
+                    if (asset == null) return (Resources.GetBuiltinResource<Mesh>("New-Sphere.fbx"), Meshes.Sphere(), $"{name.Split('|')[0]} holds no such mesh of this project; showing the sphere");
+                    if (!asset.isReadable) problem = $"{asset.name} is not readable (enable Read/Write in its import settings): the instant preview shows a sphere";
                     made = (asset, asset.isReadable ? Convert(asset, name) : Meshes.Sphere());
                     break;
             }
             meshes[name] = made;
             return (made.Item1, made.Item2, problem);
+        }
+
+        private static Mesh? Load(string name)
+        {
+            int bar = name.LastIndexOf('|');
+            string path = bar < 0 ? name : name.Substring(0, bar);
+            // Unity's built-in meshes live outside the project ("Library/unity default resources"): the menu offers them by name.
+            if (!path.StartsWith("Assets/", System.StringComparison.Ordinal) && !path.StartsWith("Packages/", System.StringComparison.Ordinal)) return null;
+            foreach (var candidate in AssetDatabase.LoadAllAssetsAtPath(path))
+                if (candidate is Mesh mesh && (bar < 0 || mesh.name == name.Substring(bar + 1))) return mesh;
+            return null;
         }
 
         /// <summary>The software renderer's copy of a readable Unity mesh (its first UV set, its tangents when it has them).</summary>

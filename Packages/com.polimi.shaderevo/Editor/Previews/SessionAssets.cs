@@ -8,14 +8,15 @@ using UnityEditor;
 namespace Polimi.ShaderEvo.Editor.Previews
 {
     /// <summary>
-    /// Keeps Unity's asset database in step with a session's files: new members' graphs are imported in
-    /// one batch, and files the session moved into its hidden history (with their .meta files, so
-    /// an undo brings an asset back with its GUID) leave the database.
+    /// Keeps Unity's asset database in step with a session's files: members' graphs are imported in
+    /// batches as their previews come up (Shader Graph imports on the main thread, so a whole
+    /// population at once would freeze the editor), and files the session moved into its hidden
+    /// history (with their .meta files, so an undo brings an asset back with its GUID) leave the database.
     /// </summary>
     internal sealed class SessionAssets
     {
         private readonly string projectRoot;
-        private readonly Dictionary<int, string> imported = new Dictionary<int, string>();
+        private readonly HashSet<int> imported = new HashSet<int>();
 
         /// <summary>The assets of sessions in the project at <paramref name="projectRoot"/>.</summary>
         public SessionAssets(string projectRoot) => this.projectRoot = projectRoot;
@@ -23,33 +24,32 @@ namespace Polimi.ShaderEvo.Editor.Previews
         /// <summary>The asset path of member <paramref name="id"/>'s graph, or null when the session is outside Assets.</summary>
         public string? AssetPath(EvolutionSession session, int id) => AssetPaths.FromFull(projectRoot, session.FileOf(id));
 
-        /// <summary>Imports the graphs of members Unity has not seen, and forgets those gone; returns the ids imported.</summary>
-        public IReadOnlyList<int> Sync(EvolutionSession session)
+        /// <summary>Imports the graphs of <paramref name="ids"/> that Unity has not seen in one batch.</summary>
+        public void Import(EvolutionSession session, IEnumerable<int> ids)
         {
-            var members = session.Members.Select(m => m.Id).ToList();
-            var added = members.Where(id => !imported.ContainsKey(id)).ToList();
-            bool removed = imported.Keys.Any(id => !members.Contains(id));
-            foreach (var id in imported.Keys.Where(id => !members.Contains(id)).ToList()) imported.Remove(id);
-            if (added.Count > 0)
+            var paths = ids.Where(id => !imported.Contains(id)).Select(id => (Id: id, Path: AssetPath(session, id))).Where(p => p.Path != null).ToList();
+            if (paths.Count == 0) return;
+            // StopAssetEditing imports the whole batch at once.
+            AssetDatabase.StartAssetEditing();
+            try
             {
-                // One import for the whole step: StopAssetEditing imports every file in one batch.
-                AssetDatabase.StartAssetEditing();
-                try
+                foreach (var (id, path) in paths)
                 {
-                    foreach (var id in added)
-                        if (AssetPath(session, id) is string path)
-                        {
-                            AssetDatabase.ImportAsset(path, ImportAssetOptions.ForceSynchronousImport);
-                            imported[id] = path;
-                        }
-                }
-                finally
-                {
-                    AssetDatabase.StopAssetEditing();
+                    AssetDatabase.ImportAsset(path!);
+                    imported.Add(id);
                 }
             }
-            if (removed) AssetDatabase.Refresh();
-            return added;
+            finally
+            {
+                AssetDatabase.StopAssetEditing();
+            }
+        }
+
+        /// <summary>Forgets the members no longer in the session, and lets Unity drop their files when there were any.</summary>
+        public void Forget(EvolutionSession session)
+        {
+            var members = new HashSet<int>(session.Members.Select(m => m.Id));
+            if (imported.RemoveWhere(id => !members.Contains(id)) > 0) AssetDatabase.Refresh();
         }
     }
 }

@@ -13,42 +13,57 @@ namespace Polimi.ShaderEvo.Editor.Previews
 {
     /// <summary>
     /// One individual's shader on its way to a GPU preview: the imported shader, a material of it, and
-    /// its passes compiled in the background (Unity's asynchronous compilation would draw a cyan
-    /// placeholder for a pass not compiled yet, so the tile waits for every pass). Errors come from the
-    /// shader compiler and from the importer's log: Shader Graph imports a graph it cannot generate as
-    /// its magenta error shader, which compiles cleanly, and reports why only in the log.
+    /// what Unity says of it. Errors come from the shader compiler and from the importer's log: Shader
+    /// Graph imports a graph it cannot generate as its magenta error shader, which compiles cleanly,
+    /// and says why only in the log. Whether the variants a render needs are compiled is learnt by
+    /// rendering (<see cref="TilePreviews"/>), since only the render knows which variants it uses.
     /// </summary>
     internal sealed class ShaderCompilation : IDisposable
     {
-        private readonly string assetPath;
         private Shader? shader;
 
         /// <summary>The compilation of the shader imported from <paramref name="assetPath"/>.</summary>
-        public ShaderCompilation(string assetPath) => this.assetPath = assetPath;
+        public ShaderCompilation(string assetPath) => AssetPath = assetPath;
 
-        /// <summary>The material to draw, once <see cref="Poll"/> said ready.</summary>
+        /// <summary>The individual's graph.</summary>
+        public string AssetPath { get; }
+
+        /// <summary>The material to draw, once <see cref="Poll"/> said renderable.</summary>
         public Material? Material { get; private set; }
 
-        /// <summary>Advances the compilation: compiling, ready, or error with Unity's messages.</summary>
-        public (TileState State, string? Errors) Poll()
+        /// <summary>Where the shader stands, with Unity's messages when it is broken or unavailable.</summary>
+        public (CompileStatus Status, string? Message) Poll()
         {
             if (shader == null)
             {
-                shader = AssetDatabase.LoadAssetAtPath<Shader>(assetPath);
-                if (shader == null) return (TileState.Error, Errors() ?? $"{assetPath}: Unity did not import it as a shader");
+                var type = AssetDatabase.GetMainAssetTypeAtPath(AssetPath);
+                if (type == null) return (CompileStatus.Waiting, null);
+                if (type != typeof(Shader))
+                    return (CompileStatus.Unavailable, $"{AssetPath} imports as {type.Name}, not as a shader (is Shader Graph installed?)");
+                shader = AssetDatabase.LoadAssetAtPath<Shader>(AssetPath);
+                if (shader == null) return (CompileStatus.Waiting, null);
             }
-            if (Errors() is string early) return (TileState.Error, early);
+            if (Errors() is string errors) return (CompileStatus.Broken, errors);
+            if (!shader.isSupported)
+                return (CompileStatus.Unavailable, $"{AssetPath} has no subshader that runs with this project's render pipeline and graphics API");
             if (Material == null) Material = new Material(shader) { hideFlags = HideFlags.HideAndDontSave };
-            bool waiting = false;
-            for (int pass = 0; pass < Material.passCount; pass++)
-            {
-                if (ShaderUtil.IsPassCompiled(Material, pass)) continue;
-                ShaderUtil.CompilePass(Material, pass, false);
-                waiting = true;
-            }
-            if (waiting || ShaderUtil.anythingCompiling) return (TileState.Compiling, null);
-            // Compiler errors of the passes appear once they are compiled.
-            return Errors() is string late ? (TileState.Error, late) : (TileState.Ready, null);
+            return (CompileStatus.Renderable, null);
+        }
+
+        /// <summary>The shader's errors as one line, or null (compiler errors appear once the variants used are compiled).</summary>
+        public string? Errors()
+        {
+            var errors = new List<(string Message, string? File, int Line)>();
+            if (shader != null && ShaderUtil.ShaderHasError(shader))
+                errors.AddRange(ShaderUtil.GetShaderMessages(shader)
+                    .Where(m => m.severity == ShaderCompilerMessageSeverity.Error)
+                    .Select(m => (m.message, (string?)m.file, m.line)));
+            var log = AssetImporter.GetImportLog(AssetPath);
+            if (log != null)
+                errors.AddRange(log.logEntries
+                    .Where(e => (e.flags & ImportLogFlags.Error) != 0)
+                    .Select(e => (e.message, (string?)e.file, e.line)));
+            return ShaderErrorText.Describe(AssetPath, errors);
         }
 
         /// <summary>Destroys the material.</summary>
@@ -56,21 +71,6 @@ namespace Polimi.ShaderEvo.Editor.Previews
         {
             if (Material != null) Object.DestroyImmediate(Material);
             Material = null;
-        }
-
-        private string? Errors()
-        {
-            var errors = new List<(string Message, string? File, int Line)>();
-            if (shader != null && ShaderUtil.ShaderHasError(shader))
-                errors.AddRange(ShaderUtil.GetShaderMessages(shader)
-                    .Where(m => m.severity == ShaderCompilerMessageSeverity.Error)
-                    .Select(m => (m.message, (string?)m.file, m.line)));
-            var log = AssetImporter.GetImportLog(assetPath);
-            if (log != null)
-                errors.AddRange(log.logEntries
-                    .Where(e => (e.flags & ImportLogFlags.Error) != 0)
-                    .Select(e => (e.message, (string?)e.file, e.line)));
-            return ShaderErrorText.Describe(assetPath, errors);
         }
     }
 }

@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Preview;
 using Polimi.ShaderEvo.Core.Window;
+using UnityEditor;
 using UnityEngine;
 using Object = UnityEngine.Object;
 
@@ -11,13 +12,13 @@ namespace Polimi.ShaderEvo.Editor.Previews
 {
     /// <summary>
     /// The pictures of the window's tiles: the software renderer's at once, Unity's own once the shader
-    /// is imported and compiled. Advanced a little every editor frame (<see cref="Tick"/>), so the
-    /// editor stays responsive while shaders compile; what it learns goes to the window's model.
+    /// is imported and compiled. Advanced a little at a time (<see cref="Tick"/>, a few times a second),
+    /// so the editor stays responsive while shaders compile; what it learns goes to the window's model.
     /// </summary>
     internal sealed class TilePreviews : IDisposable
     {
         private const int InFlight = 4;
-        private const double AnimationInterval = 1 / 15.0;
+        private const double AnimationInterval = 1 / 8.0;
         private readonly Dictionary<int, Texture2D> instant = new Dictionary<int, Texture2D>();
         private readonly Dictionary<int, Texture2D> gpu = new Dictionary<int, Texture2D>();
         private readonly Dictionary<int, ShaderCompilation> compilations = new Dictionary<int, ShaderCompilation>();
@@ -36,13 +37,13 @@ namespace Polimi.ShaderEvo.Editor.Previews
         /// <summary>The textures and sub-graphs the instant previews use.</summary>
         public PreviewResources Resources { get; }
 
-        /// <summary>The preview mesh: a built-in name or a mesh asset's path.</summary>
+        /// <summary>The preview mesh (<see cref="PreviewMeshes"/> names).</summary>
         public string Mesh { get; private set; } = "sphere";
 
         /// <summary>The preview scene.</summary>
         public PreviewScene Scene { get; private set; } = PreviewScene.Default;
 
-        /// <summary>Tile size in pixels.</summary>
+        /// <summary>Tile size in points (pictures are made at the screen's pixels per point).</summary>
         public int Size { get; set; } = 128;
 
         /// <summary>Why the mesh cannot be shown as chosen (for the status line), or null.</summary>
@@ -59,13 +60,17 @@ namespace Polimi.ShaderEvo.Editor.Previews
             Drop(gpu);
         }
 
+        /// <summary>Whether <see cref="Tick"/> has anything to do: previews to make, shaders compiling, or a light that moves.</summary>
+        public bool Busy(WindowModel model) => compilations.Keys.Any(id => model.Tile(id).State == TileState.Compiling)
+            || model.NextPreview() != null || Scene.LightMoves || model.PageMembers.Any(m => model.Tile(m.Id).State == TileState.Ready && !gpu.ContainsKey(m.Id));
+
         /// <summary>The picture of member <paramref name="id"/>: Unity's when its tile is ready, else the instant one (made now if need be).</summary>
         public Texture Picture(WindowModel model, int id)
         {
             if (model.Tile(id).State == TileState.Ready && gpu.TryGetValue(id, out var rendered)) return rendered;
             if (instant.TryGetValue(id, out var known)) return known;
             var (_, coreMesh, _) = meshes.Get(Mesh);
-            var image = new PreviewRenderer(model.Session.Member(id).Document!, Resources).Render(new PreviewSettings { Mesh = coreMesh, Scene = Scene, Size = Size });
+            var image = new PreviewRenderer(model.Session.Member(id).Document!, Resources).Render(new PreviewSettings { Mesh = coreMesh, Scene = Scene, Size = Pixels });
             var texture = new Texture2D(image.Width, image.Height, TextureFormat.RGBA32, false) { hideFlags = HideFlags.HideAndDontSave };
             texture.LoadRawTextureData(image.ToSrgbBytes(bottomRowFirst: true));
             texture.Apply();
@@ -74,67 +79,82 @@ namespace Polimi.ShaderEvo.Editor.Previews
         }
 
         /// <summary>
-        /// One frame's work: imports new members, advances a few compilations, draws the newly compiled
-        /// and (in the dark room, whose light circles) the animated tiles. Returns whether a tile changed.
+        /// One tick's work: imports the graphs whose previews come next (one batch), looks at the shaders
+        /// compiling, draws the tiles of the page that are ready (again, in a scene whose light moves).
+        /// Returns what changed: nothing, only pictures, or tile states (the model's).
         /// </summary>
-        public bool Tick(WindowModel model, double time)
+        public TickChange Tick(WindowModel model, double time)
         {
-            bool changed = Forget(model);
-            assets.Sync(model.Session);
+            var change = TickChange.None;
+            foreach (var id in compilations.Keys.Where(id => !model.Session.Members.Any(m => m.Id == id)).ToList()) Stop(id);
+            Forget(instant, model);
+            Forget(gpu, model);
+            assets.Forget(model.Session);
+
+            var next = new List<int>();
             int inFlight = compilations.Keys.Count(id => model.Tile(id).State == TileState.Compiling);
-            while (inFlight < InFlight && model.NextPreview() is int next)
+            for (int? id = model.NextPreview(); id != null && inFlight + next.Count < InFlight; id = model.NextPreview())
             {
-                string? path = assets.AssetPath(model.Session, next);
-                if (path == null)
+                if (assets.AssetPath(model.Session, id.Value) == null)
                 {
-                    // Not a shader error: the window opens only sessions under Assets, so this is a moved folder.
-                    model.CancelPreviews();
-                    changed = true;
-                    break;
+                    // The window opens only sessions under Assets, so this is a folder moved meanwhile: not a shader error.
+                    model.PreviewsUnavailable("the session folder is no longer under Assets");
+                    return TickChange.Tiles;
                 }
-                compilations[next] = new ShaderCompilation(path);
-                model.Compiling(next);
-                inFlight++;
+                next.Add(id.Value);
+                model.Compiling(id.Value);
             }
+            if (next.Count > 0)
+            {
+                assets.Import(model.Session, next);
+                foreach (var id in next) compilations[id] = new ShaderCompilation(assets.AssetPath(model.Session, id)!);
+                change = TickChange.Tiles;
+            }
+
+            var page = new HashSet<int>(model.PageMembers.Select(m => m.Id));
+            bool animate = Scene.LightMoves && time - lastAnimation >= AnimationInterval;
+            if (animate) lastAnimation = time;
             foreach (var id in compilations.Keys.ToList())
             {
-                var tile = model.Tile(id).State;
-                if (tile == TileState.Ready)
+                var state = model.Tile(id).State;
+                if (state == TileState.Ready)
                 {
-                    // Kept for its material: drawn again after a change of mesh or scene.
-                    if (!gpu.ContainsKey(id))
-                    {
-                        Draw(id, compilations[id], (float)time);
-                        changed = true;
-                    }
+                    // Kept for its material: drawn for the page in view, again after a change of mesh or scene.
+                    if (page.Contains(id) && (!gpu.ContainsKey(id) || animate) && Draw(id, compilations[id], (float)time))
+                        change = Max(change, TickChange.Pictures);
                     continue;
                 }
-                if (tile != TileState.Compiling)
+                if (state != TileState.Compiling)
                 {
                     Stop(id); // cancelled
                     continue;
                 }
-                var (state, errors) = compilations[id].Poll();
-                if (state == TileState.Compiling) continue;
-                changed = true;
-                if (state == TileState.Ready)
+                var (status, message) = compilations[id].Poll();
+                if (status == CompileStatus.Waiting) continue;
+                if (status == CompileStatus.Unavailable)
                 {
-                    Draw(id, compilations[id], (float)time);
-                    model.Ready(id);
-                    continue;
+                    foreach (var other in compilations.Keys.ToList()) Stop(other);
+                    model.PreviewsUnavailable(message!);
+                    return TickChange.Tiles;
                 }
+                if (status == CompileStatus.Renderable && Draw(id, compilations[id], (float)time))
+                {
+                    // Compiler errors of the variants the render used show up once they are compiled.
+                    if (compilations[id].Errors() is string late) (status, message) = (CompileStatus.Broken, late);
+                    else
+                    {
+                        model.Ready(id);
+                        change = TickChange.Tiles;
+                        continue;
+                    }
+                }
+                if (status != CompileStatus.Broken) continue;
                 Stop(id);
-                // The replacement is a new member: the next frame imports it and queues its preview.
-                model.Failed(id, errors ?? "the shader has errors");
+                // The replacement is a new member: a later tick imports it and queues its preview.
+                model.Failed(id, message ?? "the shader has errors");
+                change = TickChange.Tiles;
             }
-            if (Scene.PointLight && time - lastAnimation >= AnimationInterval)
-            {
-                lastAnimation = time;
-                foreach (var member in model.PageMembers)
-                    if (model.Tile(member.Id).State == TileState.Ready && compilations.TryGetValue(member.Id, out var ready)) Draw(member.Id, ready, (float)time);
-                changed = true;
-            }
-            return changed;
+            return change;
         }
 
         /// <summary>Releases every texture, material and the preview scene.</summary>
@@ -147,29 +167,18 @@ namespace Polimi.ShaderEvo.Editor.Previews
             stage.Dispose();
         }
 
-        private void Draw(int id, ShaderCompilation compilation, float time)
+        private int Pixels => Math.Max(16, (int)Math.Round(Size * EditorGUIUtility.pixelsPerPoint));
+
+        /// <summary>Renders member <paramref name="id"/> with Unity; false when a shader was still compiling (the picture may show Unity's placeholder and is dropped).</summary>
+        private bool Draw(int id, ShaderCompilation compilation, float time)
         {
             var (unityMesh, coreMesh, _) = meshes.Get(Mesh);
             var (eye, radius) = PreviewFraming.For(coreMesh);
-            var picture = stage.Render(compilation.Material!, unityMesh!, radius, eye, Scene, time, Size);
+            var picture = stage.Render(compilation.Material!, unityMesh!, radius, eye, Scene, time, Pixels);
+            if (picture == null) return false;
             if (gpu.TryGetValue(id, out var old)) Object.DestroyImmediate(old);
             gpu[id] = picture;
-        }
-
-        /// <summary>Drops the pictures and compilations of members no longer in the session.</summary>
-        private bool Forget(WindowModel model)
-        {
-            var members = new HashSet<int>(model.Session.Members.Select(m => m.Id));
-            var gone = instant.Keys.Concat(gpu.Keys).Concat(compilations.Keys).Where(id => !members.Contains(id)).Distinct().ToList();
-            foreach (var id in gone)
-            {
-                Stop(id);
-                if (instant.TryGetValue(id, out var picture)) Object.DestroyImmediate(picture);
-                instant.Remove(id);
-                if (gpu.TryGetValue(id, out var rendered)) Object.DestroyImmediate(rendered);
-                gpu.Remove(id);
-            }
-            return gone.Count > 0;
+            return true;
         }
 
         private void Stop(int id)
@@ -179,10 +188,21 @@ namespace Polimi.ShaderEvo.Editor.Previews
             compilations.Remove(id);
         }
 
+        private static void Forget(Dictionary<int, Texture2D> pictures, WindowModel model)
+        {
+            foreach (var id in pictures.Keys.Where(id => !model.Session.Members.Any(m => m.Id == id)).ToList())
+            {
+                Object.DestroyImmediate(pictures[id]);
+                pictures.Remove(id);
+            }
+        }
+
         private static void Drop(Dictionary<int, Texture2D> pictures)
         {
             foreach (var picture in pictures.Values) Object.DestroyImmediate(picture);
             pictures.Clear();
         }
+
+        private static TickChange Max(TickChange a, TickChange b) => a > b ? a : b;
     }
 }

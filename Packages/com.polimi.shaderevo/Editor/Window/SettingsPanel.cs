@@ -24,23 +24,28 @@ namespace Polimi.ShaderEvo.Editor.Window
     internal sealed class SettingsPanel : VisualElement
     {
         private readonly RunSetup setup;
-        private readonly Action<Action<EvolutionSettings>> changeBreeding;
+        private readonly Func<Action<EvolutionSettings>, bool> changeBreeding;
         private readonly Label seeds = new Label();
+        private readonly Toggle random = new Toggle("Random start") { tooltip = "Start from random graphs instead of seeds" };
+        private readonly TextField folder = new TextField("Session folder") { tooltip = "A new or empty folder under Assets" };
+        private readonly Toggle lit = new Toggle("Lit") { tooltip = "Random graphs are lit (else unlit)" };
+        private readonly EnumField pipeline = new EnumField("Pipeline", RenderPipeline.Universal) { tooltip = "The render pipeline random graphs target" };
         private readonly IntegerField offspring = new IntegerField("Offspring per step");
         private readonly IntegerField mutations = new IntegerField("Mutations per offspring");
         private readonly EnumField strength = new EnumField("Mutation strength", MutationStrength.Medium);
         private readonly Toggle expansion = new Toggle("Graph expansion");
-        private readonly Slider probability = new Slider("Expansion probability", 0, 1);
+        private readonly FloatField probability = new FloatField("Expansion probability") { tooltip = "How likely a mutation grows the graph (0 to 1)" };
         private readonly IntegerField tournament = new IntegerField("Tournament size");
         private readonly TextField locks = new TextField("Locked blocks");
 
         /// <summary>
         /// The panel over <paramref name="setup"/> and <paramref name="state"/>. <paramref name="changeBreeding"/>
-        /// applies a breeding change to the open session; <paramref name="newRun"/> starts a run from the form;
+        /// applies a breeding change to the open session and says whether it was accepted (true without one);
+        /// <paramref name="newRun"/> starts a run from the form;
         /// <paramref name="openRun"/> opens the session already in the form's folder; <paramref name="viewChanged"/>
         /// follows a change of page size or mesh.
         /// </summary>
-        public SettingsPanel(RunSetup setup, WindowState state, Action<Action<EvolutionSettings>> changeBreeding, Action newRun, Action openRun, Action viewChanged)
+        public SettingsPanel(RunSetup setup, WindowState state, Func<Action<EvolutionSettings>, bool> changeBreeding, Action newRun, Action openRun, Action viewChanged)
         {
             this.setup = setup;
             this.changeBreeding = changeBreeding;
@@ -63,9 +68,8 @@ namespace Polimi.ShaderEvo.Editor.Window
             seedButtons.Add(new Button(() => AddSeeds(Selection.objects.Select(o => AssetDatabase.GetAssetPath(o)))) { text = "Add selected", tooltip = "Add the shader graphs selected in the Project window" });
             seedButtons.Add(new Button(() => { setup.Seeds.Clear(); ShowSeeds(); }) { text = "Clear" });
             run.Add(seedButtons);
-            var random = new Toggle("Random start") { value = settings.Start == StartMode.Random, tooltip = "Start from random graphs instead of seeds" };
-            var lit = new Toggle("Lit") { value = settings.Lit, tooltip = "Random graphs are lit (else unlit)" };
-            var pipeline = new EnumField("Pipeline", settings.Pipeline) { tooltip = "The render pipeline random graphs target" };
+            lit.SetValueWithoutNotify(settings.Lit);
+            pipeline.SetValueWithoutNotify(settings.Pipeline);
             random.RegisterValueChangedCallback(change =>
             {
                 settings.Start = change.newValue ? StartMode.Random : StartMode.Seeded;
@@ -74,12 +78,9 @@ namespace Polimi.ShaderEvo.Editor.Window
             });
             lit.RegisterValueChangedCallback(change => settings.Lit = change.newValue);
             pipeline.RegisterValueChangedCallback(change => settings.Pipeline = (RenderPipeline)change.newValue);
-            lit.SetEnabled(random.value);
-            pipeline.SetEnabled(random.value);
             run.Add(random);
             run.Add(lit);
             run.Add(pipeline);
-            var folder = new TextField("Session folder") { value = setup.SessionFolder, tooltip = "A new or empty folder under Assets" };
             folder.RegisterValueChangedCallback(change => setup.SessionFolder = change.newValue);
             run.Add(folder);
             var population = new IntegerField("Population size") { value = settings.PopulationSize };
@@ -99,6 +100,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             strength.tooltip = "Low: small steps of constants, more on the low-impact blocks. Medium: node swaps, noise and animation anywhere. High: subtrees grow and shrink on every block.";
             strength.RegisterValueChangedCallback(change => Change(s => s.Strength = (MutationStrength)change.newValue));
             expansion.RegisterValueChangedCallback(change => Change(s => s.Expansion = change.newValue));
+            probability.isDelayed = true;
             probability.RegisterValueChangedCallback(change => Change(s => s.ExpansionProbability = change.newValue));
             locks.tooltip = "Blocks no mutation or crossover changes, comma-separated, as the tooltip of a tile's graph names them: e.g. BaseColor, NormalTS";
             locks.isDelayed = true;
@@ -124,17 +126,35 @@ namespace Polimi.ShaderEvo.Editor.Window
             var elites = new TextField("Elites folder") { value = state.ElitesFolder, isDelayed = true, tooltip = "Where \"Save selected as elite\" writes .shadergraph files (under Assets)" };
             elites.RegisterValueChangedCallback(change => state.ElitesFolder = change.newValue);
             view.Add(elites);
-            var mesh = new ObjectField("Preview mesh asset") { objectType = typeof(Mesh), allowSceneObjects = false, tooltip = "A mesh of the project to preview on (then choose it in the grid's right-click menu)" };
-            if (!PreviewMeshes.BuiltIn.Contains(state.Mesh)) mesh.SetValueWithoutNotify(AssetDatabase.LoadAssetAtPath<Mesh>(state.Mesh));
+            var mesh = new ObjectField("Preview mesh asset") { objectType = typeof(Mesh), allowSceneObjects = false, tooltip = "A mesh of the project to preview on (the grid's right-click menu switches between it and the built-in meshes)" };
+            if (state.MeshAsset != null)
+            {
+                int bar = state.MeshAsset.LastIndexOf('|');
+                foreach (var candidate in AssetDatabase.LoadAllAssetsAtPath(bar < 0 ? state.MeshAsset : state.MeshAsset.Substring(0, bar)))
+                    if (candidate is Mesh known && PreviewMeshes.NameOf(AssetDatabase.GetAssetPath(known), known) == state.MeshAsset) mesh.SetValueWithoutNotify(known);
+            }
             mesh.RegisterValueChangedCallback(change =>
             {
-                state.Mesh = change.newValue != null ? AssetDatabase.GetAssetPath(change.newValue) : "sphere";
+                var picked = change.newValue as Mesh;
+                state.MeshAsset = picked != null ? PreviewMeshes.NameOf(AssetDatabase.GetAssetPath(picked), picked) : null;
+                if (state.MeshAsset != null) state.Mesh = state.MeshAsset;
+                else if (!PreviewMeshes.BuiltIn.Contains(state.Mesh)) state.Mesh = "sphere";
                 viewChanged();
             });
             view.Add(mesh);
             Add(view);
 
             ShowBreeding(settings);
+            ShowForm();
+        }
+
+        /// <summary>Shows the form's seeds, start and folder as <see cref="RunSetup"/> has them now (after a run started, or seeds came from the Project window).</summary>
+        public void ShowForm()
+        {
+            random.SetValueWithoutNotify(setup.Settings.Start == StartMode.Random);
+            lit.SetEnabled(random.value);
+            pipeline.SetEnabled(random.value);
+            folder.SetValueWithoutNotify(setup.SessionFolder);
             ShowSeeds();
         }
 
@@ -167,11 +187,10 @@ namespace Polimi.ShaderEvo.Editor.Window
             field.RegisterValueChangedCallback(change => Change(s => set(s, change.newValue)));
         }
 
-        /// <summary>A breeding change: into the next run's form, and to the open session.</summary>
+        /// <summary>A breeding change: to the open session and, when it takes it, into the next run's form too.</summary>
         private void Change(Action<EvolutionSettings> change)
         {
-            change(setup.Settings);
-            changeBreeding(change);
+            if (changeBreeding(change)) change(setup.Settings);
         }
     }
 }

@@ -39,9 +39,12 @@ namespace Polimi.ShaderEvo.Editor.Window
         private Label? page;
         private Label? status;
         private Label? lineage;
+        private ScrollView? scroll;
         private string? problem;
-        private bool visible = true;
+        // Unity sends OnBecameVisible when the window's tab shows, also after a domain reload.
+        private bool visible;
         private int progress = -1;
+        private double lastTick;
 
         /// <summary>Opens the window (menu Tools > Shader Evolution).</summary>
         [MenuItem("Tools/Shader Evolution", false, 2000)]
@@ -54,6 +57,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             window.setup!.Seeds.Clear();
             window.setup.Settings.Start = StartMode.Seeded;
             window.setup.Seeds.AddRange(seeds);
+            window.settings?.ShowForm();
             window.NewRun();
         }
 
@@ -70,17 +74,29 @@ namespace Polimi.ShaderEvo.Editor.Window
                 Debug.LogWarning($"Shader Evolution starts afresh: {e.Message}");
                 state = new WindowState();
             }
-            if (state.SessionFolder != null && !Open(state.SessionFolder)) state.SessionFolder = null;
             EditorApplication.update += OnEditorUpdate;
+            Guard(() =>
+            {
+                if (state.SessionFolder != null && !Open(state.SessionFolder)) state.SessionFolder = null;
+            });
         }
 
         private void OnDisable()
         {
             EditorApplication.update -= OnEditorUpdate;
-            SaveState();
-            EndProgress(Progress.Status.Canceled);
-            previews?.Dispose();
-            previews = null;
+            try
+            {
+                SaveState();
+            }
+            finally
+            {
+                // The preview scene must be cleaned up before the domain reloads, whatever happened.
+                previews?.Dispose();
+                previews = null;
+                // Interrupted work leaves no entry behind in the Background Tasks window; it resumes in OnEnable.
+                if (progress >= 0) Progress.Remove(progress);
+                progress = -1;
+            }
         }
 
         private void OnBecameVisible() => visible = true;
@@ -109,7 +125,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             body.AddToClassList("shaderevo-body");
             var side = new ScrollView();
             side.AddToClassList("shaderevo-side");
-            settings = new SettingsPanel(setup!, state, ChangeBreeding, NewRun, () => { Open(setup!.SessionFolder); Refresh(); }, ViewChanged);
+            settings = new SettingsPanel(setup!, state, ChangeBreeding, () => Guard(NewRun), () => Guard(() => Open(setup!.SessionFolder)), ViewChanged);
             side.Add(settings);
             var lineageFold = new Foldout { text = "Lineage of the selected individual", value = true };
             lineage = new Label();
@@ -120,19 +136,19 @@ namespace Polimi.ShaderEvo.Editor.Window
 
             var main = new VisualElement();
             main.AddToClassList("shaderevo-main");
-            var scroll = new ScrollView();
+            scroll = new ScrollView();
             scroll.AddToClassList("shaderevo-grid-scroll");
+            scroll.AddManipulator(new ContextualMenuManipulator(FillViewMenu));
             grid = new VisualElement();
             grid.AddToClassList("shaderevo-grid");
-            grid.AddManipulator(new ContextualMenuManipulator(FillViewMenu));
             scroll.Add(grid);
             main.Add(scroll);
             var pager = new VisualElement();
             pager.AddToClassList("shaderevo-row");
-            pager.Add(new Button(() => Act(m => m.ShowPage(m.Page - 1))) { text = "◀", tooltip = "Previous page" });
+            pager.Add(new Button(() => Act(m => m.ShowPage(m.Page - 1))) { text = "<", tooltip = "Previous page" });
             page = new Label();
             pager.Add(page);
-            pager.Add(new Button(() => Act(m => m.ShowPage(m.Page + 1))) { text = "▶", tooltip = "Next page" });
+            pager.Add(new Button(() => Act(m => m.ShowPage(m.Page + 1))) { text = ">", tooltip = "Next page" });
             main.Add(pager);
             body.Add(main);
             root.Add(body);
@@ -173,7 +189,8 @@ namespace Polimi.ShaderEvo.Editor.Window
             {
                 Show(setup!.Start(Resources(setup.SessionFolder)));
                 setup.SessionFolder = AssetPaths.FreeFolder(projectRoot, RunSetup.DefaultParent, "Run");
-                CreateGUIAgain();
+                settings?.ShowForm();
+                Refresh();
             }
             catch (Exception e) when (e is EvolutionException || e is IOException || e is UnauthorizedAccessException)
             {
@@ -201,21 +218,19 @@ namespace Polimi.ShaderEvo.Editor.Window
 
         private bool SameFolder(string a, string b) => Path.GetFullPath(AssetPaths.Full(projectRoot, a)) == Path.GetFullPath(AssetPaths.Full(projectRoot, b));
 
-        /// <summary>The settings panel shows the new run folder after a start.</summary>
-        private void CreateGUIAgain()
+        /// <summary>A breeding change for the open session; whether it took it (true without a session).</summary>
+        private bool ChangeBreeding(Action<EvolutionSettings> change)
         {
-            rootVisualElement.Clear();
-            tiles.Clear();
-            actions.Clear();
-            CreateGUI();
-        }
-
-        private void ChangeBreeding(Action<EvolutionSettings> change)
-        {
-            if (model == null) return;
-            model.ChangeSettings(change);
-            if (model.Message != null) settings?.ShowBreeding(model.Session.Settings);
+            if (model == null) return true;
+            bool taken = false;
+            Guard(() =>
+            {
+                model.ChangeSettings(change);
+                taken = model.Message == null;
+                if (!taken) settings?.ShowBreeding(model.Session.Settings);
+            });
             Refresh();
+            return taken;
         }
 
         private void ViewChanged()
@@ -229,14 +244,14 @@ namespace Polimi.ShaderEvo.Editor.Window
         private void FillViewMenu(ContextualMenuPopulateEvent menu)
         {
             var meshes = PreviewMeshes.BuiltIn.ToList();
-            if (!meshes.Contains(state.Mesh)) meshes.Add(state.Mesh);
+            if (state.MeshAsset != null) meshes.Add(state.MeshAsset);
             foreach (var mesh in meshes)
             {
-                string label = PreviewMeshes.BuiltIn.Contains(mesh) ? char.ToUpperInvariant(mesh[0]) + mesh.Substring(1) : Path.GetFileNameWithoutExtension(mesh);
+                string label = PreviewMeshes.BuiltIn.Contains(mesh) ? char.ToUpperInvariant(mesh[0]) + mesh.Substring(1) : mesh.Substring(mesh.LastIndexOf('|') + 1);
                 menu.menu.AppendAction("Mesh/" + label, _ => { state.Mesh = mesh; ViewChanged(); },
                     _ => state.Mesh == mesh ? DropdownMenuAction.Status.Checked : DropdownMenuAction.Status.Normal);
             }
-            menu.menu.AppendAction("Mesh/Choose a mesh asset in View settings", _ => { }, _ => DropdownMenuAction.Status.Disabled);
+            if (state.MeshAsset == null) menu.menu.AppendAction("Mesh/Your own: choose it in View > Preview mesh asset", _ => { }, _ => DropdownMenuAction.Status.Disabled);
             foreach (var scene in PreviewScene.All)
                 menu.menu.AppendAction("Scene/" + scene.Title, _ => { state.Scene = scene.Name; ViewChanged(); },
                     _ => state.Scene == scene.Name ? DropdownMenuAction.Status.Checked : DropdownMenuAction.Status.Normal);
@@ -244,28 +259,39 @@ namespace Polimi.ShaderEvo.Editor.Window
 
         private void AddAction(VisualElement bar, string label, string tip, Action click)
         {
-            var button = new Button(click) { text = label, tooltip = tip };
+            var button = new Button(() => Guard(click)) { text = label, tooltip = tip };
             actions[label] = button;
             bar.Add(button);
         }
 
         /// <summary>A click that changes the population: the model takes the step, Unity imports the offspring on the next frame.</summary>
-        private void Step(Func<WindowModel, StepOutcome?> step)
-        {
-            if (model == null) return;
-            problem = null;
-            step(model);
-            SaveState();
-            Refresh();
-        }
+        private void Step(Func<WindowModel, StepOutcome?> step) => Act(m => step(m));
 
-        private void Act(Action<WindowModel> action)
+        private void Act(Action<WindowModel> action) => Guard(() =>
         {
             if (model == null) return;
             problem = null;
             action(model);
             SaveState();
             Refresh();
+        });
+
+        /// <summary>
+        /// Runs a click or a tick: what the core did not expect (a bug, or Unity refusing something) goes to
+        /// the status line and, with its stack, to the console as a warning, instead of escaping into Unity.
+        /// </summary>
+        private void Guard(Action action)
+        {
+            try
+            {
+                action();
+            }
+            catch (Exception e)
+            {
+                problem = $"{e.GetType().Name}: {e.Message}";
+                Debug.LogWarning($"Shader Evolution: {e}");
+                Refresh();
+            }
         }
 
         private void SaveSelected()
@@ -305,10 +331,19 @@ namespace Polimi.ShaderEvo.Editor.Window
 
         private void OnEditorUpdate()
         {
-            if (model == null || previews == null) return;
-            bool changed = previews.Tick(model, visible ? EditorApplication.timeSinceStartup : 0);
-            ReportProgress();
-            if (changed) Refresh();
+            // A few ticks a second are enough for compiles and the light, and keep the editor's idle loop free.
+            double now = EditorApplication.timeSinceStartup;
+            if (model == null || previews == null || now - lastTick < 0.1) return;
+            lastTick = now;
+            if (!previews.Busy(model) && progress < 0) return;
+            if (!visible && previews.Scene.LightMoves && model.NextPreview() == null) return;
+            Guard(() =>
+            {
+                var change = previews.Tick(model, now);
+                ReportProgress();
+                if (change == TickChange.Tiles) Refresh();
+                else if (change == TickChange.Pictures) RefreshPictures();
+            });
         }
 
         /// <summary>Unity's progress report of the GPU previews, cancellable from the Background Tasks window.</summary>
@@ -356,13 +391,20 @@ namespace Polimi.ShaderEvo.Editor.Window
             }
         }
 
+        /// <summary>Shows new pictures in the page's tiles (a light that moves), nothing else.</summary>
+        private void RefreshPictures()
+        {
+            if (model == null || previews == null) return;
+            foreach (var tile in tiles.Values) tile.ShowPicture(previews.Picture(model, tile.Id));
+        }
+
         /// <summary>Shows the model: the page's tiles, the enabled actions, the status line and the lineage.</summary>
         private void Refresh()
         {
             if (grid == null || status == null || page == null || lineage == null) return;
-            foreach (var button in actions.Values) button.SetEnabled(false);
             if (model == null || previews == null)
             {
+                foreach (var button in actions.Values) button.SetEnabled(false);
                 page.text = "No session: choose seeds or a random start, then New run";
                 status.text = problem ?? "";
                 return;
@@ -371,7 +413,8 @@ namespace Polimi.ShaderEvo.Editor.Window
             actions["Breed"].SetEnabled(model.CanBreed);
             actions["Undo"].SetEnabled(model.CanUndo);
             foreach (var label in new[] { "Save selected as elite", "Open in Shader Graph", "Show in Project" }) actions[label].SetEnabled(model.CanUseSelection);
-            actions["Cancel previews"].SetEnabled(!model.PreviewsCancelled && model.PreviewProgress.Done < model.PreviewProgress.Total);
+            var (done, total) = model.PreviewProgress;
+            actions["Cancel previews"].SetEnabled(!model.PreviewsCancelled && done < total);
 
             var shown = model.PageMembers.Select(m => m.Id).ToList();
             foreach (var id in tiles.Keys.Where(id => !shown.Contains(id)).ToList())
@@ -379,15 +422,22 @@ namespace Polimi.ShaderEvo.Editor.Window
                 tiles[id].RemoveFromHierarchy();
                 tiles.Remove(id);
             }
+            bool reorder = false;
             foreach (var id in shown)
             {
                 if (!tiles.TryGetValue(id, out var tile))
                 {
                     tile = new TileElement(id, clicked => Act(m => m.ToggleSelection(clicked)), (rated, vote) => Act(m => m.Rate(rated, vote)));
                     tiles[id] = tile;
+                    reorder = true;
                 }
-                grid.Add(tile); // in page order
                 tile.Show(model, previews.Picture(model, id));
+            }
+            // Re-adding a tile resets its hover and click state, so the grid is rebuilt only when its order changes.
+            if (reorder || grid.childCount != shown.Count || shown.Where((id, i) => grid[i] != tiles[id]).Any())
+            {
+                grid.Clear();
+                foreach (var id in shown) grid.Add(tiles[id]);
             }
             page.text = $"Page {model.Page + 1} of {model.PageCount} · {model.Session.Members.Count} individuals · step {model.Session.Step}";
             status.text = problem ?? model.Message ?? previews.MeshProblem ?? model.ProgressText;

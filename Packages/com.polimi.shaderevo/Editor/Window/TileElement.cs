@@ -38,15 +38,22 @@ namespace Polimi.ShaderEvo.Editor.Window
             Add(header);
             var votes = new VisualElement();
             votes.AddToClassList("shaderevo-tile-row");
-            votes.Add(new Button(() => rate(id, Vote.Up)) { text = "▲", tooltip = "Thumbs up" });
+            // Plain ASCII: the editor's font has no glyph for every arrow and star.
+            votes.Add(new Button(() => rate(id, Vote.Up)) { text = "+", tooltip = "Thumbs up" });
             votes.Add(score);
-            votes.Add(new Button(() => rate(id, Vote.Down)) { text = "▼", tooltip = "Thumbs down" });
-            votes.Add(new Button(() => rate(id, Vote.Clear)) { text = "×", tooltip = "Clear this individual's votes" });
+            votes.Add(new Button(() => rate(id, Vote.Down)) { text = "-", tooltip = "Thumbs down" });
+            votes.Add(new Button(() => rate(id, Vote.Clear)) { text = "x", tooltip = "Clear this individual's votes" });
             Add(votes);
         }
 
         /// <summary>The member shown.</summary>
         public int Id { get; }
+
+        /// <summary>Shows <paramref name="preview"/> as the picture (all a moving light changes).</summary>
+        public void ShowPicture(Texture preview)
+        {
+            if (picture.image != preview) picture.image = preview;
+        }
 
         /// <summary>Shows the member as <paramref name="model"/> has it, with <paramref name="preview"/> as its picture.</summary>
         public void Show(WindowModel model, Texture preview)
@@ -54,13 +61,13 @@ namespace Polimi.ShaderEvo.Editor.Window
             var member = model.Session.Member(Id);
             var (state, _) = model.Tile(Id);
             bool selected = model.Selection.Contains(Id);
-            picture.image = preview;
-            title.text = $"#{Id}" + (member.Saved ? "  ★ saved" : "");
+            ShowPicture(preview);
+            title.text = $"#{Id}" + (member.Saved ? "  (saved)" : "");
             score.text = member.Score.ToString(System.Globalization.CultureInfo.InvariantCulture);
             badge.text = state switch
             {
                 TileState.Queued => "instant",
-                TileState.Compiling => "compiling…",
+                TileState.Compiling => "compiling...",
                 TileState.Error => "shader errors",
                 TileState.Replaced => "replaced",
                 _ => "",

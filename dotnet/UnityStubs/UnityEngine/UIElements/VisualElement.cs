@@ -2,6 +2,8 @@ namespace UnityEngine.UIElements
 {
     public class VisualElement : Focusable
     {
+        public int childCount => throw new System.NotImplementedException();
+        public VisualElement this[int key] => throw new System.NotImplementedException();
         public VisualElement() => throw new System.NotImplementedException();
         public string tooltip { get => throw new System.NotImplementedException(); set => throw new System.NotImplementedException(); }
         public VisualElementStyleSheetSet styleSheets => throw new System.NotImplementedException();

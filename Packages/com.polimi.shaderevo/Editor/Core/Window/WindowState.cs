@@ -40,9 +40,13 @@ namespace Polimi.ShaderEvo.Core.Window
         [JsonProperty("broken")]
         public SortedDictionary<int, string> Broken { get; set; } = new SortedDictionary<int, string>();
 
-        /// <summary>The preview mesh: sphere, cube, capsule, or a mesh asset's path.</summary>
+        /// <summary>The preview mesh: sphere, cube, capsule, or a project mesh as <c>asset path|mesh name</c>.</summary>
         [JsonProperty("mesh")]
         public string Mesh { get; set; } = "sphere";
+
+        /// <summary>The project mesh chosen in the View settings (<c>asset path|mesh name</c>), which the mesh menu offers; or null.</summary>
+        [JsonProperty("meshAsset")]
+        public string? MeshAsset { get; set; }
 
         /// <summary>The preview scene (<see cref="Preview.PreviewScene.Named"/>).</summary>
         [JsonProperty("scene")]

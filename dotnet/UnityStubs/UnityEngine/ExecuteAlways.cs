@@ -1,8 +1,0 @@
-using System;
-
-namespace UnityEngine
-{
-    public sealed class ExecuteAlways : Attribute
-    {
-    }
-}
