@@ -2,8 +2,9 @@ using System;
 using System.CommandLine;
 using System.IO;
 using System.Linq;
+using Newtonsoft.Json.Linq;
+using Polimi.ShaderEvo.Core;
 using Polimi.ShaderEvo.Core.Evolution;
-using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Session;
 
 namespace Polimi.ShaderEvo.Cli
@@ -35,15 +36,15 @@ namespace Polimi.ShaderEvo.Cli
                 var outcome = session.Breed(chosen, settings => options.Apply(result, settings), settings => options.ApplyLocks(result, settings));
                 if (result.GetValue(json))
                 {
-                    var added = new JsonArray();
-                    foreach (var id in outcome.Added) added.Add(ListCommand.Json(session, session.Member(id)));
-                    Console.WriteLine(JsonPrinter.Print(new JsonObject()
-                        .Set("step", JsonNumber.FromInteger(outcome.Step))
-                        .Set("parents", JsonArray.OfIntegers(outcome.Parents))
-                        .Set("selection", new JsonString(outcome.ChosenByUser ? "user" : "tournament"))
-                        .Set("added", added)
-                        .Set("removed", JsonArray.OfIntegers(outcome.Removed))
-                        .Set("discarded", JsonArray.OfStrings(outcome.Discarded)), 0, "\n"));
+                    Console.WriteLine(PlainJson.Print(new JObject
+                    {
+                        ["step"] = outcome.Step,
+                        ["parents"] = new JArray(outcome.Parents),
+                        ["selection"] = outcome.ChosenByUser ? "user" : "tournament",
+                        ["added"] = new JArray(outcome.Added.Select(id => ListCommand.Json(session, session.Member(id)))),
+                        ["removed"] = new JArray(outcome.Removed),
+                        ["discarded"] = new JArray(outcome.Discarded),
+                    }));
                     return 0;
                 }
                 Console.WriteLine($"step {outcome.Step}: parents #{outcome.Parents[0]} and #{outcome.Parents[1]} ({(outcome.ChosenByUser ? "chosen" : "tournament")})");

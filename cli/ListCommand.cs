@@ -1,8 +1,9 @@
 using System;
 using System.CommandLine;
 using System.Linq;
+using Newtonsoft.Json.Linq;
+using Polimi.ShaderEvo.Core;
 using Polimi.ShaderEvo.Core.Evolution;
-using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Session;
 
 namespace Polimi.ShaderEvo.Cli
@@ -18,7 +19,7 @@ namespace Polimi.ShaderEvo.Cli
             command.SetAction(result => SessionOptions.Guard(() =>
             {
                 var session = EvolutionSession.Open(result.GetValue(folder)!);
-                if (result.GetValue(json)) Console.WriteLine(JsonPrinter.Print(Json(session), 0, "\n"));
+                if (result.GetValue(json)) Console.WriteLine(PlainJson.Print(Json(session)));
                 else PrintTable(session);
                 return 0;
             }));
@@ -36,30 +37,29 @@ namespace Polimi.ShaderEvo.Cli
                 Console.WriteLine($"{member.Id,4}  {member.Score,5}  {member.Ups,2}  {member.Downs,4}  {(member.Saved ? "yes" : "no"),5}  {member.Born,4}  {Parents(member),-7}  {Relative(session, member)}");
         }
 
-        public static JsonObject Json(EvolutionSession session)
+        public static JObject Json(EvolutionSession session) => new JObject
         {
-            var individuals = new JsonArray();
-            foreach (var member in session.Members) individuals.Add(Json(session, member));
-            return new JsonObject()
-                .Set("folder", new JsonString(session.Folder))
-                .Set("step", JsonNumber.FromInteger(session.Step))
-                .Set("canUndo", JsonLiteral.FromBoolean(session.CanUndo))
-                .Set("settings", SessionFile.WriteSettings(session.Settings))
-                .Set("individuals", individuals);
-        }
+            ["folder"] = session.Folder,
+            ["step"] = session.Step,
+            ["canUndo"] = session.CanUndo,
+            ["settings"] = SessionFile.WriteSettings(session.Settings),
+            ["individuals"] = new JArray(session.Members.Select(member => Json(session, member))),
+        };
 
         /// <summary>A member as <c>list --json</c> and <c>breed --json</c> print it.</summary>
-        public static JsonObject Json(EvolutionSession session, Individual member) => new JsonObject()
-            .Set("id", JsonNumber.FromInteger(member.Id))
-            .Set("file", new JsonString(session.FileOf(member.Id)))
-            .Set("score", JsonNumber.FromInteger(member.Score))
-            .Set("ups", JsonNumber.FromInteger(member.Ups))
-            .Set("downs", JsonNumber.FromInteger(member.Downs))
-            .Set("saved", JsonLiteral.FromBoolean(member.Saved))
-            .Set("savedTo", JsonArray.OfStrings(member.SavedTo))
-            .Set("parents", JsonArray.OfIntegers(member.Parents))
-            .Set("born", JsonNumber.FromInteger(member.Born))
-            .Set("operations", JsonArray.OfStrings(member.Operations));
+        public static JObject Json(EvolutionSession session, Individual member) => new JObject
+        {
+            ["id"] = member.Id,
+            ["file"] = session.FileOf(member.Id),
+            ["score"] = member.Score,
+            ["ups"] = member.Ups,
+            ["downs"] = member.Downs,
+            ["saved"] = member.Saved,
+            ["savedTo"] = new JArray(member.SavedTo),
+            ["parents"] = new JArray(member.Parents),
+            ["born"] = member.Born,
+            ["operations"] = new JArray(member.Operations),
+        };
 
         private static string Parents(Individual member) => member.Parents.Count == 0 ? "-" : string.Join(",", member.Parents);
 

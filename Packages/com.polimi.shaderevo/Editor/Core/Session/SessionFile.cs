@@ -1,11 +1,9 @@
 #nullable enable
-using System;
 using System.Collections.Generic;
 using System.Linq;
-using System.Text;
+using Newtonsoft.Json.Linq;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Graph;
-using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Operators;
 
 namespace Polimi.ShaderEvo.Core.Session
@@ -13,7 +11,9 @@ namespace Polimi.ShaderEvo.Core.Session
     /// <summary>
     /// The population file (<c>population.json</c>): settings, the random generator's state, the step
     /// counter, the members, every individual's record and the undo snapshots. Written with no
-    /// timestamps or absolute paths, so the same seed and commands give the same bytes.
+    /// timestamps or absolute paths, so the same seed and commands give the same bytes. Plain JSON,
+    /// so Newtonsoft reads and writes it (in <see cref="PlainJson"/>'s layout); only Shader Graph
+    /// files need the lossless model, whose point is keeping a file's exact text.
     /// </summary>
     public static class SessionFile
     {
@@ -27,79 +27,74 @@ namespace Polimi.ShaderEvo.Core.Session
         public static string Write(SessionState state)
         {
             var population = state.Population;
-            var root = new JsonObject()
-                .Set("format", new JsonString(Format))
-                .Set("version", JsonNumber.FromInteger(Version))
-                .Set("settings", WriteSettings(state.Settings))
-                .Set("rng", new JsonString(state.Random.State))
-                .Set("step", JsonNumber.FromInteger(population.Step))
-                .Set("nextId", JsonNumber.FromInteger(population.NextId))
-                .Set("members", JsonArray.OfIntegers(population.Members.Select(m => m.Id)));
-            var records = new JsonArray();
-            foreach (var record in population.Records)
-                records.Add(new JsonObject()
-                    .Set("id", JsonNumber.FromInteger(record.Id))
-                    .Set("parents", JsonArray.OfIntegers(record.Parents))
-                    .Set("born", JsonNumber.FromInteger(record.Born))
-                    .Set("operations", JsonArray.OfStrings(record.Operations))
-                    .Set("ups", JsonNumber.FromInteger(record.Ups))
-                    .Set("downs", JsonNumber.FromInteger(record.Downs))
-                    .Set("savedTo", JsonArray.OfStrings(record.SavedTo)));
-            root.Set("individuals", records);
-            var undo = new JsonArray();
-            foreach (var snapshot in state.Undo)
+            var root = new JObject
             {
-                var votes = new JsonArray();
-                foreach (var id in snapshot.Members)
-                    votes.Add(new JsonObject().Set("id", JsonNumber.FromInteger(id))
-                        .Set("ups", JsonNumber.FromInteger(snapshot.Votes[id].Ups)).Set("downs", JsonNumber.FromInteger(snapshot.Votes[id].Downs)));
-                undo.Add(new JsonObject().Set("step", JsonNumber.FromInteger(snapshot.Step)).Set("members", JsonArray.OfIntegers(snapshot.Members)).Set("votes", votes));
-            }
-            root.Set("undo", undo);
-            var steps = new JsonArray();
-            foreach (var step in state.Steps)
-                steps.Add(new JsonObject()
-                    .Set("step", JsonNumber.FromInteger(step.Step))
-                    .Set("parents", JsonArray.OfIntegers(step.Parents))
-                    .Set("selection", new JsonString(step.Step == 0 ? "start" : step.ChosenByUser ? "user" : "tournament"))
-                    .Set("added", JsonArray.OfIntegers(step.Added))
-                    .Set("removed", JsonArray.OfIntegers(step.Removed))
-                    .Set("discarded", JsonArray.OfStrings(step.Discarded)));
-            root.Set("steps", steps);
-            return JsonPrinter.Print(root, 0, "\n") + "\n";
+                ["format"] = Format,
+                ["version"] = Version,
+                ["settings"] = WriteSettings(state.Settings),
+                ["rng"] = state.Random.State,
+                ["step"] = population.Step,
+                ["nextId"] = population.NextId,
+                ["members"] = new JArray(population.Members.Select(m => m.Id)),
+                ["individuals"] = new JArray(population.Records.Select(record => new JObject
+                {
+                    ["id"] = record.Id,
+                    ["parents"] = new JArray(record.Parents),
+                    ["born"] = record.Born,
+                    ["operations"] = new JArray(record.Operations),
+                    ["ups"] = record.Ups,
+                    ["downs"] = record.Downs,
+                    ["savedTo"] = new JArray(record.SavedTo),
+                })),
+                ["undo"] = new JArray(state.Undo.Select(snapshot => new JObject
+                {
+                    ["step"] = snapshot.Step,
+                    ["members"] = new JArray(snapshot.Members),
+                    ["votes"] = new JArray(snapshot.Members.Select(id => new JObject
+                    {
+                        ["id"] = id,
+                        ["ups"] = snapshot.Votes[id].Ups,
+                        ["downs"] = snapshot.Votes[id].Downs,
+                    })),
+                })),
+                ["steps"] = new JArray(state.Steps.Select(step => new JObject
+                {
+                    ["step"] = step.Step,
+                    ["parents"] = new JArray(step.Parents),
+                    ["selection"] = step.Step == 0 ? "start" : step.ChosenByUser ? "user" : "tournament",
+                    ["added"] = new JArray(step.Added),
+                    ["removed"] = new JArray(step.Removed),
+                    ["discarded"] = new JArray(step.Discarded),
+                })),
+            };
+            return PlainJson.Print(root) + "\n";
         }
 
         /// <summary>The settings as JSON (also printed by <c>shaderevo list --json</c>).</summary>
-        public static JsonObject WriteSettings(EvolutionSettings settings) => new JsonObject()
-            .Set("populationSize", JsonNumber.FromInteger(settings.PopulationSize))
-            .Set("offspringPerStep", JsonNumber.FromInteger(settings.OffspringPerStep))
-            .Set("mutationsPerOffspring", JsonNumber.FromInteger(settings.MutationsPerOffspring))
-            .Set("strength", new JsonString(StrengthPolicy.Name(settings.Strength)))
-            .Set("expansion", JsonLiteral.FromBoolean(settings.Expansion))
-            .Set("expansionProbability", JsonNumber.FromDouble(settings.ExpansionProbability))
-            .Set("tournamentSize", JsonNumber.FromInteger(settings.TournamentSize))
-            .Set("locks", JsonArray.OfStrings(settings.Locks))
-            .Set("lookCheck", JsonLiteral.FromBoolean(settings.LookCheck))
-            .Set("lookAlikeDistance", JsonNumber.FromDouble(settings.LookAlikeDistance))
-            .Set("flatSpread", JsonNumber.FromDouble(settings.FlatSpread))
-            .Set("start", new JsonString(settings.Start == StartMode.Random ? "random" : "seeded"))
-            .Set("lit", JsonLiteral.FromBoolean(settings.Lit))
-            .Set("pipeline", new JsonString(RenderPipelineNames.Key(settings.Pipeline)))
-            .Set("rngSeed", JsonNumber.FromInteger(settings.RngSeed));
+        public static JObject WriteSettings(EvolutionSettings settings) => new JObject
+        {
+            ["populationSize"] = settings.PopulationSize,
+            ["offspringPerStep"] = settings.OffspringPerStep,
+            ["mutationsPerOffspring"] = settings.MutationsPerOffspring,
+            ["strength"] = StrengthPolicy.Name(settings.Strength),
+            ["expansion"] = settings.Expansion,
+            ["expansionProbability"] = PlainJson.Number(settings.ExpansionProbability),
+            ["tournamentSize"] = settings.TournamentSize,
+            ["locks"] = new JArray(settings.Locks),
+            ["lookCheck"] = settings.LookCheck,
+            ["lookAlikeDistance"] = PlainJson.Number(settings.LookAlikeDistance),
+            ["flatSpread"] = PlainJson.Number(settings.FlatSpread),
+            ["start"] = settings.Start == StartMode.Random ? "random" : "seeded",
+            ["lit"] = settings.Lit,
+            ["pipeline"] = RenderPipelineNames.Key(settings.Pipeline),
+            ["rngSeed"] = settings.RngSeed,
+        };
 
         /// <summary>The state in <paramref name="text"/>; a located <see cref="EvolutionException"/> when it is not a session file of this version.</summary>
         public static SessionState Read(string text, string path)
         {
-            JsonNode parsed;
-            try
-            {
-                parsed = JsonParser.ParseValue(new JsonSource(text, path), 0, text.Length, "a ShaderEvo session file");
-            }
-            catch (ShaderGraphFormatException e)
-            {
-                throw new EvolutionException($"{path} is damaged: {e.Message}", e);
-            }
-            var reader = new Reader(path);
+            var reader = new SessionFileReader(path);
+            var parsed = reader.Parse(text);
             var root = reader.Object(parsed, "the file");
             if (reader.String(root, "format") != Format) throw reader.Fail("format", $"expected \"{Format}\"");
             long version = reader.Integer(root, "version");
@@ -115,7 +110,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 int id = (int)reader.Integer(json, "id", where);
                 if (id < 1 || population.Record(id) != null) throw reader.Fail(where + ".id", $"expected a new id of at least 1, found {id}");
                 var parents = Integers(reader, json, "parents", where);
-                var operations = reader.Array(json, "operations", where).Items.Select((o, j) => reader.StringValue(o, $"{where}.operations[{j}]")).ToList();
+                var operations = reader.Array(json, "operations", where).Select((o, j) => reader.StringValue(o, $"{where}.operations[{j}]")).ToList();
                 var individual = new Individual(id, null, parents, operations, (int)reader.Integer(json, "born", where))
                 {
                     Ups = (int)reader.Integer(json, "ups", where),
@@ -157,7 +152,7 @@ namespace Polimi.ShaderEvo.Core.Session
                         throw reader.Fail(where + ".selection", $"expected start, user or tournament, found {selection}");
                     steps.Add(new StepOutcome((int)reader.Integer(json, "step", where), Integers(reader, json, "parents", where), selection == "user",
                         Integers(reader, json, "added", where), Integers(reader, json, "removed", where),
-                        reader.Array(json, "discarded", where).Items.Select((d, j) => reader.StringValue(d, $"{where}.discarded[{j}]")).ToList()));
+                        reader.Array(json, "discarded", where).Select((d, j) => reader.StringValue(d, $"{where}.discarded[{j}]")).ToList()));
                 }
             }
             var problems = settings.Problems();
@@ -165,13 +160,13 @@ namespace Polimi.ShaderEvo.Core.Session
             return new SessionState(settings, random, population, undo, steps);
         }
 
-        private static List<int> Integers(Reader reader, JsonObject json, string name, string where) =>
-            reader.Array(json, name, where).Items.Select((p, j) => (int)reader.Integer(p, $"{where}.{name}[{j}]")).ToList();
+        private static List<int> Integers(SessionFileReader reader, JObject json, string name, string where) =>
+            reader.Array(json, name, where).Select((p, j) => (int)reader.Integer(p, $"{where}.{name}[{j}]")).ToList();
 
-        private static EvolutionSettings ReadSettings(Reader reader, JsonObject json, long version) => new EvolutionSettings
+        private static EvolutionSettings ReadSettings(SessionFileReader reader, JObject json, long version) => new EvolutionSettings
         {
             Locks = version < 2 ? System.Array.Empty<string>()
-                : (IReadOnlyList<string>)reader.Array(json, "locks", "settings").Items.Select((l, j) => reader.StringValue(l, $"settings.locks[{j}]")).ToList(),
+                : (IReadOnlyList<string>)reader.Array(json, "locks", "settings").Select((l, j) => reader.StringValue(l, $"settings.locks[{j}]")).ToList(),
             PopulationSize = (int)reader.Integer(json, "populationSize", "settings"),
             OffspringPerStep = (int)reader.Integer(json, "offspringPerStep", "settings"),
             MutationsPerOffspring = (int)reader.Integer(json, "mutationsPerOffspring", "settings"),
@@ -196,7 +191,7 @@ namespace Polimi.ShaderEvo.Core.Session
             FlatSpread = version >= 3 ? reader.Number(json, "flatSpread", "settings") : new EvolutionSettings().FlatSpread,
         };
 
-        private static List<int> Ids(Reader reader, JsonArray list, string where, Population population)
+        private static List<int> Ids(SessionFileReader reader, JArray list, string where, Population population)
         {
             var ids = new List<int>();
             for (int i = 0; i < list.Count; i++)
@@ -207,52 +202,6 @@ namespace Polimi.ShaderEvo.Core.Session
                 ids.Add(id);
             }
             return ids;
-        }
-
-        /// <summary>Reads members with errors that name the file, the member's path and its line.</summary>
-        private sealed class Reader
-        {
-            private readonly string path;
-
-            public Reader(string path) => this.path = path;
-
-            public EvolutionException Fail(string member, string problem) => new EvolutionException($"{path}: {member}: {problem}");
-
-            private EvolutionException Fail(JsonNode? node, string member, string problem) =>
-                node == null ? Fail(member, problem) : new EvolutionException(node.Error($"{member}: {problem}").Message);
-
-            public JsonObject Object(JsonNode? node, string member) =>
-                node as JsonObject ?? throw Fail(node, member, $"expected an object, found {Describe(node)}");
-
-            public JsonArray Array(JsonObject json, string name, string? owner = null) =>
-                json[name] as JsonArray ?? throw Fail(json[name] ?? json, Name(owner, name), $"expected an array, found {Describe(json[name])}");
-
-            public string String(JsonObject json, string name, string? owner = null) => StringValue(json[name] ?? json, Name(owner, name), json[name] == null);
-
-            public string StringValue(JsonNode? node, string member, bool missing = false) =>
-                !missing && node is JsonString text ? text.Value : throw Fail(node, member, $"expected a string, found {(missing ? "nothing" : Describe(node))}");
-
-            public long Integer(JsonObject json, string name, string? owner = null) =>
-                json[name] == null ? throw Fail(json, Name(owner, name), "expected an integer, found nothing") : Integer(json[name], Name(owner, name));
-
-            public long Integer(JsonNode? node, string member) =>
-                node is JsonNumber number && number.TryToInt64(out long value) && value >= int.MinValue && value <= int.MaxValue
-                    ? value : throw Fail(node, member, $"expected an integer, found {Describe(node)}");
-
-            public double Number(JsonObject json, string name, string owner) =>
-                json[name] is JsonNumber number ? number.ToDouble() : throw Fail(json[name] ?? json, Name(owner, name), $"expected a number, found {Describe(json[name])}");
-
-            public bool Boolean(JsonObject json, string name, string owner) => json[name]?.Kind switch
-            {
-                JsonKind.True => true,
-                JsonKind.False => false,
-                _ => throw Fail(json[name] ?? json, Name(owner, name), $"expected true or false, found {Describe(json[name])}"),
-            };
-
-            private static string Name(string? owner, string name) => owner == null ? name : owner + "." + name;
-
-            private static string Describe(JsonNode? node) =>
-                node == null ? "nothing" : node is JsonNumber number ? "the number " + number.Lexeme : node.KindName;
         }
     }
 }

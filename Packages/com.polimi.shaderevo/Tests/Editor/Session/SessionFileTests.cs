@@ -29,7 +29,8 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
             return Assert.Throws<EvolutionException>(() => EvolutionSession.Open(folder))!.Message;
         }
 
-        [TestCase("\"step\": 1,", "\"step\": 1", "population.json:", "expected ',' or '}'")]
+        [TestCase("\"step\": 1,", "\"step\": 1", "population.json:", "step: expected valid JSON: After parsing a value an unexpected character")]
+        [TestCase("\"step\": 1,", "\"step\": 1,\n    \"step\": 2,", "population.json:", "step: expected valid JSON: Property with the name 'step' already exists")]
         [TestCase("\"version\": 3,", "\"version\": 7,", "version: expected 1 to 3", "found 7")]
         [TestCase("\"locks\": []", "\"locks\": 3", "settings.locks: expected an array", "")]
         [TestCase("\"selection\": \"start\"", "\"selection\": \"luck\"", "steps[0].selection: expected start, user or tournament", "luck")]
@@ -38,6 +39,11 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         [TestCase("\"populationSize\": 4", "\"populationSize\": 2", "settings: population size must be at least", "")]
         [TestCase("\"members\": [\n        ", "\"members\": [\n        999,\n        ", "members[0]: expected the id of a recorded individual, found 999", "")]
         [TestCase("\"born\": 0,", "\"born\": \"zero\",", "individuals[0].born: expected an integer, found a string", "")]
+        [TestCase("\"born\": 0,", "\"born\": 99999999999,", "individuals[0].born: expected an integer, found the number 99999999999", "")]
+        [TestCase("\"born\": 0,", "\"born\": 0.5,", "individuals[0].born: expected an integer, found the number 0.5", "")]
+        [TestCase("\"expansionProbability\": 0.5,", "\"expansionProbability\": NaN,", "settings.expansionProbability: expected a finite number, found the number NaN", "")]
+        [TestCase("\"expansionProbability\": 0.5,", "\"expansionProbability\": \"0.5\",", "settings.expansionProbability: expected a finite number, found a string", "")]
+        [TestCase("\"rng\": \"", "\"rng\": \"2024-01-01T00:00:00Z", "rng: expected 64 hexadecimal digits", "")]
         public void DamagedPopulationFilesAreLocatedErrors(string from, string to, string expected, string alsoExpected)
         {
             using var temp = new TempFolder("damaged");
@@ -53,6 +59,32 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
             using var temp = new TempFolder("damaged");
             string message = Damage(MakeSession(temp), "\"ups\": 0,", "\"ups\": true,");
             Assert.That(message, Does.Match(@"population\.json:\d+:\d+: individuals\[0\]\.ups: expected an integer, found true"));
+        }
+
+        [TestCase(0.5, "expected valid JSON: Unexpected end")]
+        [TestCase(0.0, "expected a ShaderEvo session file, found an empty file")]
+        public void ATruncatedFileIsALocatedError(double kept, string expected)
+        {
+            using var temp = new TempFolder("damaged");
+            string folder = MakeSession(temp);
+            string path = Path.Combine(folder, SessionStore.PopulationFileName);
+            string text = File.ReadAllText(path);
+            File.WriteAllText(path, text.Substring(0, (int)(text.Length * kept)));
+            string message = Assert.Throws<EvolutionException>(() => EvolutionSession.Open(folder))!.Message;
+            Assert.That(message, Does.StartWith(path + " is damaged: " + path));
+            Assert.That(message, Does.Contain(expected));
+            if (kept > 0) Assert.That(message, Does.Match(@"population\.json:\d+:\d+: "), "the line and column where the text stops");
+        }
+
+        [Test]
+        public void TextAfterTheSessionIsALocatedError()
+        {
+            using var temp = new TempFolder("damaged");
+            string folder = MakeSession(temp);
+            string path = Path.Combine(folder, SessionStore.PopulationFileName);
+            File.AppendAllText(path, "{}\n");
+            string message = Assert.Throws<EvolutionException>(() => EvolutionSession.Open(folder))!.Message;
+            Assert.That(message, Does.Match(@"population\.json:\d+:\d+: expected valid JSON: Additional text encountered after finished reading JSON content"));
         }
 
         [Test]
