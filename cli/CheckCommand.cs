@@ -1,9 +1,11 @@
 using System;
 using System.Collections.Generic;
 using System.CommandLine;
+using System.Linq;
+using Newtonsoft.Json.Linq;
+using Polimi.ShaderEvo.Core;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Graph;
-using Polimi.ShaderEvo.Core.Json;
 using Polimi.ShaderEvo.Core.Validation;
 
 namespace Polimi.ShaderEvo.Cli
@@ -36,7 +38,7 @@ namespace Polimi.ShaderEvo.Cli
             int invalid = results.Count - valid - results.FindAll(r => !r.Readable).Count;
             if (asJson)
             {
-                Console.WriteLine(JsonPrinter.Print(Json(results, missing, valid, invalid, unreadable), 0, "\n"));
+                Console.WriteLine(PlainJson.Print(Json(results, missing, valid, invalid, unreadable)));
             }
             else
             {
@@ -57,31 +59,38 @@ namespace Polimi.ShaderEvo.Cli
             return valid == results.Count && missing.Count == 0 && results.Count > 0 ? 0 : 1;
         }
 
-        private static JsonObject Json(List<FileCheck> results, List<string> missing, int valid, int invalid, int unreadable)
+        private static JObject Json(List<FileCheck> results, List<string> missing, int valid, int invalid, int unreadable)
         {
-            var files = new JsonArray();
+            var files = new JArray();
             foreach (var path in missing)
-                files.Add(new JsonObject().Set("file", new JsonString(path)).Set("status", new JsonString("unreadable")).Set("error", new JsonString("no such file or folder")).Set("diagnostics", new JsonArray()));
+                files.Add(new JObject { ["file"] = path, ["status"] = "unreadable", ["error"] = "no such file or folder", ["diagnostics"] = new JArray() });
             foreach (var result in results)
             {
-                var diagnostics = new JsonArray();
-                foreach (var d in result.Diagnostics)
-                    diagnostics.Add(new JsonObject()
-                        .Set("severity", new JsonString(d.Severity == DiagnosticSeverity.Error ? "error" : "warning"))
-                        .Set("objectId", d.ObjectId == null ? (JsonNode)JsonLiteral.Null() : new JsonString(d.ObjectId))
-                        .Set("message", new JsonString(d.Message)));
-                var entry = new JsonObject()
-                    .Set("file", new JsonString(result.Path))
-                    .Set("status", new JsonString(!result.Readable ? "unreadable" : result.Valid ? "valid" : "invalid"));
-                if (result.ReadError != null) entry.Set("error", new JsonString(result.ReadError));
-                files.Add(entry.Set("diagnostics", diagnostics));
+                var entry = new JObject
+                {
+                    ["file"] = result.Path,
+                    ["status"] = !result.Readable ? "unreadable" : result.Valid ? "valid" : "invalid",
+                };
+                if (result.ReadError != null) entry["error"] = result.ReadError;
+                entry["diagnostics"] = new JArray(result.Diagnostics.Select(d => new JObject
+                {
+                    ["severity"] = d.Severity == DiagnosticSeverity.Error ? "error" : "warning",
+                    ["objectId"] = d.ObjectId == null ? JValue.CreateNull() : (JToken)d.ObjectId,
+                    ["message"] = d.Message,
+                }));
+                files.Add(entry);
             }
-            var summary = new JsonObject()
-                .Set("files", JsonNumber.FromInteger(results.Count + missing.Count))
-                .Set("valid", JsonNumber.FromInteger(valid))
-                .Set("invalid", JsonNumber.FromInteger(invalid))
-                .Set("unreadable", JsonNumber.FromInteger(unreadable));
-            return new JsonObject().Set("files", files).Set("summary", summary);
+            return new JObject
+            {
+                ["files"] = files,
+                ["summary"] = new JObject
+                {
+                    ["files"] = results.Count + missing.Count,
+                    ["valid"] = valid,
+                    ["invalid"] = invalid,
+                    ["unreadable"] = unreadable,
+                },
+            };
         }
     }
 }
