@@ -129,7 +129,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
                     replacement = OtherKind(value, random);
                     break;
                 case 1:
-                    replacement = new[] { JsonNumber.FromDouble(1e30), JsonNumber.FromDouble(-1e30), JsonNumber.FromInteger(-1), JsonNumber.FromInteger(int.MaxValue), JsonNumber.FromDouble(1e-30) }[random.Next(5)];
+                    replacement = new[] { JsonNumber.FromFloat(1e30f), JsonNumber.FromFloat(-1e30f), JsonNumber.FromInteger(-1), JsonNumber.FromInteger(int.MaxValue), JsonNumber.FromFloat(1e-30f) }[random.Next(5)];
                     break;
                 case 2:
                     if (container is JsonObject obj)

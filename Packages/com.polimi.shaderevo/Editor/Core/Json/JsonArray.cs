@@ -29,22 +29,6 @@ namespace Polimi.ShaderEvo.Core.Json
         /// <summary>Element <paramref name="index"/>.</summary>
         public JsonNode this[int index] => items[index];
 
-        /// <summary>An array of strings.</summary>
-        public static JsonArray OfStrings(IEnumerable<string> values)
-        {
-            var array = new JsonArray();
-            foreach (var value in values) array.Add(new JsonString(value));
-            return array;
-        }
-
-        /// <summary>An array of integers.</summary>
-        public static JsonArray OfIntegers(IEnumerable<int> values)
-        {
-            var array = new JsonArray();
-            foreach (var value in values) array.Add(JsonNumber.FromInteger(value));
-            return array;
-        }
-
         /// <summary>Appends an element.</summary>
         public void Add(JsonNode item) => Insert(items.Count, item);
 

@@ -20,13 +20,6 @@ namespace Polimi.ShaderEvo.Core.Json
         /// <summary>A float as Unity writes it (e.g. 0.1f is <c>0.10000000149011612</c>).</summary>
         public static JsonNumber FromFloat(float value) => new JsonNumber(UnityNumberFormatter.FormatFloat(value));
 
-        /// <summary>A double in its shortest round-trip form (settings files; Unity's own files hold floats).</summary>
-        public static JsonNumber FromDouble(double value)
-        {
-            if (double.IsNaN(value) || double.IsInfinity(value)) throw new ArgumentException($"JSON has no number {value}", nameof(value));
-            return new JsonNumber(value.ToString("R", CultureInfo.InvariantCulture));
-        }
-
         /// <summary>An integer (ids, enums, flags).</summary>
         public static JsonNumber FromInteger(long value) => new JsonNumber(value.ToString(CultureInfo.InvariantCulture));
 
