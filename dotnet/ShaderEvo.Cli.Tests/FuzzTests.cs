@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using Newtonsoft.Json.Linq;
 using NUnit.Framework;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
@@ -12,13 +13,18 @@ namespace Polimi.ShaderEvo.Cli.Tests
     /// <summary>
     /// Real corpus files altered inside valid JSON (a value of another kind, an extreme number, a
     /// member removed, a reference or an edge's end pointed elsewhere), each run through every command that reads a
-    /// graph: each ends with a result or one clear error line, never an unhandled exception. The
+    /// graph, and session files altered the same way or cut short, run through the session commands:
+    /// each ends with a result or one clear error line, never an unhandled exception. The
     /// alterations are seeded by their index, so every run tries the same files.
     /// </summary>
     [TestFixture]
     public sealed class FuzzTests
     {
         private const int Files = 2000;
+
+        private const int PopulationFiles = 300;
+
+        private const string PopulationFile = "population.json";
 
         private string folder = "";
 
@@ -73,21 +79,104 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(breeds, Is.GreaterThan(Files / 10), "many altered files are still valid seeds, so init and breed run on them too");
         }
 
+        [Test]
+        public void AlteredPopulationFilesGiveAResultOrOneErrorLine()
+        {
+            // One session with records, votes, a step log and undo snapshots, copied afresh for every alteration.
+            string original = Path.Combine(folder, "original");
+            Assert.That(CliRunner.Run("init", original, "--seed", Corpus.SeedGraph, "--population", "4", "--look-check", "off").Exit, Is.EqualTo(0));
+            Assert.That(CliRunner.Run("rate", original, "2", "up").Exit, Is.EqualTo(0));
+            Assert.That(CliRunner.Run("breed", original).Exit, Is.EqualTo(0));
+            Assert.That(CliRunner.Run("breed", original).Exit, Is.EqualTo(0));
+            string text = File.ReadAllText(Path.Combine(original, PopulationFile));
+            var tally = new Dictionary<string, int>(StringComparer.Ordinal);
+            int located = 0;
+            for (int index = 0; index < PopulationFiles; index++)
+            {
+                var random = new Random(unchecked(index * 7919 + 2027));
+                string session = Path.Combine(folder, index.ToString("D4"));
+                CopyFolder(original, session);
+                var (altered, change) = AlterSession(text, random);
+                File.WriteAllText(Path.Combine(session, PopulationFile), altered);
+                string context = $"#{index} population.json ({change})";
+                bool named = false;
+                foreach (var command in new[] { "list", "breed", "undo" })
+                {
+                    var (exit, error) = Run(context, command, session);
+                    named |= exit != 0 && error.Contains(PopulationFile);
+                    // A file cut short is never read as a session, and its error names it.
+                    if (change.StartsWith("truncate", StringComparison.Ordinal))
+                        Assert.That(error, Does.Contain(PopulationFile + " is damaged"), $"{context}: shaderevo {command}");
+                }
+                if (named) located++;
+                string kind = change.Substring(0, change.IndexOf(':'));
+                tally[kind] = tally.TryGetValue(kind, out int n) ? n + 1 : 1;
+                Directory.Delete(session, true);
+            }
+            TestContext.WriteLine($"{PopulationFiles} altered session files ({string.Join(", ", tally.Select(t => $"{t.Value} {t.Key}"))}), {located} errors naming population.json");
+            Assert.That(tally.Count, Is.EqualTo(5), "every kind of alteration was tried");
+            Assert.That(located, Is.GreaterThan(PopulationFiles / 3), "many alterations are damage the reader reports");
+        }
+
+        /// <summary>Alters one value of a session file's text, or cuts it short; says what it did.</summary>
+        private static (string Text, string Change) AlterSession(string text, Random random)
+        {
+            if (random.Next(6) == 0)
+            {
+                int length = random.Next(text.Length - 1); // at most all but "}\n", never the whole object
+                return (text.Substring(0, length), $"truncate: at {length} of {text.Length}");
+            }
+            var root = (JContainer)JToken.Parse(text);
+            var values = root.Descendants().Where(t => !(t is JProperty)).ToList();
+            var value = values[random.Next(values.Count)];
+            string path = value.Path;
+            int kind = random.Next(4);
+            switch (kind)
+            {
+                case 0:
+                    var kinds = new JToken[] { "", "x", 0, true, JValue.CreateNull(), new JArray(), new JObject(), 0.5 }.Where(k => k.Type != value.Type).ToList();
+                    value.Replace(kinds[random.Next(kinds.Count)]);
+                    break;
+                case 1:
+                    value.Replace(new JToken[] { -1, 0, int.MaxValue, 99999999999L, 1e30, -1e-30 }[random.Next(6)]);
+                    break;
+                case 2:
+                    if (value.Parent is JProperty property) property.Remove();
+                    else value.Remove();
+                    return (root.ToString(), "remove: " + path);
+                default:
+                    // Small integers: where an id belongs, another record, one never made, or an id listed twice.
+                    value.Replace(new JToken[] { 1, 2, 3, 5, 7, 999 }[random.Next(6)]);
+                    break;
+            }
+            return (root.ToString(), (kind == 0 ? "kind" : kind == 1 ? "number" : "reference") + ": " + path);
+        }
+
+        private static void CopyFolder(string from, string to)
+        {
+            Directory.CreateDirectory(to);
+            foreach (var file in Directory.GetFiles(from)) File.Copy(file, Path.Combine(to, Path.GetFileName(file)));
+            foreach (var sub in Directory.GetDirectories(from)) CopyFolder(sub, Path.Combine(to, Path.GetFileName(sub)));
+        }
+
         /// <summary>Runs a command; it must exit 0 (with nothing or only <c>warning:</c> lines on standard error), or 1 with exactly one <c>error:</c> line.</summary>
-        private static int Expect(string context, params string[] args)
+        private static int Expect(string context, params string[] args) => Run(context, args).Exit;
+
+        /// <summary><see cref="Expect"/>, also giving what the command printed on standard error.</summary>
+        private static (int Exit, string Error) Run(string context, params string[] args)
         {
             var (exit, _, error) = CliRunner.Run(args);
             string message = error.TrimEnd('\n', '\r');
-            if (exit == 0 && message.Length == 0) return 0;
+            if (exit == 0 && message.Length == 0) return (0, error);
             // A preview may warn about what it could not evaluate, one "warning:" line each, and still succeed.
-            if (exit == 0 && message.Split('\n').All(line => line.StartsWith("warning: ", StringComparison.Ordinal))) return 0;
+            if (exit == 0 && message.Split('\n').All(line => line.StartsWith("warning: ", StringComparison.Ordinal))) return (0, error);
             Assert.That(exit, Is.EqualTo(1), $"{context}: shaderevo {string.Join(" ", args)} exited {exit}: {error}");
             if (message.Length > 0)
             {
                 Assert.That(message, Does.StartWith("error: "), $"{context}: shaderevo {string.Join(" ", args)}");
                 Assert.That(message, Does.Not.Contain("\n"), $"{context}: shaderevo {string.Join(" ", args)} printed more than one error line");
             }
-            return exit;
+            return (exit, error);
         }
 
         /// <summary>Alters one value of <paramref name="document"/> in place; says what it did.</summary>
