@@ -100,7 +100,8 @@ namespace Polimi.ShaderEvo.Core.Evolution
                     var document = child;
                     if (mutator != null)
                     {
-                        var (mutated, lines) = mutator.Mutate(child, settings.MutationsPerOffspring, settings.Strength, random, locks);
+                        // The crossover child is this step's own working copy: mutated as it is, not copied again.
+                        var (mutated, lines) = mutator.MutateOwned(child, settings.MutationsPerOffspring, settings.Strength, random, locks);
                         document = mutated;
                         operations.AddRange(lines);
                     }

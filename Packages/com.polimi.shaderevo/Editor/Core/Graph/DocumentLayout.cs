@@ -1,4 +1,5 @@
 #nullable enable
+using System;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Json;
 
@@ -19,6 +20,9 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         /// <summary>The document's text.</summary>
         public abstract string Write();
+
+        /// <summary>A way back to this layout's present state for a new document, or null when the format has none (see <see cref="GraphDocument.Checkpoint"/>).</summary>
+        public virtual Func<GraphDocument, DocumentLayout>? Snapshot() => null;
 
         /// <summary>Adds the JSON of a new edge and returns its model.</summary>
         public abstract GraphEdge AddEdge(SlotReference output, SlotReference input);

@@ -269,6 +269,20 @@ namespace Polimi.ShaderEvo.Core.Graph
             return copy;
         }
 
+        /// <summary>
+        /// Starts recording this thread's JSON edits so that the document can go back to how it is now
+        /// (see <see cref="DocumentCheckpoint"/>); null for legacy documents, which are copied instead.
+        /// </summary>
+        internal DocumentCheckpoint? Checkpoint() => layout.Snapshot() is Func<GraphDocument, DocumentLayout> state ? new DocumentCheckpoint(this, state) : null;
+
+        /// <summary>A new document of this file over <paramref name="makeLayout"/>'s objects, built as reading them would build it.</summary>
+        internal GraphDocument Rebuilt(Func<GraphDocument, DocumentLayout> makeLayout)
+        {
+            var rebuilt = new GraphDocument(FilePath, byteOrderMark, Format, makeLayout);
+            rebuilt.layout.Build();
+            return rebuilt;
+        }
+
         // ---- writing ----
 
         /// <summary>The document's text: identical to what was read for an unchanged document.</summary>

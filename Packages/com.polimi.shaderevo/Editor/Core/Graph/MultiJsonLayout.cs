@@ -65,8 +65,11 @@ namespace Polimi.ShaderEvo.Core.Graph
             suffix = gap.ToString();
         }
 
-        /// <summary>A layout for <paramref name="document"/> holding deep copies of <paramref name="original"/>'s objects, text spans kept.</summary>
-        private MultiJsonLayout(GraphDocument document, MultiJsonLayout original)
+        /// <summary>
+        /// A layout for <paramref name="document"/> holding <paramref name="original"/>'s objects: deep
+        /// copies of them (text spans kept) when <paramref name="clone"/>, else the very same trees.
+        /// </summary>
+        private MultiJsonLayout(GraphDocument document, MultiJsonLayout original, bool clone)
             : base(document)
         {
             prefix = original.prefix;
@@ -75,11 +78,22 @@ namespace Polimi.ShaderEvo.Core.Graph
             suffix = original.suffix;
             reordered = original.reordered;
             edgesSorted = original.edgesSorted;
-            foreach (var chunk in original.chunks) chunks.Add(new Chunk((JsonObject)chunk.Json.Clone()) { Separator = chunk.Separator });
+            foreach (var chunk in original.chunks) chunks.Add(new Chunk(clone ? (JsonObject)chunk.Json.Clone() : chunk.Json) { Separator = chunk.Separator });
         }
 
         /// <summary>The same objects for another document (see <see cref="GraphDocument.Copy"/>); call <see cref="Build"/> on it.</summary>
-        public MultiJsonLayout CopyFor(GraphDocument document) => new MultiJsonLayout(document, this);
+        public MultiJsonLayout CopyFor(GraphDocument document) => new MultiJsonLayout(document, this, true);
+
+        /// <summary>
+        /// What this layout is now, without copying its objects: once the JSON edits made since are
+        /// undone (<see cref="JsonEditLog"/>), the function makes a layout for a new document over the
+        /// same trees, as they were, to <see cref="Build"/> (see <see cref="GraphDocument.Checkpoint"/>).
+        /// </summary>
+        public override Func<GraphDocument, DocumentLayout> Snapshot()
+        {
+            var state = new MultiJsonLayout(Document, this, false);
+            return document => new MultiJsonLayout(document, state, false);
+        }
 
         private static bool HasBlankLine(StringBuilder gap)
         {

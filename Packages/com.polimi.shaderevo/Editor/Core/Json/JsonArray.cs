@@ -51,6 +51,7 @@ namespace Polimi.ShaderEvo.Core.Json
         /// <summary>Inserts an element at <paramref name="index"/>.</summary>
         public void Insert(int index, JsonNode item)
         {
+            JsonEditLog.Editing(this);
             item.Attach(this);
             items.Insert(index, item);
             MarkChanged();
@@ -59,6 +60,7 @@ namespace Polimi.ShaderEvo.Core.Json
         /// <summary>Removes the element at <paramref name="index"/>.</summary>
         public void RemoveAt(int index)
         {
+            JsonEditLog.Editing(this);
             items[index].Detach();
             items.RemoveAt(index);
             MarkChanged();
@@ -72,6 +74,7 @@ namespace Polimi.ShaderEvo.Core.Json
             bool same = true;
             for (int i = 0; i < sorted.Count && same; i++) same = ReferenceEquals(sorted[i], items[i]);
             if (same) return;
+            JsonEditLog.Editing(this);
             items.Clear();
             items.AddRange(sorted);
             MarkChanged();
@@ -89,6 +92,16 @@ namespace Polimi.ShaderEvo.Core.Json
             });
             for (int i = 0; i < list.Count; i++) list[i] = order[i].Key;
         }
+
+        internal override object? SaveContent() => new List<JsonNode>(items);
+
+        internal override void RestoreContent(object? content)
+        {
+            items.Clear();
+            items.AddRange((List<JsonNode>)content!);
+        }
+
+        internal override IEnumerable<JsonNode> Children() => items;
 
         /// <inheritdoc />
         public override JsonNode Clone()

@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Collections.Generic;
 
 namespace Polimi.ShaderEvo.Core.Json
 {
@@ -70,12 +71,30 @@ namespace Polimi.ShaderEvo.Core.Json
 
         internal void Detach() => parent = null;
 
+        /// <summary>Makes <paramref name="owner"/> the parent again, as an undone edit had it (see <see cref="JsonEditLog"/>).</summary>
+        internal void Reattach(JsonNode owner) => parent = owner;
+
         /// <summary>Marks this node and everything that contains it as needing to be re-serialized.</summary>
         internal void MarkChanged()
         {
             for (JsonNode? node = this; node != null && !node.changed; node = node.parent)
+            {
+                JsonEditLog.Marking(node);
                 node.changed = true;
+            }
         }
+
+        /// <summary>Clears the changed flag an undone edit set (see <see cref="JsonEditLog"/>).</summary>
+        internal void ClearChanged() => changed = false;
+
+        /// <summary>What the node holds (members, items, a string's value), for <see cref="JsonEditLog"/> to put back; null for values that cannot change.</summary>
+        internal virtual object? SaveContent() => null;
+
+        /// <summary>Puts back what <see cref="SaveContent"/> returned.</summary>
+        internal virtual void RestoreContent(object? content) { }
+
+        /// <summary>The nodes this one holds directly.</summary>
+        internal virtual IEnumerable<JsonNode> Children() => Array.Empty<JsonNode>();
 
         /// <summary>An error located at this node, naming the file, line and column.</summary>
         public ShaderGraphFormatException Error(string problem, string? objectId = null)

@@ -52,12 +52,14 @@ namespace Polimi.ShaderEvo.Core.Json
             if (index >= 0)
             {
                 if (ReferenceEquals(members[index].Value, value)) return this;
+                JsonEditLog.Editing(this);
                 members[index].Value.Detach();
                 value.Attach(this);
                 members[index] = new KeyValuePair<string, JsonNode>(name, value);
             }
             else
             {
+                JsonEditLog.Editing(this);
                 value.Attach(this);
                 members.Add(new KeyValuePair<string, JsonNode>(name, value));
             }
@@ -69,6 +71,7 @@ namespace Polimi.ShaderEvo.Core.Json
         public void Insert(int index, string name, JsonNode value)
         {
             if (IndexOf(name) >= 0) throw new InvalidOperationException($"The object already has a member \"{name}\".");
+            JsonEditLog.Editing(this);
             value.Attach(this);
             members.Insert(index, new KeyValuePair<string, JsonNode>(name, value));
             MarkChanged();
@@ -79,10 +82,24 @@ namespace Polimi.ShaderEvo.Core.Json
         {
             int index = IndexOf(name);
             if (index < 0) return false;
+            JsonEditLog.Editing(this);
             members[index].Value.Detach();
             members.RemoveAt(index);
             MarkChanged();
             return true;
+        }
+
+        internal override object? SaveContent() => new List<KeyValuePair<string, JsonNode>>(members);
+
+        internal override void RestoreContent(object? content)
+        {
+            members.Clear();
+            members.AddRange((List<KeyValuePair<string, JsonNode>>)content!);
+        }
+
+        internal override IEnumerable<JsonNode> Children()
+        {
+            foreach (var member in members) yield return member.Value;
         }
 
         /// <inheritdoc />

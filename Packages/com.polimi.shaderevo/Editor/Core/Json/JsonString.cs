@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Collections.Generic;
 
 namespace Polimi.ShaderEvo.Core.Json
 {
@@ -32,6 +33,7 @@ namespace Polimi.ShaderEvo.Core.Json
             set
             {
                 if (value == null) throw new ArgumentNullException(nameof(value));
+                JsonEditLog.Editing(this);
                 if (nested != null) nested.Detach();
                 nested = null;
                 this.value = value;
@@ -47,6 +49,12 @@ namespace Polimi.ShaderEvo.Core.Json
             tree.Attach(this);
             nested = tree;
         }
+
+        internal override object? SaveContent() => (value, nested);
+
+        internal override void RestoreContent(object? content) => (value, nested) = ((string?, JsonNode?))content!;
+
+        internal override IEnumerable<JsonNode> Children() => nested == null ? Array.Empty<JsonNode>() : new[] { nested };
 
         /// <inheritdoc />
         public override JsonNode Clone()

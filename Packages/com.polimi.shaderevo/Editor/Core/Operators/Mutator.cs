@@ -34,40 +34,82 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// none changing what feeds a block of <paramref name="locks"/>; the operations list says what
         /// each did. Fewer are applied when the graph offers nothing more.
         /// </summary>
-        public (GraphDocument Child, IReadOnlyList<string> Operations) Mutate(GraphDocument parent, int count, MutationStrength strength, Random random, BlockLocks? locks = null)
+        public (GraphDocument Child, IReadOnlyList<string> Operations) Mutate(GraphDocument parent, int count, MutationStrength strength, Random random, BlockLocks? locks = null) =>
+            MutateOwned(GraphEdits.Copy(parent, random), count, strength, random, locks);
+
+        /// <summary>
+        /// As <see cref="Mutate"/>, but on <paramref name="graph"/> itself, a working copy the caller gives
+        /// up (a crossover child): the result is it, edited, or a document rebuilt over its objects.
+        /// </summary>
+        internal (GraphDocument Child, IReadOnlyList<string> Operations) MutateOwned(GraphDocument graph, int count, MutationStrength strength, Random random, BlockLocks? locks = null)
         {
             var operations = new List<string>();
-            // Working copies are made as needed; the parent itself is never edited.
-            var current = parent;
+            var current = graph;
             for (int i = 0; i < count; i++)
             {
                 // A mutation that finds nothing to change is not drawn again for this one and costs no
                 // attempt, so a graph with little to change (a low strength, locks) still gets what it has.
-                // It left the graph as it was (IMutation's contract), so the same working copy serves the next draw.
+                // It left the graph as it was (IMutation's contract), so the same trial serves the next draw.
                 var open = new List<IMutation>(mutations);
                 GraphDocument? trial = null;
-                for (int attempt = 0; attempt < AttemptsPerMutation && open.Count > 0;)
+                DocumentCheckpoint? checkpoint = null;
+                try
                 {
-                    trial ??= GraphEdits.Copy(current, random);
-                    var mutation = open[random.Next(open.Count)];
-                    string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random, locks));
-                    if (record == null)
+                    for (int attempt = 0; attempt < AttemptsPerMutation && open.Count > 0;)
                     {
-                        open.Remove(mutation);
-                        continue;
-                    }
-                    attempt++;
-                    if (!validator.IsValid(trial))
-                    {
+                        if (trial == null) (trial, checkpoint) = Trial(current, random);
+                        var mutation = open[random.Next(open.Count)];
+                        string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random, locks));
+                        if (record == null)
+                        {
+                            open.Remove(mutation);
+                            continue;
+                        }
+                        attempt++;
+                        checkpoint?.Dispose();
+                        if (!validator.IsValid(trial))
+                        {
+                            current = Undo(current, checkpoint, random);
+                            trial = null;
+                            checkpoint = null;
+                            continue;
+                        }
+                        current = trial;
                         trial = null;
-                        continue;
+                        checkpoint = null;
+                        operations.Add(record);
+                        break;
                     }
-                    current = trial;
-                    operations.Add(record);
-                    break;
+                    // Nothing applied: what a mutation that found nothing may still have touched goes, as its working copy used to.
+                    if (checkpoint != null && checkpoint.Edited) current = Undo(current, checkpoint, random);
+                }
+                finally
+                {
+                    checkpoint?.Dispose();
                 }
             }
-            return (ReferenceEquals(current, parent) ? GraphEdits.Copy(parent, random) : current, operations);
+            return (current, operations);
+        }
+
+        /// <summary>
+        /// Where the next mutation is tried: on <paramref name="current"/> itself with a checkpoint to go
+        /// back to when it has one (multi-JSON), else on a copy. Either way new ids come from <paramref name="random"/>.
+        /// </summary>
+        private static (GraphDocument Trial, DocumentCheckpoint? Checkpoint) Trial(GraphDocument current, Random random)
+        {
+            var checkpoint = current.Checkpoint();
+            if (checkpoint == null) return (GraphEdits.Copy(current, random), null);
+            current.Ids = new SeededIdSource(random);
+            return (current, checkpoint);
+        }
+
+        /// <summary>The graph as it was before a trial: <paramref name="current"/> when the trial was a copy, else rebuilt from the checkpoint.</summary>
+        private static GraphDocument Undo(GraphDocument current, DocumentCheckpoint? checkpoint, Random random)
+        {
+            if (checkpoint == null) return current;
+            var restored = checkpoint.Undo();
+            restored.Ids = new SeededIdSource(random);
+            return restored;
         }
     }
 }
