@@ -27,14 +27,12 @@ namespace Polimi.ShaderEvo.Core.Genome
         public GenomeView(GraphDocument document)
         {
             this.document = document ?? throw new ArgumentNullException(nameof(document));
-            if (document.Format != DocumentFormat.MultiJson)
-                throw new ArgumentException($"{document.FilePath} is a legacy graph; upgrade it before evolving it.", nameof(document));
+            Blocks = OrderedBlocks(document);
             foreach (var edge in document.Edges)
             {
                 Add(into, edge.Input.NodeId, edge);
                 Add(from, edge.Output.NodeId, edge);
             }
-            Blocks = document.OutputBlocks.OrderBy(b => BlockOrder.IndexOf(b.Name) is int i && i >= 0 ? i : BlockOrder.Count).ToList();
             foreach (var block in Blocks)
             {
                 var subtree = Collect(block.Node.Id, upstream: true, includeStart: false);
@@ -45,6 +43,18 @@ namespace Polimi.ShaderEvo.Core.Genome
 
         /// <summary>The output blocks, vertex first, in the order of the master stack.</summary>
         public IReadOnlyList<OutputBlock> Blocks { get; }
+
+        /// <summary>
+        /// <paramref name="document"/>'s <see cref="Blocks"/>, without the subtrees a view finds: for a
+        /// caller that needs only these (a graph's fingerprint).
+        /// </summary>
+        /// <exception cref="ArgumentException">The document is a legacy graph.</exception>
+        internal static List<OutputBlock> OrderedBlocks(GraphDocument document)
+        {
+            if (document.Format != DocumentFormat.MultiJson)
+                throw new ArgumentException($"{document.FilePath} is a legacy graph; upgrade it before evolving it.", nameof(document));
+            return document.OutputBlocks.OrderBy(b => BlockOrder.IndexOf(b.Name) is int i && i >= 0 ? i : BlockOrder.Count).ToList();
+        }
 
         /// <summary>The block named <paramref name="descriptor"/> (<c>SurfaceDescription.BaseColor</c>), or null.</summary>
         public OutputBlock? Block(string descriptor) => Blocks.FirstOrDefault(b => b.Name == descriptor);

@@ -88,7 +88,7 @@ namespace Polimi.ShaderEvo.Core.Genome
         private string ComputeGraph()
         {
             var hash = new Hasher();
-            foreach (var block in new GenomeView(document).Blocks)
+            foreach (var block in GenomeView.OrderedBlocks(document))
             {
                 hash.Add(block.Name);
                 AddInput(ref hash, block.Slot);

@@ -85,8 +85,8 @@ namespace Polimi.ShaderEvo.Core.Operators
             var second = GraphEdits.Copy(b.Document, random);
             foreach (var name in chosen)
             {
-                Exchange(first, b.Document, name);
-                Exchange(second, a.Document, name);
+                Exchange(first, b, name);
+                Exchange(second, a, name);
             }
             if (!validator.IsValid(first) || !validator.IsValid(second)) return (first, second, Array.Empty<string>());
             // Children that still copy a parent (a block that differed only in a property default the
@@ -98,16 +98,17 @@ namespace Polimi.ShaderEvo.Core.Operators
                 $"crossover: exchanged the subtrees feeding {name} ({a.Genome.Subtree(a.Genome.Block(name)!).Count} and {b.Genome.Subtree(b.Genome.Block(name)!).Count} nodes)").ToList());
         }
 
-        /// <summary>Replaces what feeds block <paramref name="name"/> in <paramref name="child"/> by a copy of what feeds it in <paramref name="donor"/>.</summary>
-        private static void Exchange(GraphDocument child, GraphDocument donor, string name)
+        /// <summary>Replaces what feeds block <paramref name="name"/> in <paramref name="child"/> by a copy of what feeds it in <paramref name="donorParent"/>.</summary>
+        private static void Exchange(GraphDocument child, Parent donorParent, string name)
         {
+            var donor = donorParent.Document;
             var genome = new GenomeView(child);
             var block = genome.Block(name)!;
             var old = new HashSet<string>(genome.Subtree(block).Select(n => n.Id));
             if (child.EdgeInto(block.Slot.Reference) is GraphEdge feed) child.Disconnect(feed);
             GraphEdits.RemoveOrphans(child, old);
 
-            var donorGenome = new GenomeView(donor);
+            var donorGenome = donorParent.Genome;
             var donorBlock = donorGenome.Block(name)!;
             var subtree = donorGenome.Subtree(donorBlock);
             if (subtree.Count == 0)
@@ -191,7 +192,8 @@ namespace Polimi.ShaderEvo.Core.Operators
         {
             var result = GraphEdits.Copy(child.Document, random);
             var target = result.FindSlot(place.Reference)!;
-            var old = new HashSet<string>(new GenomeView(result).Upstream(target.Node).Select(n => n.Id));
+            // The copy has the child's ids: its genome, known already, tells what feeds the place.
+            var old = new HashSet<string>(child.Genome.Upstream(place.Node).Select(n => n.Id));
             result.Disconnect(target);
             GraphEdits.RemoveOrphans(result, old);
             var subtree = donor.Genome.Upstream(donorSource.Node).Append(donorSource.Node).ToList();
