@@ -35,6 +35,7 @@ namespace Polimi.ShaderEvo.Core.Json
         /// <summary>Inserts an element at <paramref name="index"/>.</summary>
         public void Insert(int index, JsonNode item)
         {
+            JsonEditLog.Editing(this);
             item.Attach(this);
             items.Insert(index, item);
             MarkChanged();
@@ -43,6 +44,7 @@ namespace Polimi.ShaderEvo.Core.Json
         /// <summary>Removes the element at <paramref name="index"/>.</summary>
         public void RemoveAt(int index)
         {
+            JsonEditLog.Editing(this);
             items[index].Detach();
             items.RemoveAt(index);
             MarkChanged();
@@ -56,6 +58,7 @@ namespace Polimi.ShaderEvo.Core.Json
             bool same = true;
             for (int i = 0; i < sorted.Count && same; i++) same = ReferenceEquals(sorted[i], items[i]);
             if (same) return;
+            JsonEditLog.Editing(this);
             items.Clear();
             items.AddRange(sorted);
             MarkChanged();
@@ -73,6 +76,16 @@ namespace Polimi.ShaderEvo.Core.Json
             });
             for (int i = 0; i < list.Count; i++) list[i] = order[i].Key;
         }
+
+        internal override object? SaveContent() => new List<JsonNode>(items);
+
+        internal override void RestoreContent(object? content)
+        {
+            items.Clear();
+            items.AddRange((List<JsonNode>)content!);
+        }
+
+        internal override IEnumerable<JsonNode> Children() => items;
 
         /// <inheritdoc />
         public override JsonNode Clone()
