@@ -88,11 +88,17 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(error, Does.StartWith($"error: {bad}:1:"));
             Assert.That(File.Exists(Path.Combine(folder, "Out.shadergraph")), Is.False, "nothing is written on error");
 
-            string hdrp = Path.Combine(Corpus.FilesDirectory, "github-Unity-Technologies-EntityComponentSystemSamples", "HDRPLitGraph.shadergraph");
+            // HDRP's Lit and Unlit masters are upgraded; its StackLit master is not.
+            string hdrp = Path.Combine(Corpus.FilesDirectory, "github-Unity-Technologies-com.unity.demoteam.digital-human", "DigitalHuman Skin (2019).shadergraph");
             var (hdrpExit, _, hdrpError) = CliRunner.Run("upgrade", hdrp, "-o", Path.Combine(folder, "Out.shadergraph"));
             Assert.That(hdrpExit, Is.EqualTo(1));
-            Assert.That(hdrpError, Does.Contain("upgrading HDRP master nodes is not supported"));
+            Assert.That(hdrpError, Does.Contain("upgrading the HDRP master node StackLitMasterNode (UnityEditor.Rendering.HighDefinition.StackLitMasterNode) is not supported"));
             Assert.That(File.Exists(Path.Combine(folder, "Out.shadergraph")), Is.False);
+
+            string lit = Path.Combine(Corpus.FilesDirectory, "github-Unity-Technologies-EntityComponentSystemSamples", "HDRPLitGraph.shadergraph");
+            var (litExit, _, litError) = CliRunner.Run("upgrade", lit, "-o", Path.Combine(folder, "Lit.shadergraph"));
+            Assert.That(litExit, Is.EqualTo(0), litError);
+            Assert.That(File.ReadAllText(Path.Combine(folder, "Lit.shadergraph")), Does.Contain("UnityEditor.Rendering.HighDefinition.ShaderGraph.HDLitSubTarget"));
         }
     }
 }

@@ -7,6 +7,7 @@ using System.Text;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
+using B = Polimi.ShaderEvo.Core.Upgrade.UpgradeBlocks;
 
 namespace Polimi.ShaderEvo.Core.Upgrade
 {
@@ -23,12 +24,14 @@ namespace Polimi.ShaderEvo.Core.Upgrade
     /// targets, sub-targets, block nodes and their slots) get ids drawn deterministically from the
     /// graph namespace instead: <c>NameBasedGuid(namespace, name)</c> with the names <c>"GraphData"</c>,
     /// <c>"CategoryData"</c>, <c>"keyword&lt;i&gt;"</c>, <c>"group&lt;i&gt;"</c>, <c>"stickynote&lt;i&gt;"</c>,
-    /// <c>"target"</c>, <c>"subtarget"</c>, <c>"block/&lt;descriptor&gt;"</c>, <c>"blockslot/&lt;descriptor&gt;"</c>,
-    /// so the same input always gives the same file;</item>
+    /// <c>"target"</c>, <c>"subtarget"</c>, <c>"data/&lt;type&gt;"</c> (HDRP's data objects),
+    /// <c>"block/&lt;descriptor&gt;"</c>, <c>"blockslot/&lt;descriptor&gt;"</c>, so the same input always gives the same file;</item>
     /// <item>the master node becomes a target, a sub-target and block nodes in the vertex and
     /// fragment contexts (Unity's block maps; edges into the master move to the blocks' slot 0,
     /// master slot values are copied as Unity's <c>CopyValuesFrom</c> does); a sub-graph gets no
-    /// target and its <c>m_OutputNode</c> is the sub-graph output node;</item>
+    /// target and its <c>m_OutputNode</c> is the sub-graph output node; an <c>HDLitMasterNode</c> or
+    /// <c>HDUnlitMasterNode</c> becomes an HDTarget with its data objects as HDRP's upgrade makes it
+    /// (<see cref="HdrpMasterUpgrade"/>);</item>
     /// <item>properties get the current header and their automatic version upgrades
     /// (<c>m_GPUInstanced</c> becomes the HLSL declaration override, Matrix properties are declared
     /// global, sampler states lose their forced reference name, colors go from version 0 to 2 as in
@@ -45,8 +48,10 @@ namespace Polimi.ShaderEvo.Core.Upgrade
         /// multi-JSON document with the same <see cref="GraphDocument.FilePath"/>.
         /// <paramref name="assetGuid"/> is the asset GUID from the file's <c>.meta</c> (see
         /// <see cref="ReadAssetGuid"/>); without one, property ids are derived from the file's text,
-        /// as Unity does. A master node that only HDRP can upgrade is refused with a
-        /// <see cref="ShaderGraphFormatException"/>.
+        /// as Unity does. <paramref name="target"/> applies to the cross-pipeline master nodes (PBR,
+        /// Unlit, sprites); HDRP's Lit and Unlit master nodes always become an HDTarget, as only HDRP
+        /// upgrades them. The other HDRP master nodes (StackLit, Fabric, Hair, Eye, Decal) are refused
+        /// with a <see cref="ShaderGraphFormatException"/> naming the master node type.
         /// </summary>
         public static GraphDocument Upgrade(GraphDocument legacy, string? assetGuid, UpgradeTarget target = UpgradeTarget.Universal)
         {
@@ -347,7 +352,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
 
         // ---- master nodes and blocks ----
 
-        private enum MasterKind { Pbr, Unlit, SpriteLit, SpriteUnlit, Vfx, Hdrp }
+        private enum MasterKind { Pbr, Unlit, SpriteLit, SpriteUnlit, Vfx, HdLit, HdUnlit, Hdrp }
 
         /// <summary>The legacy master node kind Unity's targets know (<c>IMasterNode1</c>), or null.</summary>
         private static MasterKind? MasterKindOf(string currentType)
@@ -360,6 +365,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 case "UnityEditor.Experimental.Rendering.Universal.SpriteUnlitMasterNode": return MasterKind.SpriteUnlit;
                 case "UnityEditor.ShaderGraph.VfxMasterNode": return MasterKind.Vfx;
             }
+            if (HdrpMasterUpgrade.IsLitMaster(currentType)) return MasterKind.HdLit;
+            if (HdrpMasterUpgrade.IsUnlitMaster(currentType)) return MasterKind.HdUnlit;
             if (currentType.EndsWith("MasterNode", StringComparison.Ordinal)
                 && (currentType.StartsWith("UnityEditor.Rendering.HighDefinition.", StringComparison.Ordinal)
                     || currentType.StartsWith("UnityEditor.Experimental.Rendering.HDPipeline.", StringComparison.Ordinal)))
@@ -367,89 +374,9 @@ namespace Polimi.ShaderEvo.Core.Upgrade
             return null;
         }
 
-        private enum BlockKind { Float, Space, ColorRgb, ColorRgba }
-
-        /// <summary>A block field descriptor: what block node and slot Unity makes for it.</summary>
-        private sealed class Block
-        {
-            public Block(string name, string displayName, bool vertex, BlockKind kind, string slotType, float r, float g = 0, float b = 0, float a = 1, int space = 0, bool hdr = false)
-            {
-                Name = name;
-                DisplayName = displayName;
-                Vertex = vertex;
-                Kind = kind;
-                SlotType = "UnityEditor.ShaderGraph." + slotType;
-                R = r;
-                G = g;
-                B = b;
-                A = a;
-                Space = space;
-                Hdr = hdr;
-            }
-
-            /// <summary><c>tag.name</c>, e.g. <c>SurfaceDescription.BaseColor</c>.</summary>
-            public string Name { get; }
-
-            public string ShaderOutputName => Name.Substring(Name.IndexOf('.') + 1);
-
-            public string DisplayName { get; }
-
-            public bool Vertex { get; }
-
-            public BlockKind Kind { get; }
-
-            public string SlotType { get; }
-
-            public float R { get; }
-
-            public float G { get; }
-
-            public float B { get; }
-
-            public float A { get; }
-
-            public int Space { get; }
-
-            public bool Hdr { get; }
-
-            /// <summary>Fragment normals keep their descriptor's space (Unity corrects a stale master space).</summary>
-            public bool FixedSpace => !Vertex && Kind == BlockKind.Space;
-        }
-
-        private static readonly Block Position = new Block("VertexDescription.Position", "Position", true, BlockKind.Space, "PositionMaterialSlot", 0, space: 0);
-        private static readonly Block VertexNormal = new Block("VertexDescription.Normal", "Normal", true, BlockKind.Space, "NormalMaterialSlot", 0, space: 0);
-        private static readonly Block Tangent = new Block("VertexDescription.Tangent", "Tangent", true, BlockKind.Space, "TangentMaterialSlot", 0, space: 0);
-        private static readonly Block BaseColor = new Block("SurfaceDescription.BaseColor", "Base Color", false, BlockKind.ColorRgb, "ColorRGBMaterialSlot", 0.5f, 0.5f, 0.5f);
-        private static readonly Block NormalTS = new Block("SurfaceDescription.NormalTS", "Normal (Tangent Space)", false, BlockKind.Space, "NormalMaterialSlot", 0, space: 3);
-        private static readonly Block NormalOS = new Block("SurfaceDescription.NormalOS", "Normal (Object Space)", false, BlockKind.Space, "NormalMaterialSlot", 0, space: 0);
-        private static readonly Block NormalWS = new Block("SurfaceDescription.NormalWS", "Normal (World Space)", false, BlockKind.Space, "NormalMaterialSlot", 0, space: 2);
-        private static readonly Block Metallic = new Block("SurfaceDescription.Metallic", "Metallic", false, BlockKind.Float, "Vector1MaterialSlot", 0f);
-        private static readonly Block Specular = new Block("SurfaceDescription.Specular", "Specular Color", false, BlockKind.ColorRgb, "ColorRGBMaterialSlot", 0.5f, 0.5f, 0.5f);
-        private static readonly Block Smoothness = new Block("SurfaceDescription.Smoothness", "Smoothness", false, BlockKind.Float, "Vector1MaterialSlot", 0.5f);
-        private static readonly Block Occlusion = new Block("SurfaceDescription.Occlusion", "Ambient Occlusion", false, BlockKind.Float, "Vector1MaterialSlot", 1f);
-        private static readonly Block Emission = new Block("SurfaceDescription.Emission", "Emission", false, BlockKind.ColorRgb, "ColorRGBMaterialSlot", 0f, 0f, 0f, hdr: true);
-        private static readonly Block Alpha = new Block("SurfaceDescription.Alpha", "Alpha", false, BlockKind.Float, "Vector1MaterialSlot", 1f);
-        private static readonly Block AlphaClipThreshold = new Block("SurfaceDescription.AlphaClipThreshold", "Alpha Clip Threshold", false, BlockKind.Float, "Vector1MaterialSlot", 0.5f);
-        private static readonly Block SpriteColor = new Block("SurfaceDescription.SpriteColor", "SpriteColor", false, BlockKind.ColorRgba, "ColorRGBAMaterialSlot", 1f, 1f, 1f);
-        private static readonly Block SpriteMask = new Block("SurfaceDescription.SpriteMask", "Sprite Mask", false, BlockKind.ColorRgba, "ColorRGBAMaterialSlot", 1f, 1f, 1f);
-
-        private static readonly HashSet<string> Vector1SlotTypes = new HashSet<string>(StringComparer.Ordinal) { "Vector1MaterialSlot" };
-
-        private static readonly HashSet<string> SpaceSlotTypes = new HashSet<string>(StringComparer.Ordinal)
-        {
-            "PositionMaterialSlot", "NormalMaterialSlot", "TangentMaterialSlot", "BitangentMaterialSlot", "ViewDirectionMaterialSlot",
-        };
-
-        private static readonly HashSet<string> Vector3SlotTypes = new HashSet<string>(SpaceSlotTypes, StringComparer.Ordinal) { "Vector3MaterialSlot", "ColorRGBMaterialSlot" };
-
-        private static readonly HashSet<string> Vector4SlotTypes = new HashSet<string>(StringComparer.Ordinal)
-        {
-            "Vector4MaterialSlot", "ColorRGBAMaterialSlot", "ScreenPositionMaterialSlot", "VertexColorMaterialSlot",
-        };
-
         // ---- JSON helpers ----
 
-        private static JsonObject VectorValue(int size, float value)
+        internal static JsonObject VectorValue(int size, float value)
         {
             var vector = new JsonObject();
             string[] names = { "x", "y", "z", "w" };
@@ -457,7 +384,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
             return vector;
         }
 
-        private static JsonObject ColorValue(float r, float g, float b, float a) => new JsonObject()
+        internal static JsonObject ColorValue(float r, float g, float b, float a) => new JsonObject()
             .Set("r", JsonNumber.FromFloat(r)).Set("g", JsonNumber.FromFloat(g)).Set("b", JsonNumber.FromFloat(b)).Set("a", JsonNumber.FromFloat(a));
 
         private static JsonObject MatrixValue(bool identity)
@@ -490,10 +417,10 @@ namespace Polimi.ShaderEvo.Core.Upgrade
 
         private static string StringOf(JsonObject owner, string key) => (owner[key] as JsonString)?.Value ?? "";
 
-        private static long IntegerOf(JsonObject owner, string key, long fallback) =>
+        internal static long IntegerOf(JsonObject owner, string key, long fallback) =>
             owner[key] is JsonNumber number && number.TryToInt64(out long value) ? value : fallback;
 
-        private static bool BooleanOf(JsonObject owner, string key, bool fallback)
+        internal static bool BooleanOf(JsonObject owner, string key, bool fallback)
         {
             var value = owner[key];
             return value == null ? fallback : value.Kind == JsonKind.True ? true : value.Kind == JsonKind.False ? false : fallback;
@@ -569,7 +496,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 MasterKind? master = output == null || isSubGraph ? null : MasterKindOf(CurrentTypeName(output.TypeName));
                 if (master == MasterKind.Hdrp)
                     throw new ShaderGraphFormatException(legacy.FilePath,
-                        $"upgrading HDRP master nodes is not supported: the graph's master node is a {ShortName(output!.TypeName)} ({output.TypeName}), which only the High Definition Render Pipeline package can turn into an HDRP target; open the graph in Unity with HDRP installed to upgrade it",
+                        $"upgrading the HDRP master node {ShortName(output!.TypeName)} ({output.TypeName}) is not supported: only HDLitMasterNode and HDUnlitMasterNode are upgraded here; open the graph in Unity with HDRP installed to upgrade it",
                         objectId: output.Id);
                 if (target == UpgradeTarget.BuiltIn && (master == MasterKind.SpriteLit || master == MasterKind.SpriteUnlit))
                     throw new ShaderGraphFormatException(legacy.FilePath,
@@ -986,8 +913,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 var json = master.Json;
                 string targetId = DerivedId("target");
                 string subTargetId = DerivedId("subtarget");
-                var blockMap = new List<KeyValuePair<Block, int>>();
-                void Map(Block block, int slot) => blockMap.Add(new KeyValuePair<Block, int>(block, slot));
+                var blockMap = new List<KeyValuePair<UpgradeBlock, int>>();
+                void Map(UpgradeBlock block, int slot) => blockMap.Add(new KeyValuePair<UpgradeBlock, int>(block, slot));
 
                 if (kind == MasterKind.Vfx)
                 {
@@ -995,15 +922,15 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     bool alphaTest = BooleanOf(json, "m_AlphaTest", false);
                     if (lit)
                     {
-                        Map(BaseColor, 1);
-                        Map(Metallic, 2);
-                        Map(Smoothness, 3);
-                        Map(NormalTS, 8);
-                        Map(Emission, 5);
+                        Map(B.BaseColor, 1);
+                        Map(B.Metallic, 2);
+                        Map(B.Smoothness, 3);
+                        Map(B.NormalTS, 8);
+                        Map(B.Emission, 5);
                     }
-                    else Map(BaseColor, 6);
-                    Map(Alpha, 4);
-                    if (alphaTest) Map(AlphaClipThreshold, 7);
+                    else Map(B.BaseColor, 6);
+                    Map(B.Alpha, 4);
+                    if (alphaTest) Map(B.AlphaClipThreshold, 7);
                     Add(targetId, MultiJsonObjects.Header(VfxTargetType, targetId, SgVersions.Latest(VfxTargetType))
                         .Set("m_Lit", JsonLiteral.FromBoolean(lit))
                         .Set("m_AlphaTest", JsonLiteral.FromBoolean(alphaTest)));
@@ -1012,9 +939,15 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     return;
                 }
 
-                Map(Position, 9);
-                Map(VertexNormal, 10);
-                Map(Tangent, 11);
+                if (kind == MasterKind.HdLit || kind == MasterKind.HdUnlit)
+                {
+                    ConvertHdrpMaster(master, kind == MasterKind.HdLit, targetId, subTargetId);
+                    return;
+                }
+
+                Map(B.Position, 9);
+                Map(B.VertexNormal, 10);
+                Map(B.VertexTangent, 11);
                 string subTargetType;
                 var subTarget = new List<KeyValuePair<string, JsonNode>>();
                 switch (kind)
@@ -1023,15 +956,15 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     {
                         long model = IntegerOf(json, "m_Model", 0);
                         long normalSpace = IntegerOf(json, "m_NormalDropOffSpace", 0);
-                        Map(BaseColor, 0);
-                        Map(normalSpace == 1 ? NormalOS : normalSpace == 2 ? NormalWS : NormalTS, 1);
-                        Map(Emission, 4);
-                        Map(Smoothness, 5);
-                        Map(Occlusion, 6);
-                        Map(Alpha, 7);
-                        Map(AlphaClipThreshold, 8);
-                        if (model == 0) Map(Specular, 3);
-                        else if (model == 1) Map(Metallic, 2);
+                        Map(B.BaseColor, 0);
+                        Map(normalSpace == 1 ? B.NormalOS : normalSpace == 2 ? B.NormalWS : B.NormalTS, 1);
+                        Map(B.Emission, 4);
+                        Map(B.Smoothness, 5);
+                        Map(B.Occlusion, 6);
+                        Map(B.Alpha, 7);
+                        Map(B.AlphaClipThreshold, 8);
+                        if (model == 0) Map(B.Specular, 3);
+                        else if (model == 1) Map(B.Metallic, 2);
                         subTarget.Add(new KeyValuePair<string, JsonNode>("m_WorkflowMode", JsonNumber.FromInteger(model)));
                         subTarget.Add(new KeyValuePair<string, JsonNode>("m_NormalDropOffSpace", JsonNumber.FromInteger(normalSpace)));
                         if (target == UpgradeTarget.Universal)
@@ -1043,19 +976,19 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                         break;
                     }
                     case MasterKind.Unlit:
-                        Map(BaseColor, 0);
-                        Map(Alpha, 7);
-                        Map(AlphaClipThreshold, 8);
+                        Map(B.BaseColor, 0);
+                        Map(B.Alpha, 7);
+                        Map(B.AlphaClipThreshold, 8);
                         subTargetType = target == UpgradeTarget.Universal ? UniversalNamespace + "UniversalUnlitSubTarget" : BuiltInNamespace + "BuiltInUnlitSubTarget";
                         break;
                     case MasterKind.SpriteLit:
-                        Map(SpriteColor, 0);
-                        Map(SpriteMask, 1);
-                        Map(NormalTS, 2);
+                        Map(B.SpriteColor, 0);
+                        Map(B.SpriteMask, 1);
+                        Map(B.NormalTS, 2);
                         subTargetType = UniversalNamespace + "UniversalSpriteLitSubTarget";
                         break;
                     default:
-                        Map(SpriteColor, 0);
+                        Map(B.SpriteColor, 0);
                         subTargetType = UniversalNamespace + "UniversalSpriteUnlitSubTarget";
                         break;
                 }
@@ -1108,17 +1041,49 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 AddBlocks(master, blockMap);
             }
 
-            /// <summary>Unity turns alpha clipping on when master slot 8 (a float) is connected or above 0.</summary>
-            private bool AlphaClipUsed(GraphNode master)
+            /// <summary>
+            /// An HDRP master becomes an HDTarget with the Lit or Unlit sub-target and the data objects
+            /// HDRP's upgrade fills in (<see cref="HdrpMasterUpgrade"/>); the data objects get ids drawn
+            /// from the graph namespace (<c>"data/&lt;type&gt;"</c>), as the target's do.
+            /// </summary>
+            private void ConvertHdrpMaster(GraphNode master, bool lit, string targetId, string subTargetId)
             {
-                var slot = master.FindSlot(8);
+                var upgrade = HdrpMasterUpgrade.Upgrade(master, lit, slot => FloatSlotUsed(master, slot));
+                var datas = new JsonArray();
+                foreach (var data in upgrade.Datas)
+                {
+                    string type = HdrpMasterUpgrade.Namespace + data.Key;
+                    string dataId = DerivedId("data/" + data.Key);
+                    var dataJson = MultiJsonObjects.Header(type, dataId, SgVersions.Latest(type));
+                    foreach (var member in data.Value.Members) dataJson.Set(member.Key, member.Value.Clone());
+                    Add(dataId, dataJson);
+                    datas.Add(MultiJsonObjects.Reference(dataId));
+                }
+                Add(targetId, MultiJsonObjects.Header(HdrpMasterUpgrade.TargetType, targetId, SgVersions.Latest(HdrpMasterUpgrade.TargetType))
+                    .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
+                    .Set("m_Datas", datas)
+                    .Set("m_CustomEditorGUI", new JsonString(upgrade.CustomEditorGui))
+                    .Set("m_SupportVFX", JsonLiteral.FromBoolean(false))
+                    .Set("m_SupportComputeForVertexSetup", JsonLiteral.FromBoolean(false)));
+                Add(subTargetId, MultiJsonObjects.Header(upgrade.SubTargetType, subTargetId, SgVersions.Latest(upgrade.SubTargetType)));
+                activeTargets.Add(MultiJsonObjects.Reference(targetId));
+                AddBlocks(master, upgrade.BlockMap);
+            }
+
+            /// <summary>Unity turns alpha clipping on when master slot 8 (a float) is connected or above 0.</summary>
+            private bool AlphaClipUsed(GraphNode master) => FloatSlotUsed(master, 8);
+
+            /// <summary>Whether float master slot <paramref name="slotId"/> is connected (from a node that is kept) or above 0.</summary>
+            private bool FloatSlotUsed(GraphNode master, int slotId)
+            {
+                var slot = master.FindSlot(slotId);
                 if (slot == null || ShortName(CurrentTypeName(slot.TypeName)) != "Vector1MaterialSlot") return false;
                 foreach (var edge in legacy.Edges)
-                    if (edge.Input.NodeId == master.Id && edge.Input.SlotId == 8 && nodeIds.ContainsKey(edge.Output.NodeId)) return true;
+                    if (edge.Input.NodeId == master.Id && edge.Input.SlotId == slotId && nodeIds.ContainsKey(edge.Output.NodeId)) return true;
                 return slot.Json["m_Value"] is JsonNumber value && value.ToDouble() > 0;
             }
 
-            private void AddBlocks(GraphNode master, List<KeyValuePair<Block, int>> blockMap)
+            private void AddBlocks(GraphNode master, List<KeyValuePair<UpgradeBlock, int>> blockMap)
             {
                 foreach (var entry in blockMap)
                 {
@@ -1126,7 +1091,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     string blockId = DerivedId("block/" + block.Name);
                     string slotId = DerivedId("blockslot/" + block.Name);
                     var masterSlot = master.FindSlot(entry.Value);
-                    Add(slotId, BlockSlot(block, slotId, masterSlot));
+                    Add(slotId, block.CreateSlot(slotId, masterSlot));
                     var slots = new JsonArray();
                     slots.Add(MultiJsonObjects.Reference(slotId));
                     Add(blockId, MultiJsonObjects.Header(BlockNodeType, blockId, SgVersions.Latest(BlockNodeType))
@@ -1150,57 +1115,6 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                         if (edge.Input.NodeId == master.Id && edge.Input.SlotId == entry.Value)
                             AddEdge(edge.Output.NodeId, edge.Output.SlotId, blockId, 0, inputIsNew: true);
                 }
-            }
-
-            /// <summary>The block's slot, with the master slot's value copied over as Unity's <c>CopyValuesFrom</c> does.</summary>
-            private static JsonObject BlockSlot(Block block, string slotId, GraphSlot? masterSlot)
-            {
-                string masterType = masterSlot == null ? "" : ShortName(CurrentTypeName(masterSlot.TypeName));
-                var master = masterSlot?.Json;
-                var result = MultiJsonObjects.Header(block.SlotType, slotId, 0)
-                    .Set("m_Id", JsonNumber.FromInteger(0))
-                    .Set("m_DisplayName", new JsonString(block.DisplayName))
-                    .Set("m_SlotType", JsonNumber.FromInteger(0))
-                    .Set("m_Hidden", JsonLiteral.FromBoolean(false))
-                    .Set("m_ShaderOutputName", new JsonString(block.ShaderOutputName))
-                    .Set("m_StageCapability", JsonNumber.FromInteger(block.Vertex ? 1 : 2));
-                JsonNode? copied = null;
-                switch (block.Kind)
-                {
-                    case BlockKind.Float:
-                        if (master != null && Vector1SlotTypes.Contains(masterType) && master["m_Value"] is JsonNumber number) copied = number.Clone();
-                        result.Set("m_Value", copied ?? JsonNumber.FromFloat(block.R));
-                        result.Set("m_DefaultValue", JsonNumber.FromFloat(block.R));
-                        result.Set("m_Labels", new JsonArray());
-                        break;
-                    case BlockKind.Space:
-                        result.Set("m_Value", VectorValue(3, 0f));
-                        result.Set("m_DefaultValue", VectorValue(3, 0f));
-                        result.Set("m_Labels", new JsonArray());
-                        JsonNode space = JsonNumber.FromInteger(block.Space);
-                        if (!block.FixedSpace && master != null && SpaceSlotTypes.Contains(masterType))
-                            space = master["m_Space"] is JsonNumber masterSpace ? masterSpace.Clone() : JsonNumber.FromInteger(2);
-                        result.Set("m_Space", space);
-                        break;
-                    case BlockKind.ColorRgb:
-                        if (master != null && Vector3SlotTypes.Contains(masterType) && master["m_Value"] is JsonObject vector3) copied = vector3.Clone();
-                        result.Set("m_Value", copied ?? new JsonObject()
-                            .Set("x", JsonNumber.FromFloat(block.R)).Set("y", JsonNumber.FromFloat(block.G)).Set("z", JsonNumber.FromFloat(block.B)));
-                        result.Set("m_DefaultValue", VectorValue(3, 0f));
-                        result.Set("m_Labels", new JsonArray());
-                        result.Set("m_ColorMode", JsonNumber.FromInteger(block.Hdr ? 1 : 0));
-                        result.Set("m_DefaultColor", ColorValue(block.R, block.G, block.B, block.A));
-                        break;
-                    default:
-                        if (master != null && Vector4SlotTypes.Contains(masterType) && master["m_Value"] is JsonObject vector4) copied = vector4.Clone();
-                        result.Set("m_Value", copied ?? new JsonObject()
-                            .Set("x", JsonNumber.FromFloat(block.R)).Set("y", JsonNumber.FromFloat(block.G))
-                            .Set("z", JsonNumber.FromFloat(block.B)).Set("w", JsonNumber.FromFloat(block.A)));
-                        result.Set("m_DefaultValue", VectorValue(4, 0f));
-                        result.Set("m_Labels", new JsonArray());
-                        break;
-                }
-                return result;
             }
         }
     }

@@ -1,7 +1,11 @@
 #nullable enable
 namespace Polimi.ShaderEvo.Core.Upgrade
 {
-    /// <summary>The render pipeline target a legacy master node is turned into by <see cref="LegacyUpgrader"/>.</summary>
+    /// <summary>
+    /// The render pipeline target a cross-pipeline legacy master node (PBR, Unlit, sprites) is turned
+    /// into by <see cref="LegacyUpgrader"/>. HDRP's Lit and Unlit master nodes always become an HDRP
+    /// target, whichever value is asked for: only HDRP upgrades them.
+    /// </summary>
     public enum UpgradeTarget
     {
         /// <summary>

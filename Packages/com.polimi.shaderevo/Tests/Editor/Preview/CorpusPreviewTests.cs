@@ -26,9 +26,9 @@ namespace Polimi.ShaderEvo.Core.Tests.Preview
             {
                 document = LegacyUpgrader.LoadMultiJson(path);
             }
-            catch (ShaderGraphFormatException e) when (e.Message.Contains("upgrading HDRP master nodes is not supported"))
+            catch (ShaderGraphFormatException e) when (e.Message.Contains("upgrading the HDRP master node"))
             {
-                // Legacy HDRP masters wait for their upgrade (issue 12); nothing else may stop a graph here.
+                // Only HDRP's StackLit, Fabric, Hair, Eye and Decal masters are not upgraded; nothing else may stop a graph here.
                 Assert.That(e.Message, Does.Contain("MasterNode"));
                 return;
             }

@@ -17,8 +17,9 @@ namespace Polimi.ShaderEvo.Core.Tests.Upgrade
     /// The legacy upgrade agrees with Unity's own: Cyanilux/URP_ShaderGraphCustomLighting has nine
     /// legacy graphs (commit 31cd47b) and the files Unity 2021/2022 wrote when it upgraded them
     /// (commit b3fbbdc). Objects in both must have the same ids, types and values. Every legacy file
-    /// of the corpus upgrades to a document that reads back cleanly, except HDRP-only master nodes,
-    /// which are refused with a clear error.
+    /// of the corpus upgrades to a document that reads back cleanly, except the HDRP master nodes
+    /// other than Lit and Unlit, which are refused with a clear error (HDRP specifics:
+    /// <see cref="HdrpUpgradeTests"/>).
     /// </summary>
     [TestFixture]
     public sealed class LegacyUpgraderTests
@@ -38,9 +39,9 @@ namespace Polimi.ShaderEvo.Core.Tests.Upgrade
             "SubGraphs_Phong Specular.shadersubgraph",
         };
 
-        private static readonly HashSet<string> HdrpOnlyMasters = new HashSet<string>(StringComparer.Ordinal)
+        private static readonly HashSet<string> RefusedHdrpMasters = new HashSet<string>(StringComparer.Ordinal)
         {
-            "HDLitMasterNode", "HDUnlitMasterNode", "StackLitMasterNode", "HairMasterNode", "EyeMasterNode", "DecalMasterNode", "FabricMasterNode",
+            "StackLitMasterNode", "HairMasterNode", "EyeMasterNode", "DecalMasterNode", "FabricMasterNode",
         };
 
         public static IEnumerable<TestCaseData> PairCases() => PairNames.Select(name => new TestCaseData(name).SetName("Pair " + name));
@@ -370,10 +371,10 @@ namespace Polimi.ShaderEvo.Core.Tests.Upgrade
         {
             var row = Corpus.Manifest()[relative];
             var legacy = GraphDocument.Load(Corpus.PathOf(relative));
-            if (HdrpOnlyMasters.Contains(row["subtargets_or_master"]))
+            if (RefusedHdrpMasters.Contains(row["subtargets_or_master"]))
             {
                 var error = Assert.Throws<ShaderGraphFormatException>(() => LegacyUpgrader.Upgrade(legacy, null));
-                Assert.That(error!.Message, Does.Contain("upgrading HDRP master nodes is not supported"));
+                Assert.That(error!.Message, Does.Contain(": upgrading the HDRP master node " + row["subtargets_or_master"] + " ("));
                 Assert.That(error.File, Is.EqualTo(legacy.FilePath));
                 return;
             }
@@ -397,6 +398,12 @@ namespace Polimi.ShaderEvo.Core.Tests.Upgrade
                 Assert.That(upgraded.Targets.Single().TypeName, Is.EqualTo("UnityEditor.Rendering.Universal.ShaderGraph.UniversalTarget"));
                 Assert.That(upgraded.VertexContext!.Blocks.Count, Is.EqualTo(3), "vertex blocks");
                 Assert.That(upgraded.Shading, Is.EqualTo(master == "UnlitMasterNode" || master == "SpriteUnlitMasterNode" ? ShadingModel.Unlit : ShadingModel.Lit));
+            }
+            if (master == "HDLitMasterNode" || master == "HDUnlitMasterNode")
+            {
+                Assert.That(upgraded.Targets.Single().TypeName, Is.EqualTo("UnityEditor.Rendering.HighDefinition.ShaderGraph.HDTarget"));
+                Assert.That(upgraded.VertexContext!.Blocks.Count, Is.EqualTo(3), "vertex blocks");
+                Assert.That(upgraded.Shading, Is.EqualTo(master == "HDUnlitMasterNode" ? ShadingModel.Unlit : ShadingModel.Lit));
             }
             if (upgraded.IsSubGraph)
             {
