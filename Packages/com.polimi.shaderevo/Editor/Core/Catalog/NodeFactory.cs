@@ -55,9 +55,27 @@ namespace Polimi.ShaderEvo.Core.Catalog
             }
         }
 
-        /// <summary>Adds a node of <paramref name="definition"/> at (<paramref name="x"/>, <paramref name="y"/>) to <paramref name="document"/>.</summary>
-        public static GraphNode Create(GraphDocument document, NodeDefinition definition, float x, float y) =>
-            document.AddNode(Spec(definition, x, y));
+        /// <summary>
+        /// Adds a node of <paramref name="definition"/> at (<paramref name="x"/>, <paramref name="y"/>) to
+        /// <paramref name="document"/>, shaped as the document's version writes nodes and slots
+        /// (<see cref="DocumentShape"/>): the catalog's are Shader Graph 14's.
+        /// </summary>
+        public static GraphNode Create(GraphDocument document, NodeDefinition definition, float x, float y)
+        {
+            var node = document.AddNode(Spec(definition, x, y));
+            DocumentShape.Of(document, node).Conform(node);
+            return node;
+        }
+
+        /// <summary>
+        /// Rebuilds <paramref name="node"/>'s slots from <paramref name="definition"/> for its current
+        /// settings (<see cref="GraphDocument.SetSlots"/>), new slots shaped as the document's others.
+        /// </summary>
+        public static void RebuildSlots(GraphDocument document, GraphNode node, NodeDefinition definition)
+        {
+            document.SetSlots(node, SlotSpecs(definition.SlotsFor(node.Json)));
+            DocumentShape.Of(document, node).Conform(node);
+        }
 
         /// <summary>
         /// A detached copy printed as Unity prints values: catalog numbers are written for people

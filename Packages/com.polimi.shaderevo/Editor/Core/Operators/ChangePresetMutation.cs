@@ -33,7 +33,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             chosen.SetSetting(chosenSetting.Name, chosenSetting.Values[pick]);
             // A setting can change the node's slot layout (Sample Texture 2D's mip mode): rebuild it as Unity would.
             if (nodeDefinition.SlotVariants.Count > 0)
-                context.Document.SetSlots(chosen, NodeFactory.SlotSpecs(nodeDefinition.SlotsFor(chosen.Json)));
+                NodeFactory.RebuildSlots(context.Document, chosen, nodeDefinition);
             return $"{Name}: {nodeDefinition.Title} {chosen.Id} {chosenSetting.Name} {Label(chosenSetting, before)} -> {Label(chosenSetting, chosenSetting.Values[pick].ToString())}";
         }
 

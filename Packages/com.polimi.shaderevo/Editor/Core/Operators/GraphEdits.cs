@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Graph;
 
 namespace Polimi.ShaderEvo.Core.Operators
@@ -31,11 +32,15 @@ namespace Polimi.ShaderEvo.Core.Operators
             }
         }
 
-        /// <summary>A working copy of <paramref name="document"/> whose new ids come from <paramref name="random"/>.</summary>
+        /// <summary>
+        /// A working copy of <paramref name="document"/> whose new ids come from <paramref name="random"/>,
+        /// and whose nodes added later take <paramref name="document"/>'s shapes (<see cref="DocumentShape.Share"/>).
+        /// </summary>
         public static GraphDocument Copy(GraphDocument document, Random random)
         {
             var copy = document.Copy();
             copy.Ids = new SeededIdSource(random);
+            DocumentShape.Share(document, copy);
             return copy;
         }
     }

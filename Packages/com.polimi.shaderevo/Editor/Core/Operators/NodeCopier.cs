@@ -1,11 +1,16 @@
 #nullable enable
 using System.Collections.Generic;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
 
 namespace Polimi.ShaderEvo.Core.Operators
 {
-    /// <summary>Copies a node, with its slots, settings and values, into another graph under fresh ids.</summary>
+    /// <summary>
+    /// Copies a node, with its slots, settings and values, into another graph under fresh ids, shaped as
+    /// the target's version writes nodes and slots (<see cref="DocumentShape"/>).
+    /// </summary>
     public static class NodeCopier
     {
         /// <summary>A copy of <paramref name="source"/> in <paramref name="target"/> at (<paramref name="x"/>, <paramref name="y"/>).</summary>
@@ -34,8 +39,14 @@ namespace Polimi.ShaderEvo.Core.Operators
                 }
                 spec.Slots.Add(slotSpec);
             }
-            foreach (var setting in source.Settings) spec.Settings.Add(new KeyValuePair<string, JsonNode>(setting.Key, setting.Value.Clone()));
-            return target.AddNode(spec);
+            // The type's own members follow m_CustomColors; a vendor's base members (m_NodeLOD) before it are not the node's to bring.
+            int ownStart = json.IndexOf("m_CustomColors");
+            var settings = ownStart < 0 ? source.Settings : json.Members.Skip(ownStart + 1);
+            foreach (var setting in settings) spec.Settings.Add(new KeyValuePair<string, JsonNode>(setting.Key, setting.Value.Clone()));
+            // The copy takes the target's shapes: its parent may have been written by another Unity version.
+            var copy = target.AddNode(spec);
+            DocumentShape.Of(target, copy).Conform(copy);
+            return copy;
         }
     }
 }
