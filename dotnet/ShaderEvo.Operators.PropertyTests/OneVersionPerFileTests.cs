@@ -123,6 +123,26 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
 
         private static string Short(string typeName) => typeName.Substring(typeName.LastIndexOf('.') + 1);
 
+        /// <summary>The corpus's graphs saved by Unity 6.3, whose Vector1 and DynamicVector slots carry <c>m_LiteralMode</c>.</summary>
+        [TestCase("github-Unity-Technologies-BagelGame/BagelClassicThemeButtonShader.shadergraph")]
+        [TestCase("github-Unity-Technologies-BagelGame/HedgeShaderGraph.shadergraph")]
+        [TestCase("github-needle-tools-needle-engine-samples/TowerGradient.shadergraph")]
+        public void Unity63OffspringWriteLiteralModeOnEverySlotThatHasIt(string file)
+        {
+            var seed = SeedLoader.Load(Corpus.PathOf(file), new GraphValidator(NodeCatalog.Default));
+            var settings = new EvolutionSettings { PopulationSize = 7, Strength = MutationStrength.High, RngSeed = 5 };
+            var (population, _) = new Breeder(NodeCatalog.Default).Start(settings, new[] { (seed, file) }, new SessionRandom(settings.RngSeed));
+            var offspring = population.Members.Skip(1).Select(m => m.Document!).ToList();
+            Assert.That(offspring.Count, Is.EqualTo(6));
+            foreach (var child in offspring)
+            {
+                var literal = child.Nodes.SelectMany(n => n.Slots)
+                    .Where(s => s.TypeName == "UnityEditor.ShaderGraph.Vector1MaterialSlot" || s.TypeName == "UnityEditor.ShaderGraph.DynamicVectorMaterialSlot").ToList();
+                Assert.That(literal.Where(s => s.Json["m_LiteralMode"] == null).Select(s => $"{s.Node} slot {s.SlotId}"), Is.Empty);
+                Assert.That(Mixes(seed, child), Is.Empty);
+            }
+        }
+
         [Test]
         public void NoOffspringMixesTheShapesOfTwoVersions()
         {

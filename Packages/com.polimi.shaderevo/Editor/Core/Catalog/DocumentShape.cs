@@ -162,7 +162,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 }
             }
             if (literalMode && LiteralModeClasses.Contains(slot.TypeName))
-                result.Add(new KeyValuePair<string, JsonNode>(LiteralMode, json[LiteralMode] ?? Shape.Default(LiteralMode, json)));
+                result.Add(new KeyValuePair<string, JsonNode>(LiteralMode, json[LiteralMode] ?? Shape.Default(LiteralMode)));
             return result;
         }
 
@@ -220,6 +220,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
             /// <summary>A member <paramref name="json"/> lacks: the value most of the file's objects carry, else Unity's default.</summary>
             public JsonNode Fill(string key, JsonObject json)
             {
+                // Before m_SGVersion existed, a node's version was m_NodeVersion: it is the node's own, not the file's.
+                if (key == "m_NodeVersion" && json["m_SGVersion"] is JsonNode version) return version.Clone();
                 if (!values.TryGetValue(key, out var value))
                 {
                     var counts = new Dictionary<string, int>(StringComparer.Ordinal);
@@ -237,11 +239,11 @@ namespace Polimi.ShaderEvo.Core.Catalog
                     }
                     values[key] = value;
                 }
-                return value?.Clone() ?? Default(key, json);
+                return value?.Clone() ?? Default(key);
             }
 
             /// <summary>What Unity writes for <paramref name="key"/> on a new object.</summary>
-            public static JsonNode Default(string key, JsonObject json)
+            public static JsonNode Default(string key)
             {
                 switch (key)
                 {
@@ -251,8 +253,6 @@ namespace Polimi.ShaderEvo.Core.Catalog
                         return new JsonArray();
                     case "m_PreviewExpanded": return JsonLiteral.FromBoolean(true);
                     case "m_CustomColors": return new JsonObject().Set("m_SerializableColors", new JsonArray());
-                    // Before m_SGVersion existed, a node's version was m_NodeVersion.
-                    case "m_NodeVersion": return json["m_SGVersion"]?.Clone() ?? JsonNumber.FromInteger(0);
                     case LiteralMode:
                     case "m_Hidden":
                     case "m_BareResource":

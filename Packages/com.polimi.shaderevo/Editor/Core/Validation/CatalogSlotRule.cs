@@ -10,7 +10,9 @@ namespace Polimi.ShaderEvo.Core.Validation
     /// directions. On load Unity rebuilds slots from code, adding missing ones, retyping wrong ones
     /// and deleting unknown ones with their edges. In a Shader Graph 14 era file (nodes carry
     /// <c>m_DismissedVersion</c>) a difference is an error; in older files it is what Unity's
-    /// upgrade will change, so a warning, unless an edge uses a slot the code does not have.
+    /// upgrade will change, so a warning, unless an edge uses a slot the code does not have. A slot the
+    /// code does not create (one a vendor's or a newer build adds to a stock node) is a warning in
+    /// every file while nothing is connected to it: Unity's load removes it and nothing changes.
     /// </summary>
     public sealed class CatalogSlotRule : IValidationRule
     {
@@ -42,8 +44,8 @@ namespace Polimi.ShaderEvo.Core.Validation
                 {
                     if (Find(slots, slot.SlotId) != null) continue;
                     bool used = document.EdgeInto(slot.Reference) != null || document.EdgesFrom(slot.Reference).Count > 0;
-                    problems.Add(new GraphDiagnostic(used ? DiagnosticSeverity.Error : severity, node.Id,
-                        $"the {definition.Title} node has a slot {slot.DisplayName} ({slot.SlotId}) its code does not create" + (used ? "; Unity deletes it and its edges" : "")));
+                    problems.Add(new GraphDiagnostic(used ? DiagnosticSeverity.Error : DiagnosticSeverity.Warning, node.Id,
+                        $"the {definition.Title} node has a slot {slot.DisplayName} ({slot.SlotId}) its code does not create" + (used ? "; Unity deletes it and its edges" : "; Unity removes it on load")));
                 }
             }
         }

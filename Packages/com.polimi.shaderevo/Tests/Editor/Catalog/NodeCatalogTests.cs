@@ -21,7 +21,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
         private static readonly Lazy<List<(string File, GraphDocument Document)>> Documents = new Lazy<List<(string, GraphDocument)>>(() =>
             Corpus.RelativeFiles().Select(f => (f, GraphDocument.Load(Corpus.PathOf(f)))).Where(d => d.Item2.Format == DocumentFormat.MultiJson).ToList());
 
-        /// <summary>Files saved by Unity 2022.3 (Shader Graph 14), the shape new nodes must have (Unity 6 adds members).</summary>
+        /// <summary>Files saved by Unity 2022.3 (Shader Graph 14), the shape the catalog's nodes have (Unity 6 adds members).</summary>
         private static readonly Lazy<HashSet<string>> Unity2022 = new Lazy<HashSet<string>>(() =>
             new HashSet<string>(Corpus.Manifest().Where(r => r.Value["project_unity_version"].StartsWith("2022.3") && !r.Value["source"].Contains("Tuanjie")).Select(r => r.Key)));
 
@@ -82,7 +82,8 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
         [Test]
         public void FactoryNodesHaveTheKeysOfUnitysNodes()
         {
-            var host = GraphDocument.Load(Corpus.PathOf("github-Christoffr-Unity_Shaders_Collection/Hologram.shadergraph"));
+            // A Shader Graph 14 host: new nodes take the shapes of the file they join (DocumentShapeTests).
+            var host = GraphDocument.Load(Corpus.PathOf("github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph"));
             int compared = 0;
             var problems = new List<string>();
             foreach (var definition in Catalog.Nodes)

@@ -133,8 +133,8 @@ namespace Polimi.ShaderEvo.Core.Tests.Validation
             Assert.That(error.ObjectId, Is.EqualTo(add.Id));
         }
 
-        [Test]
-        public void ExtraSlot()
+        /// <summary>One Minus with a slot 7 its code does not create (an input, as a vendor's build might add), connected or not.</summary>
+        private static GraphDocument WithExtraSlot(bool connected)
         {
             var document = Load(IntersectionGlow);
             var one = First(document, "OneMinusNode");
@@ -142,8 +142,26 @@ namespace Polimi.ShaderEvo.Core.Tests.Validation
             extra!.Set("m_ObjectId", new JsonString("fedcba9876543210fedcba9876543210")).Set("m_Id", JsonNumber.FromInteger(7));
             ((JsonArray)one.Json["m_Slots"]!).Add(new JsonObject().Set("m_Id", new JsonString("fedcba9876543210fedcba9876543210")));
             string text = document.ToText() + JsonPrinter.Print(extra, 0, "\n") + "\n\n";
-            var error = SingleError(GraphDocument.Parse(text, document.FilePath), "its code does not create");
-            Assert.That(error.ObjectId, Is.EqualTo(one.Id));
+            var result = GraphDocument.Parse(text, document.FilePath);
+            if (!connected) return result;
+            return WithRawEdge(result, new SlotReference(First(result, "UVNode").Id, 0), new SlotReference(one.Id, 7));
+        }
+
+        [Test]
+        public void ExtraSlotWithAnEdgeIsAnError()
+        {
+            var document = WithExtraSlot(connected: true);
+            var error = SingleError(document, "its code does not create; Unity deletes it and its edges");
+            Assert.That(error.ObjectId, Is.EqualTo(First(document, "OneMinusNode").Id));
+        }
+
+        [Test]
+        public void ExtraSlotWithoutAnEdgeIsAWarning()
+        {
+            var document = WithExtraSlot(connected: false);
+            var problems = Validator.Validate(document);
+            Assert.That(problems.Where(p => p.Severity == DiagnosticSeverity.Error), Is.Empty, "Unity's load removes the slot and nothing else changes");
+            Assert.That(problems.Single(p => p.Message.Contains("its code does not create")).Severity, Is.EqualTo(DiagnosticSeverity.Warning));
         }
 
         [Test]
