@@ -49,6 +49,17 @@ namespace Polimi.ShaderEvo.Core.Catalog
             return fields;
         });
 
+        /// <summary>
+        /// Members every version writes, which carry meaning (an absent <c>m_SlotType</c> makes an input):
+        /// an object and a shape that disagree on one of them mean a damaged file or object, and the
+        /// object is left as it is rather than spreading the damage.
+        /// </summary>
+        private static readonly HashSet<string> Core = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "m_Type", "m_ObjectId", "m_Group", "m_Name", "m_DrawState", "m_Slots", "m_Precision", "m_PreviewExpanded", "m_CustomColors",
+            "m_Id", "m_DisplayName", "m_SlotType", "m_Hidden", "m_ShaderOutputName", "m_StageCapability", "m_Value", "m_DefaultValue",
+        };
+
         private readonly Shape? nodeBase;
         private readonly Dictionary<string, Shape> slotShapes = new Dictionary<string, Shape>(StringComparer.Ordinal);
         private readonly Shape? slotBase;
@@ -172,6 +183,10 @@ namespace Polimi.ShaderEvo.Core.Catalog
             bool same = json.Count == members.Count;
             for (int i = 0; same && i < members.Count; i++) same = json.Members[i].Key == members[i].Key;
             if (same) return;
+            var keys = new HashSet<string>(StringComparer.Ordinal);
+            foreach (var member in members) keys.Add(member.Key);
+            foreach (var key in Core)
+                if (keys.Contains(key) != (json.IndexOf(key) >= 0)) return;
             // Removing detaches the values the object keeps, so they can be set again in the new order.
             while (json.Count > 0) json.Remove(json.Members[json.Count - 1].Key);
             foreach (var member in members) json.Set(member.Key, member.Value);
@@ -220,8 +235,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
             /// <summary>A member <paramref name="json"/> lacks: the value most of the file's objects carry, else Unity's default.</summary>
             public JsonNode Fill(string key, JsonObject json)
             {
-                // Before m_SGVersion existed, a node's version was m_NodeVersion: it is the node's own, not the file's.
-                if (key == "m_NodeVersion" && json["m_SGVersion"] is JsonNode version) return version.Clone();
+                // Before m_SGVersion existed, a node's version was m_NodeVersion: a version is the node's own, not the file's.
+                if (key == "m_NodeVersion" || key == "m_SGVersion")
+                    return json[key == "m_NodeVersion" ? "m_SGVersion" : "m_NodeVersion"]?.Clone() ?? JsonNumber.FromInteger(0);
                 if (!values.TryGetValue(key, out var value))
                 {
                     var counts = new Dictionary<string, int>(StringComparer.Ordinal);

@@ -110,6 +110,34 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             Assert.That(Base(copy), Is.EqualTo(SeedBase(child)));
         }
 
+        [TestCase(RenderPipeline.Universal, true)]
+        [TestCase(RenderPipeline.Universal, false)]
+        [TestCase(RenderPipeline.HighDefinition, true)]
+        [TestCase(RenderPipeline.BuiltIn, false)]
+        public void RandomGraphsHaveOneShapePerKindOfObject(RenderPipeline pipeline, bool lit)
+        {
+            var graphs = new RandomGraphs(NodeCatalog.Default);
+            var random = new Random(11);
+            for (int i = 0; i < 4; i++)
+            {
+                var graph = graphs.Create(lit, "Random.shadergraph", random, pipeline);
+                Assert.That(graph.Nodes.Select(Base).Distinct().Count(), Is.EqualTo(1), "one node base");
+                foreach (var group in graph.Nodes.SelectMany(n => n.Slots).GroupBy(s => s.TypeName))
+                    Assert.That(group.Select(s => Keys(s.Json)).Distinct().Count(), Is.EqualTo(1), group.Key);
+            }
+        }
+
+        [Test]
+        public void ADamagedFileDoesNotSpreadItsDamage()
+        {
+            // Every Vector1 slot of the file lost m_SlotType (which makes it an input): new slots keep theirs.
+            var document = Load(ShaderGraph14);
+            foreach (var slot in document.Nodes.SelectMany(n => n.Slots).Where(s => s.TypeName.EndsWith(".Vector1MaterialSlot", StringComparison.Ordinal)))
+                slot.Json.Remove("m_SlotType");
+            var node = NodeFactory.Create(document, Definition("Vector1Node"), 0, 0);
+            Assert.That(node.Slots.Single(s => s.Direction == SlotDirection.Output).Json["m_SlotType"]!.ToString(), Is.EqualTo("1"));
+        }
+
         [Test]
         public void ObjectsOfTheFilesShapeAreLeftAsTheyAre()
         {
