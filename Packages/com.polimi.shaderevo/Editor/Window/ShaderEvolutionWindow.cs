@@ -125,7 +125,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             body.AddToClassList("shaderevo-body");
             var side = new ScrollView();
             side.AddToClassList("shaderevo-side");
-            settings = new SettingsPanel(setup!, state, ChangeBreeding, () => Guard(NewRun), () => Guard(() => Open(setup!.SessionFolder)), ViewChanged);
+            settings = new SettingsPanel(setup!, state, ChangeBreeding, () => Guard(NewRun), () => Guard(() => { Open(setup!.SessionFolder); Refresh(); }), ViewChanged);
             side.Add(settings);
             var lineageFold = new Foldout { text = "Lineage of the selected individual", value = true };
             lineage = new Label();
@@ -233,13 +233,13 @@ namespace Polimi.ShaderEvo.Editor.Window
             return taken;
         }
 
-        private void ViewChanged()
+        private void ViewChanged() => Guard(() =>
         {
             if (model != null) model.PageSize = state.PageSize;
             previews?.View(state.Mesh, PreviewScene.Named(state.Scene) ?? PreviewScene.Default);
             SaveState();
             Refresh();
-        }
+        });
 
         private void FillViewMenu(ContextualMenuPopulateEvent menu)
         {
