@@ -102,7 +102,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             expansion.RegisterValueChangedCallback(change => Change(s => s.Expansion = change.newValue));
             probability.isDelayed = true;
             probability.RegisterValueChangedCallback(change => Change(s => s.ExpansionProbability = change.newValue));
-            locks.tooltip = "Blocks no mutation or crossover changes, comma-separated, as the tooltip of a tile's graph names them: e.g. BaseColor, NormalTS";
+            locks.tooltip = "Blocks no mutation or crossover changes, comma-separated, by their short names (as shaderevo info prints them): e.g. BaseColor, NormalTS. An unknown name is refused with the list of the graph's blocks";
             locks.isDelayed = true;
             locks.RegisterValueChangedCallback(change => Change(s => s.Locks = BlockLocks.Split(change.newValue)));
             breeding.Add(offspring);
