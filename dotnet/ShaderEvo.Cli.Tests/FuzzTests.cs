@@ -65,7 +65,9 @@ namespace Polimi.ShaderEvo.Cli.Tests
                 Expect(context, "cross", file, source, "--out", Path.Combine(where, "cross"));
                 Expect(context, "render", file, "-o", Path.Combine(where, "preview.png"), "--size", "8");
                 string session = Path.Combine(where, "session");
-                if (Expect(context, "init", session, "--seed", file, "--population", "4") == 0)
+                // The look check renders every attempt's preview; `render` above already runs the renderer on the
+                // altered file, so the session commands skip it and the fuzz test stays within CI's time.
+                if (Expect(context, "init", session, "--seed", file, "--population", "4", "--look-check", "off") == 0)
                 {
                     Expect(context, "breed", session);
                     breeds++;
