@@ -38,7 +38,7 @@ namespace Polimi.ShaderEvo.Editor.Previews
                 case "cube": made = (Resources.GetBuiltinResource<Mesh>("Cube.fbx"), Meshes.Cube()); break;
                 case "capsule": made = (Resources.GetBuiltinResource<Mesh>("New-Capsule.fbx"), Meshes.Capsule()); break;
                 default:
-                    var asset = Load(name);
+                    var asset = Find(name);
                     if (asset == null) return (Resources.GetBuiltinResource<Mesh>("New-Sphere.fbx"), Meshes.Sphere(), $"{name.Split('|')[0]} holds no such mesh of this project; showing the sphere");
                     if (!asset.isReadable) problem = $"{asset.name} is not readable (enable Read/Write in its import settings): the instant preview shows a sphere";
                     made = (asset, asset.isReadable ? Convert(asset, name) : Meshes.Sphere());
@@ -48,7 +48,8 @@ namespace Polimi.ShaderEvo.Editor.Previews
             return (made.Item1, made.Item2, problem);
         }
 
-        private static Mesh? Load(string name)
+        /// <summary>The project mesh <paramref name="name"/> names (<see cref="NameOf"/>, or a bare asset path for its first mesh), or null.</summary>
+        public static Mesh? Find(string name)
         {
             int bar = name.LastIndexOf('|');
             string path = bar < 0 ? name : name.Substring(0, bar);

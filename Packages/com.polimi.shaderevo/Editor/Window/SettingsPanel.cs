@@ -127,12 +127,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             elites.RegisterValueChangedCallback(change => state.ElitesFolder = change.newValue);
             view.Add(elites);
             var mesh = new ObjectField("Preview mesh asset") { objectType = typeof(Mesh), allowSceneObjects = false, tooltip = "A mesh of the project to preview on (the grid's right-click menu switches between it and the built-in meshes)" };
-            if (state.MeshAsset != null)
-            {
-                int bar = state.MeshAsset.LastIndexOf('|');
-                foreach (var candidate in AssetDatabase.LoadAllAssetsAtPath(bar < 0 ? state.MeshAsset : state.MeshAsset.Substring(0, bar)))
-                    if (candidate is Mesh known && PreviewMeshes.NameOf(AssetDatabase.GetAssetPath(known), known) == state.MeshAsset) mesh.SetValueWithoutNotify(known);
-            }
+            if (state.MeshAsset != null) mesh.SetValueWithoutNotify(PreviewMeshes.Find(state.MeshAsset));
             mesh.RegisterValueChangedCallback(change =>
             {
                 var picked = change.newValue as Mesh;
