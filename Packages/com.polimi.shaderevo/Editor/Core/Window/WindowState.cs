@@ -56,7 +56,6 @@ namespace Polimi.ShaderEvo.Core.Window
         {
             MissingMemberHandling = MissingMemberHandling.Ignore,
             NullValueHandling = NullValueHandling.Include,
-            Formatting = Formatting.Indented,
         };
 
         /// <summary>Where a project keeps the window's state: per user and out of version control, as Unity keeps its own.</summary>
@@ -75,7 +74,7 @@ namespace Polimi.ShaderEvo.Core.Window
         public static WindowState Load(string path) => File.Exists(path) ? FromJson(File.ReadAllText(path), path) : new WindowState();
 
         /// <summary>The state as JSON (the same state gives the same text).</summary>
-        public string ToJson() => JsonConvert.SerializeObject(this, Settings) + "\n";
+        public string ToJson() => PlainJson.Print(Newtonsoft.Json.Linq.JObject.FromObject(this, JsonSerializer.Create(Settings))) + "\n";
 
         /// <summary>The state in <paramref name="text"/>, read from <paramref name="origin"/> (for messages).</summary>
         /// <exception cref="FormatException">The text is not a window state; the message names the origin, line and position.</exception>
