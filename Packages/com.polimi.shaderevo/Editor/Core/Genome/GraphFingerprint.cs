@@ -1,7 +1,9 @@
 #nullable enable
 using System;
+using System.Collections.Concurrent;
 using System.Collections.Generic;
 using System.Globalization;
+using System.Runtime.CompilerServices;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
 
@@ -39,15 +41,32 @@ namespace Polimi.ShaderEvo.Core.Genome
 
         private static readonly HashSet<string> ObjectNoise = new HashSet<string>(StringComparer.Ordinal) { "m_ObjectId" };
 
+        /// <summary>
+        /// The hashes of objects as they were read, by the text they came from: a copy keeps the text of
+        /// every object its edits do not touch, so offspring re-hash only what their operators changed.
+        /// Keyed by offset and the members left out (<see cref="Part"/>).
+        /// </summary>
+        private static readonly ConditionalWeakTable<JsonSource, ConcurrentDictionary<long, Hash128>> ReadObjects =
+            new ConditionalWeakTable<JsonSource, ConcurrentDictionary<long, Hash128>>();
+
+        /// <summary>Which members of an object are left out of its hash.</summary>
+        private enum Part { Node, Slot, ConnectedSlot, Other }
+
         private readonly GraphDocument document;
-        private readonly Dictionary<SlotReference, GraphEdge> into = new Dictionary<SlotReference, GraphEdge>();
-        private readonly Dictionary<string, Hash128> nodeHashes = new Dictionary<string, Hash128>(StringComparer.Ordinal);
+        private readonly Dictionary<SlotReference, GraphEdge> into;
+        private readonly Dictionary<string, Hash128> nodeHashes;
+        private readonly Stack<(GraphNode Node, bool Ready)> pending = new Stack<(GraphNode, bool)>();
+        private readonly HashSet<string> entered = new HashSet<string>(StringComparer.Ordinal);
         private string? graph;
+        // References looked up while hashing: a hash that looked one up depends on another object, so it is not kept.
+        private int lookups;
 
         /// <summary>The fingerprints of <paramref name="document"/> (a view: make a new one after editing it).</summary>
         public GraphFingerprint(GraphDocument document)
         {
             this.document = document ?? throw new ArgumentNullException(nameof(document));
+            into = new Dictionary<SlotReference, GraphEdge>(document.Edges.Count);
+            nodeHashes = new Dictionary<string, Hash128>(document.Nodes.Count, StringComparer.Ordinal);
             foreach (var edge in document.Edges) into[edge.Input] = edge;
         }
 
@@ -82,7 +101,7 @@ namespace Polimi.ShaderEvo.Core.Genome
                 hash.Add(NodeHash(source));
                 hash.Add(edge.Output.SlotId);
             }
-            else Add(ref hash, input.Json, SlotNoise, 0);
+            else hash.Add(ObjectHash(input.Json, Part.Slot));
         }
 
         private string ComputeGraph()
@@ -94,7 +113,7 @@ namespace Polimi.ShaderEvo.Core.Genome
                 AddInput(ref hash, block.Slot);
             }
             if (document.Root.Json["m_GraphPrecision"] is JsonNode precision) Add(ref hash, precision, ObjectNoise, 0);
-            foreach (var target in document.Targets) Add(ref hash, target.Json, ObjectNoise, 0);
+            foreach (var target in document.Targets) hash.Add(ObjectHash(target.Json, Part.Other));
             return hash.Result.ToString();
         }
 
@@ -102,9 +121,9 @@ namespace Polimi.ShaderEvo.Core.Genome
         private Hash128 NodeHash(GraphNode start)
         {
             if (nodeHashes.TryGetValue(start.Id, out var known)) return known;
-            var pending = new Stack<(GraphNode Node, bool Ready)>();
+            pending.Clear();
+            entered.Clear();
             pending.Push((start, false));
-            var entered = new HashSet<string>(StringComparer.Ordinal);
             while (pending.Count > 0)
             {
                 var (node, ready) = pending.Pop();
@@ -129,21 +148,53 @@ namespace Polimi.ShaderEvo.Core.Genome
         private Hash128 HashOwn(GraphNode node)
         {
             var hash = new Hasher();
-            Add(ref hash, node.Json, NodeNoise, 0);
-            var slots = new List<GraphSlot>(node.Slots);
-            slots.Sort((a, b) => a.SlotId.CompareTo(b.SlotId));
-            foreach (var slot in slots)
+            hash.Add(ObjectHash(node.Json, Part.Node));
+            var slots = BySlotId(node.Slots);
+            for (int i = 0; i < slots.Count; i++)
             {
+                var slot = slots[i];
                 hash.Add(slot.SlotId);
                 if (slot.Direction == SlotDirection.Input && into.TryGetValue(slot.Reference, out var feed))
                 {
-                    Add(ref hash, slot.Json, ConnectedSlotNoise, 0);
+                    hash.Add(ObjectHash(slot.Json, Part.ConnectedSlot));
                     hash.Add(nodeHashes.TryGetValue(feed.Output.NodeId, out var source) ? source : default);
                     hash.Add(feed.Output.SlotId);
                 }
-                else Add(ref hash, slot.Json, SlotNoise, 0);
+                else hash.Add(ObjectHash(slot.Json, Part.Slot));
             }
             return hash.Result;
+        }
+
+        /// <summary>The slots in the order of their ids: as they are when they already are (nearly always), else sorted.</summary>
+        private static IReadOnlyList<GraphSlot> BySlotId(IReadOnlyList<GraphSlot> slots)
+        {
+            for (int i = 1; i < slots.Count; i++)
+                if (slots[i - 1].SlotId > slots[i].SlotId)
+                {
+                    var sorted = new List<GraphSlot>(slots);
+                    sorted.Sort((a, b) => a.SlotId.CompareTo(b.SlotId));
+                    return sorted;
+                }
+            return slots;
+        }
+
+        /// <summary>The hash of one object's JSON without the members <paramref name="part"/> leaves out, from <see cref="ReadObjects"/> when it is as read.</summary>
+        private Hash128 ObjectHash(JsonNode json, Part part)
+        {
+            ConcurrentDictionary<long, Hash128>? known = null;
+            long key = 0;
+            if (!json.IsChanged && json.Source is JsonSource source)
+            {
+                known = ReadObjects.GetValue(source, _ => new ConcurrentDictionary<long, Hash128>());
+                key = ((long)json.SourceOffset << 2) | (long)part;
+                if (known.TryGetValue(key, out var cached)) return cached;
+            }
+            var hash = new Hasher();
+            int before = lookups;
+            Add(ref hash, json, part switch { Part.Node => NodeNoise, Part.Slot => SlotNoise, Part.ConnectedSlot => ConnectedSlotNoise, _ => ObjectNoise }, 0);
+            var result = hash.Result;
+            if (known != null && lookups == before) known[key] = result;
+            return result;
         }
 
         /// <summary>Adds a JSON value, leaving out <paramref name="noise"/> at its top level and following object references.</summary>
@@ -153,6 +204,7 @@ namespace Polimi.ShaderEvo.Core.Genome
             {
                 case JsonObject obj when obj.Count == 1 && obj["m_Id"] is JsonString reference:
                     // A reference to another object: what that object is, not its id.
+                    if (depth < 8) lookups++;
                     var target = depth < 8 ? document.FindObject(reference.Value) : null;
                     if (target == null || target is GraphNode || target is GraphSlot) hash.Add("ref");
                     else Add(ref hash, target.Json, target is ShaderInput ? InputNoise : ObjectNoise, depth + 1);

@@ -96,6 +96,32 @@ namespace Polimi.ShaderEvo.Core.Tests.Genome
             Assert.That(GraphFingerprint.Of(setting), Is.Not.EqualTo(original), "a setting changed");
         }
 
+        /// <summary>
+        /// Objects as read are hashed once per text (copies share it): an edit made after a document
+        /// was hashed, to a node's slot or to a property its unchanged node reads, still counts.
+        /// </summary>
+        [Test]
+        public void EditsAfterHashingCount()
+        {
+            var document = Load();
+            string original = GraphFingerprint.Of(document);
+            Assert.That(GraphFingerprint.Of(document.Copy()), Is.EqualTo(original), "a copy");
+
+            var genome = new GenomeView(document);
+            var used = new HashSet<string>(genome.Blocks.SelectMany(genome.Subtree).Select(n => n.Id));
+            var fed = new HashSet<SlotReference>(document.Edges.Select(e => e.Input));
+            var slot = document.Nodes.Where(n => used.Contains(n.Id)).SelectMany(n => n.Slots)
+                .First(s => s.Direction == SlotDirection.Input && !fed.Contains(s.Reference) && s.Value is JsonNumber);
+            slot.SetValue(JsonNumber.FromFloat(((JsonNumber)slot.Value!).ToSingle() + 0.25f));
+            string edited = GraphFingerprint.Of(document);
+            Assert.That(edited, Is.Not.EqualTo(original), $"{slot.Node}.{slot.DisplayName} edited in place");
+
+            var input = document.Properties.First(p => p.Value is JsonNumber);
+            input.SetValue(JsonNumber.FromFloat(((JsonNumber)input.Value!).ToSingle() + 1));
+            Assert.That(GraphFingerprint.Of(document), Is.Not.EqualTo(edited), "a property default changed in place");
+            Assert.That(GraphFingerprint.Of(Load()), Is.EqualTo(original), "the file read again");
+        }
+
         [Test]
         public void WhatTheShaderDoesNotReadDoesNotCount()
         {
