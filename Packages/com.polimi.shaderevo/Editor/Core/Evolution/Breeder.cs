@@ -6,6 +6,7 @@ using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Validation;
 
 namespace Polimi.ShaderEvo.Core.Evolution
 {
@@ -25,6 +26,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
         private readonly NodeCatalog catalog;
         private readonly SubtreeCrossover crossover;
+        private readonly GraphValidator validator;
         private readonly IReplacement replacement;
         private readonly PreviewJudge? judge;
         private Mutator? cachedMutator;
@@ -38,7 +40,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
         {
             this.judge = judge;
             this.catalog = catalog ?? throw new ArgumentNullException(nameof(catalog));
-            crossover = new SubtreeCrossover(catalog);
+            // Operators build valid graphs; each offspring is validated once, after all of them.
+            crossover = new SubtreeCrossover(catalog, validates: false);
+            validator = new GraphValidator(catalog);
             this.replacement = replacement ?? new RandomReplacement();
         }
 
@@ -101,12 +105,12 @@ namespace Polimi.ShaderEvo.Core.Evolution
                     if (mutator != null)
                     {
                         // The crossover child is this step's own working copy: mutated as it is, not copied again.
-                        var (mutated, lines) = mutator.MutateOwned(child, settings.MutationsPerOffspring, settings.Strength, random, locks);
+                        var (mutated, lines) = mutator.MutateOwned(child, settings.MutationsPerOffspring, settings.Strength, random, locks, validateEach: false);
                         document = mutated;
                         operations.AddRange(lines);
                     }
                     string what = $"offspring {offspring.Count + 1} of {own}";
-                    if (Discard(taken, document, what, discarded, out string print)) continue;
+                    if (Discard(taken, document, what, discarded, out string print) || Invalid(document, what, discarded)) continue;
                     if (Looks(document, print, population.Members.Concat(offspring), settings, what, discarded) is double nearest)
                     {
                         spare.Add(new Candidate(document, print, new[] { own.Id, other.Id }, operations, nearest));
@@ -265,6 +269,15 @@ namespace Polimi.ShaderEvo.Core.Evolution
             print = GraphFingerprint.Of(graph);
             if (!taken.TryGetValue(print, out var copied)) return false;
             discarded.Add($"{what}: a copy of {copied}");
+            return true;
+        }
+
+        /// <summary>Whether <paramref name="graph"/> has an error; if so, the first joins <paramref name="discarded"/>.</summary>
+        private bool Invalid(GraphDocument graph, string what, List<string> discarded)
+        {
+            var error = validator.Validate(graph).FirstOrDefault(p => p.Severity == DiagnosticSeverity.Error);
+            if (error == null) return false;
+            discarded.Add($"{what}: not a valid graph ({error})");
             return true;
         }
 

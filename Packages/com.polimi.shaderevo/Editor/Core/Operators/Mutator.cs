@@ -39,9 +39,11 @@ namespace Polimi.ShaderEvo.Core.Operators
 
         /// <summary>
         /// As <see cref="Mutate"/>, but on <paramref name="graph"/> itself, a working copy the caller gives
-        /// up (a crossover child): the result is it, edited, or a document rebuilt over its objects.
+        /// up (a crossover child): the result is it, edited, or a document rebuilt over its objects. Unless
+        /// <paramref name="validateEach"/>, results are not validated here: the caller validates the graph
+        /// once when it is done (mutations build valid graphs; validation is the safety net).
         /// </summary>
-        internal (GraphDocument Child, IReadOnlyList<string> Operations) MutateOwned(GraphDocument graph, int count, MutationStrength strength, Random random, BlockLocks? locks = null)
+        internal (GraphDocument Child, IReadOnlyList<string> Operations) MutateOwned(GraphDocument graph, int count, MutationStrength strength, Random random, BlockLocks? locks = null, bool validateEach = true)
         {
             var operations = new List<string>();
             var current = graph;
@@ -67,7 +69,7 @@ namespace Polimi.ShaderEvo.Core.Operators
                         }
                         attempt++;
                         checkpoint?.Dispose();
-                        if (!validator.IsValid(trial))
+                        if (validateEach && !validator.IsValid(trial))
                         {
                             current = Undo(current, checkpoint, random);
                             trial = null;

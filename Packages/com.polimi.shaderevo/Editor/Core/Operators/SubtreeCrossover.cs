@@ -17,20 +17,23 @@ namespace Polimi.ShaderEvo.Core.Operators
     /// blocks, where the types fit both ways. Copies get fresh ids and bring the properties and
     /// keywords they read (<see cref="SubtreeCopier"/>); each child keeps its own parent's target, and
     /// a block its target does not use is not exchanged. Nothing feeding a locked block changes.
-    /// Children must validate and differ from both parents; when nothing found does, the parents are
-    /// returned as they are with no operation.
+    /// Children must validate (unless the caller validates them itself) and differ from both parents;
+    /// when nothing found does, the parents are returned as they are with no operation.
     /// </summary>
     public sealed class SubtreeCrossover
     {
         private const int PointAttempts = 12;
         private readonly NodeCatalog catalog;
-        private readonly GraphValidator validator;
+        private readonly GraphValidator? validator;
 
-        /// <summary>A crossover validating offspring with <paramref name="catalog"/>.</summary>
-        public SubtreeCrossover(NodeCatalog catalog)
+        /// <summary>
+        /// A crossover validating offspring with <paramref name="catalog"/>; or, when not <paramref name="validates"/>,
+        /// leaving that to a caller that validates each offspring once after its other operators (a breeder).
+        /// </summary>
+        public SubtreeCrossover(NodeCatalog catalog, bool validates = true)
         {
             this.catalog = catalog ?? throw new ArgumentNullException(nameof(catalog));
-            validator = new GraphValidator(catalog);
+            validator = validates ? new GraphValidator(catalog) : null;
         }
 
         /// <summary>Two offspring of <paramref name="a"/> and <paramref name="b"/> (which are not changed), and what was exchanged.</summary>
@@ -88,7 +91,7 @@ namespace Polimi.ShaderEvo.Core.Operators
                 Exchange(first, b, name);
                 Exchange(second, a, name);
             }
-            if (!validator.IsValid(first) || !validator.IsValid(second)) return (first, second, Array.Empty<string>());
+            if (validator != null && (!validator.IsValid(first) || !validator.IsValid(second))) return (first, second, Array.Empty<string>());
             // Children that still copy a parent (a block that differed only in a property default the
             // child then reads from its own property) are no exchange at all.
             var parents = new[] { a.Fingerprint.Graph, b.Fingerprint.Graph };
@@ -204,7 +207,7 @@ namespace Polimi.ShaderEvo.Core.Operators
             var root = copies[donorSource.Node.Id].FindSlot(donorSource.SlotId)!;
             if (ConnectionRules.WhyNot(result, root, target) != null) return null;
             result.Connect(root, target);
-            return validator.IsValid(result) ? result : null;
+            return validator == null || validator.IsValid(result) ? result : null;
         }
 
         /// <summary>The height below every node of <paramref name="document"/>, where copied subtrees go.</summary>
