@@ -62,7 +62,7 @@ namespace Polimi.ShaderEvo.Bench
         {
             var population = new Population();
             foreach (var member in members)
-                population.Add(new Individual(member.Id, member.Document, member.Parents, member.Operations, member.Born) { Fingerprint = member.Fingerprint });
+                population.Add(new Individual(member.Id, member.Document, member.Parents, member.Operations, member.Born) { View = member.View });
             random = new Random(++round);
             return population;
         }

@@ -85,7 +85,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
             int budget = AttemptsPerOffspring * settings.OffspringPerStep;
             while (offspring.Count < settings.OffspringPerStep)
             {
-                var (first, second, exchanged) = crossover.Cross(parents[0].Document!, parents[1].Document!, random, locks);
+                var (first, second, exchanged) = crossover.Cross(parents[0].View, parents[1].View, random, locks);
                 foreach (var (child, own, other) in new[] { (first, parents[0], parents[1]), (second, parents[1], parents[0]) })
                 {
                     if (offspring.Count == settings.OffspringPerStep) break;
@@ -110,13 +110,14 @@ namespace Polimi.ShaderEvo.Core.Evolution
                         operations.AddRange(lines);
                     }
                     string what = $"offspring {offspring.Count + 1} of {own}";
-                    if (Discard(taken, document, what, discarded, out string print) || Invalid(document, what, discarded)) continue;
+                    if (Discard(taken, document, what, discarded, out var view) || Invalid(document, what, discarded)) continue;
+                    string print = view.Graph;
                     if (Looks(document, print, population.Members.Concat(offspring), settings, what, discarded) is double nearest)
                     {
-                        spare.Add(new Candidate(document, print, new[] { own.Id, other.Id }, operations, nearest));
+                        spare.Add(new Candidate(document, view, new[] { own.Id, other.Id }, operations, nearest));
                         continue;
                     }
-                    var individual = new Individual(population.TakeId(), document, new[] { own.Id, other.Id }, operations, step) { Fingerprint = print };
+                    var individual = new Individual(population.TakeId(), document, new[] { own.Id, other.Id }, operations, step) { View = view };
                     taken[print] = "sibling " + individual;
                     offspring.Add(individual);
                 }
@@ -152,9 +153,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
                 {
                     if (budget-- == 0) throw OnlyCopies(discarded, "random graphs", settings);
                     var graph = graphs.Create(settings.Lit, "Random.shadergraph", random, settings.Pipeline);
-                    if (Discard(taken, graph, $"random graph {population.Members.Count + 1}", discarded, out string randomPrint)) continue;
-                    var individual = new Individual(population.TakeId(), graph, Array.Empty<int>(), new[] { kind }, 0) { Fingerprint = randomPrint };
-                    taken[randomPrint] = "member " + individual;
+                    if (Discard(taken, graph, $"random graph {population.Members.Count + 1}", discarded, out var randomView)) continue;
+                    var individual = new Individual(population.TakeId(), graph, Array.Empty<int>(), new[] { kind }, 0) { View = randomView };
+                    taken[individual.Fingerprint] = "member " + individual;
                     population.Add(individual);
                 }
                 return (population, Outcome(population, discarded));
@@ -190,16 +191,16 @@ namespace Polimi.ShaderEvo.Core.Evolution
                 }
                 var (child, lines) = mutator.Mutate(parent.Document!, Math.Max(1, settings.MutationsPerOffspring), settings.Strength, random, locks);
                 string what = $"variant of {parent}";
-                if (Discard(taken, child, what, discarded, out string print)) continue;
+                if (Discard(taken, child, what, discarded, out var view)) continue;
                 var operations = new List<string> { what };
                 operations.AddRange(lines);
-                if (Looks(child, print, population.Members, settings, what, discarded) is double nearest)
+                if (Looks(child, view.Graph, population.Members, settings, what, discarded) is double nearest)
                 {
-                    spare.Add(new Candidate(child, print, new[] { parent.Id }, operations, nearest));
+                    spare.Add(new Candidate(child, view, new[] { parent.Id }, operations, nearest));
                     continue;
                 }
-                var individual = new Individual(population.TakeId(), child, new[] { parent.Id }, operations, 0) { Fingerprint = print };
-                taken[print] = "member " + individual;
+                var individual = new Individual(population.TakeId(), child, new[] { parent.Id }, operations, 0) { View = view };
+                taken[view.Graph] = "member " + individual;
                 population.Add(individual);
             }
             return (population, Outcome(population, discarded));
@@ -234,7 +235,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
                 if (taken.ContainsKey(candidate.Print)) continue;
                 string why = candidate.Score < 0 ? "its preview is wasted" : $"nearest preview at {candidate.Score.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)}";
                 var operations = candidate.Operations.Concat(new[] { $"kept for want of a better one: the most different of its step's attempts ({why})" }).ToList();
-                var individual = new Individual(population.TakeId(), candidate.Document, candidate.Parents, operations, step) { Fingerprint = candidate.Print };
+                var individual = new Individual(population.TakeId(), candidate.Document, candidate.Parents, operations, step) { View = candidate.View };
                 taken[candidate.Print] = (step == 0 ? "member " : "sibling ") + individual;
                 into.Add(individual);
             }
@@ -243,10 +244,10 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>An offspring the preview check turned down, kept in case nothing better comes.</summary>
         private sealed class Candidate
         {
-            public Candidate(GraphDocument document, string print, IReadOnlyList<int> parents, IReadOnlyList<string> operations, double score)
+            public Candidate(GraphDocument document, GraphFingerprint view, IReadOnlyList<int> parents, IReadOnlyList<string> operations, double score)
             {
                 Document = document;
-                Print = print;
+                View = view;
                 Parents = parents;
                 Operations = operations;
                 Score = score;
@@ -254,7 +255,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
             public GraphDocument Document { get; }
 
-            public string Print { get; }
+            public GraphFingerprint View { get; }
+
+            public string Print => View.Graph;
 
             public IReadOnlyList<int> Parents { get; }
 
@@ -264,10 +267,10 @@ namespace Polimi.ShaderEvo.Core.Evolution
         }
 
         /// <summary>Whether <paramref name="graph"/> copies a graph in <paramref name="taken"/>; if so, the reason joins <paramref name="discarded"/>.</summary>
-        private static bool Discard(Dictionary<string, string> taken, GraphDocument graph, string what, List<string> discarded, out string print)
+        private static bool Discard(Dictionary<string, string> taken, GraphDocument graph, string what, List<string> discarded, out GraphFingerprint view)
         {
-            print = GraphFingerprint.Of(graph);
-            if (!taken.TryGetValue(print, out var copied)) return false;
+            view = new GraphFingerprint(graph);
+            if (!taken.TryGetValue(view.Graph, out var copied)) return false;
             discarded.Add($"{what}: a copy of {copied}");
             return true;
         }

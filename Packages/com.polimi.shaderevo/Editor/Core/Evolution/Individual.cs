@@ -15,7 +15,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
     {
         private readonly List<string> savedTo = new List<string>();
         private GraphDocument? document;
-        private string? fingerprint;
+        private GraphFingerprint? view;
 
         /// <summary>Creates an individual (its votes start at zero).</summary>
         public Individual(int id, GraphDocument? document, IReadOnlyList<int> parents, IReadOnlyList<string> operations, int born)
@@ -38,16 +38,22 @@ namespace Polimi.ShaderEvo.Core.Evolution
             internal set
             {
                 document = value;
-                fingerprint = null;
+                view = null;
             }
         }
 
         /// <summary>What the graph computes (<see cref="GraphFingerprint"/>), computed once; offspring must differ from every member's.</summary>
         /// <exception cref="InvalidOperationException">The individual is no longer in the population (its graph is not loaded).</exception>
-        public string Fingerprint
+        public string Fingerprint => View.Graph;
+
+        /// <summary>
+        /// The fingerprints of the graph and of its parts, computed once: breeding makes them for each
+        /// offspring, and crossover reads a parent's subtrees from them (the graph is never edited).
+        /// </summary>
+        internal GraphFingerprint View
         {
-            get => fingerprint ??= GraphFingerprint.Of(Document ?? throw new InvalidOperationException($"{this} is no longer in the population"));
-            internal set => fingerprint = value;
+            get => view ??= new GraphFingerprint(Document ?? throw new InvalidOperationException($"{this} is no longer in the population"));
+            set => view = value;
         }
 
         /// <summary>The ids of the parents (none for seeds and random individuals, one for a seed's variant, two for offspring).</summary>

@@ -70,6 +70,9 @@ namespace Polimi.ShaderEvo.Core.Genome
             foreach (var edge in document.Edges) into[edge.Input] = edge;
         }
 
+        /// <summary>The graph fingerprinted.</summary>
+        internal GraphDocument Document => document;
+
         /// <summary>The fingerprint of the whole graph: its blocks, what feeds them, and its targets.</summary>
         public string Graph => graph ??= ComputeGraph();
 

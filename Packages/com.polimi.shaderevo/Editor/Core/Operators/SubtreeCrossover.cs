@@ -37,7 +37,11 @@ namespace Polimi.ShaderEvo.Core.Operators
         }
 
         /// <summary>Two offspring of <paramref name="a"/> and <paramref name="b"/> (which are not changed), and what was exchanged.</summary>
-        public (GraphDocument First, GraphDocument Second, IReadOnlyList<string> Operations) Cross(GraphDocument a, GraphDocument b, Random random, BlockLocks? locks = null)
+        public (GraphDocument First, GraphDocument Second, IReadOnlyList<string> Operations) Cross(GraphDocument a, GraphDocument b, Random random, BlockLocks? locks = null) =>
+            Cross(new GraphFingerprint(a), new GraphFingerprint(b), random, locks);
+
+        /// <summary>As <see cref="Cross(GraphDocument, GraphDocument, Random, BlockLocks)"/>, with the parents' fingerprints known already (as a population keeps them).</summary>
+        internal (GraphDocument First, GraphDocument Second, IReadOnlyList<string> Operations) Cross(GraphFingerprint a, GraphFingerprint b, Random random, BlockLocks? locks = null)
         {
             locks ??= BlockLocks.None;
             var parentA = new Parent(a);
@@ -47,17 +51,17 @@ namespace Polimi.ShaderEvo.Core.Operators
                 return whole;
             var inner = InsideTrees(parentA, parentB, locks, random);
             if (inner != null) return inner.Value;
-            return (GraphEdits.Copy(a, random), GraphEdits.Copy(b, random), Array.Empty<string>());
+            return (GraphEdits.Copy(a.Document, random), GraphEdits.Copy(b.Document, random), Array.Empty<string>());
         }
 
         /// <summary>A parent with its genome and fingerprints, computed once.</summary>
         private sealed class Parent
         {
-            public Parent(GraphDocument document)
+            public Parent(GraphFingerprint fingerprint)
             {
-                Document = document;
-                Genome = new GenomeView(document);
-                Fingerprint = new GraphFingerprint(document);
+                Document = fingerprint.Document;
+                Genome = new GenomeView(Document);
+                Fingerprint = fingerprint;
             }
 
             public GraphDocument Document { get; }
