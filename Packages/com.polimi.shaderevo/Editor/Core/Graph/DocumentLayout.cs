@@ -30,8 +30,8 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>Removes an edge's JSON.</summary>
         public abstract void RemoveEdge(GraphEdge edge);
 
-        /// <summary>Removes a node's JSON (its slots and every reference to it; edges are already gone).</summary>
-        public abstract void RemoveNode(GraphNode node);
+        /// <summary>Removes the nodes' JSON (their slots and every reference to them; edges are already gone).</summary>
+        public abstract void RemoveNodes(IReadOnlyCollection<GraphNode> nodes);
 
         /// <summary>Puts the edges (JSON and model list) in the order Unity saves them in.</summary>
         public abstract void SortEdges(List<GraphEdge> edges);

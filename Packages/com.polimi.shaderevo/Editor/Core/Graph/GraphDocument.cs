@@ -23,6 +23,8 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         internal readonly List<GraphNode> nodes = new List<GraphNode>();
         internal readonly List<GraphEdge> edges = new List<GraphEdge>();
+        private Dictionary<SlotReference, GraphEdge>? edgeInto;
+        private bool inputFedTwice;
         internal readonly List<ShaderInput> properties = new List<ShaderInput>();
         internal readonly List<ShaderInput> keywords = new List<ShaderInput>();
         internal readonly List<ShaderInput> dropdowns = new List<ShaderInput>();
@@ -177,7 +179,35 @@ namespace Polimi.ShaderEvo.Core.Graph
         public ShaderInput? FindInput(string id) => FindObject(id) as ShaderInput;
 
         /// <summary>The edge feeding input slot <paramref name="input"/>, or null.</summary>
-        public GraphEdge? EdgeInto(SlotReference input) => edges.Find(e => e.Input.Equals(input));
+        public GraphEdge? EdgeInto(SlotReference input)
+        {
+            var index = InputIndex();
+            if (index == null) return edges.Find(e => e.Input.Equals(input));
+            return index.TryGetValue(input, out var edge) ? edge : null;
+        }
+
+        /// <summary>
+        /// The edges by the input they end at, built on first use and kept up to date by <see cref="Connect"/>
+        /// and <see cref="Disconnect(GraphEdge)"/>; null for a file that feeds an input twice (broken, and
+        /// searched edge by edge, the first found as before).
+        /// </summary>
+        private Dictionary<SlotReference, GraphEdge>? InputIndex()
+        {
+            if (edgeInto != null || inputFedTwice) return edgeInto;
+            var index = new Dictionary<SlotReference, GraphEdge>(edges.Count);
+            foreach (var edge in edges)
+                if (!index.ContainsKey(edge.Input)) index[edge.Input] = edge;
+                else inputFedTwice = true;
+            return edgeInto = inputFedTwice ? null : index;
+        }
+
+        /// <summary>Adds an edge read from the file (layouts only).</summary>
+        internal void AddReadEdge(GraphEdge edge)
+        {
+            edges.Add(edge);
+            edgeInto = null;
+            inputFedTwice = false;
+        }
 
         /// <summary>Edges leaving output slot <paramref name="output"/>.</summary>
         public IReadOnlyList<GraphEdge> EdgesFrom(SlotReference output) => edges.FindAll(e => e.Output.Equals(output));
@@ -337,18 +367,32 @@ namespace Polimi.ShaderEvo.Core.Graph
         }
 
         /// <summary>Removes a node, its slots, every edge touching it, and its place in a context's stack.</summary>
-        public void RemoveNode(GraphNode node)
+        public void RemoveNode(GraphNode node) => RemoveNodes(new[] { node });
+
+        /// <summary>Removes nodes as <see cref="RemoveNode"/> does, all at once (a subtree costs what it holds, not that times the graph).</summary>
+        public void RemoveNodes(IReadOnlyCollection<GraphNode> removed)
         {
-            RequireOwn(node);
-            foreach (var edge in edges.FindAll(e => e.Input.NodeId == node.Id || e.Output.NodeId == node.Id)) Disconnect(edge);
-            layout.RemoveNode(node);
-            VertexContext?.RemoveBlock(node);
-            FragmentContext?.RemoveBlock(node);
-            if (ReferenceEquals(MasterNode, node)) MasterNode = null;
-            if (ReferenceEquals(OutputNode, node)) OutputNode = null;
-            nodes.Remove(node);
-            objects.Remove(node.Id);
-            foreach (var slot in node.Slots) objects.Remove(slot.Id);
+            if (removed == null) throw new ArgumentNullException(nameof(removed));
+            if (removed.Count == 0) return;
+            var ids = new HashSet<string>(StringComparer.Ordinal);
+            foreach (var node in removed)
+            {
+                RequireOwn(node);
+                ids.Add(node.Id);
+            }
+            foreach (var edge in edges.FindAll(e => ids.Contains(e.Input.NodeId) || ids.Contains(e.Output.NodeId))) Disconnect(edge);
+            layout.RemoveNodes(removed);
+            foreach (var node in removed)
+            {
+                VertexContext?.RemoveBlock(node);
+                FragmentContext?.RemoveBlock(node);
+                if (ReferenceEquals(MasterNode, node)) MasterNode = null;
+                if (ReferenceEquals(OutputNode, node)) OutputNode = null;
+                objects.Remove(node.Id);
+                foreach (var slot in node.Slots) objects.Remove(slot.Id);
+            }
+            var gone = new HashSet<GraphNode>(removed);
+            nodes.RemoveAll(gone.Contains);
         }
 
         /// <summary>
@@ -371,6 +415,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             }
             var edge = layout.AddEdge(output.Reference, input.Reference);
             edges.Add(edge);
+            if (edgeInto != null) edgeInto[edge.Input] = edge;
             layout.SortEdges(edges);
             return edge;
         }
@@ -388,6 +433,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         public void Disconnect(GraphEdge edge)
         {
             if (!edges.Remove(edge)) throw new InvalidOperationException($"The edge {edge} is not in this document.");
+            if (edgeInto != null && edgeInto.TryGetValue(edge.Input, out var indexed) && ReferenceEquals(indexed, edge)) edgeInto.Remove(edge.Input);
             layout.RemoveEdge(edge);
         }
 

@@ -89,7 +89,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             foreach (var element in Elements("m_SerializableEdges"))
             {
                 var (_, json) = Unpack(element, "edge", index++, null);
-                document.edges.Add(new GraphEdge(ReadEnd(json, "m_OutputSlot"), ReadEnd(json, "m_InputSlot"), json, element));
+                document.AddReadEdge(new GraphEdge(ReadEnd(json, "m_OutputSlot"), ReadEnd(json, "m_InputSlot"), json, element));
             }
 
             var master = JsonRead.String(root, "m_ActiveOutputNodeGuidSerialized", null);
@@ -178,10 +178,13 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         public override void RemoveEdge(GraphEdge edge) => RemoveItem(List("m_SerializableEdges"), edge.Element!);
 
-        public override void RemoveNode(GraphNode node)
+        public override void RemoveNodes(IReadOnlyCollection<GraphNode> nodes)
         {
-            RemoveItem(List("m_SerializableNodes"), node.Element!);
-            if ((root["m_ActiveOutputNodeGuidSerialized"] as JsonString)?.Value == node.Id) root.Set("m_ActiveOutputNodeGuidSerialized", new JsonString(""));
+            foreach (var node in nodes)
+            {
+                RemoveItem(List("m_SerializableNodes"), node.Element!);
+                if ((root["m_ActiveOutputNodeGuidSerialized"] as JsonString)?.Value == node.Id) root.Set("m_ActiveOutputNodeGuidSerialized", new JsonString(""));
+            }
         }
 
         // Legacy Shader Graph kept edges in the order they were made.

@@ -164,7 +164,7 @@ namespace Polimi.ShaderEvo.Core.Graph
                 Claim(new GraphObject(document, json.Json, json.Id, json.Type));
 
             foreach (var item in JsonRead.Array(root, "m_Edges", rootId)?.Items ?? Array.Empty<JsonNode>())
-                document.edges.Add(ReadEdge(item, rootId));
+                document.AddReadEdge(ReadEdge(item, rootId));
             document.VertexContext = ReadContext(root, "m_VertexContext", ShaderStage.Vertex, rootId);
             document.FragmentContext = ReadContext(root, "m_FragmentContext", ShaderStage.Fragment, rootId);
             var outputId = JsonRead.MemberReferenceId(root, "m_OutputNode", rootId);
@@ -480,15 +480,19 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         public override void RemoveEdge(GraphEdge edge) => RemoveItem(RootList("m_Edges"), edge.Json);
 
-        public override void RemoveNode(GraphNode node)
+        public override void RemoveNodes(IReadOnlyCollection<GraphNode> nodes)
         {
-            RemoveReference(RootList("m_Nodes"), node.Id);
+            // One pass over the lists and chunks for all the nodes: removing a subtree node by node was quadratic.
+            var ids = new HashSet<string>(StringComparer.Ordinal);
+            foreach (var node in nodes) ids.Add(node.Id);
+            RemoveReferences(RootList("m_Nodes"), ids);
             foreach (var context in new[] { Document.VertexContext, Document.FragmentContext })
-                if (context?.Json["m_Blocks"] is JsonArray blocks) RemoveReference(blocks, node.Id);
+                if (context?.Json["m_Blocks"] is JsonArray blocks) RemoveReferences(blocks, ids);
             var root = chunks[0].Json;
-            if (JsonRead.MemberReferenceId(root, "m_OutputNode", null) == node.Id) root.Set("m_OutputNode", MultiJsonObjects.Reference(""));
-            var gone = new HashSet<string>(StringComparer.Ordinal) { node.Id };
-            foreach (var slot in node.Slots) gone.Add(slot.Id);
+            if (JsonRead.MemberReferenceId(root, "m_OutputNode", null) is string output && ids.Contains(output)) root.Set("m_OutputNode", MultiJsonObjects.Reference(""));
+            var gone = new HashSet<string>(ids, StringComparer.Ordinal);
+            foreach (var node in nodes)
+                foreach (var slot in node.Slots) gone.Add(slot.Id);
             chunks.RemoveAll(c => gone.Contains(c.Id));
             reordered = true;
         }
@@ -551,10 +555,10 @@ namespace Polimi.ShaderEvo.Core.Graph
             .Set("m_Node", MultiJsonObjects.Reference(end.NodeId))
             .Set("m_SlotId", JsonNumber.FromInteger(end.SlotId));
 
-        private static void RemoveReference(JsonArray list, string id)
+        private static void RemoveReferences(JsonArray list, HashSet<string> ids)
         {
             for (int i = list.Count - 1; i >= 0; i--)
-                if (list[i] is JsonObject reference && (reference["m_Id"] as JsonString)?.Value == id) list.RemoveAt(i);
+                if (list[i] is JsonObject reference && reference["m_Id"] is JsonString id && ids.Contains(id.Value)) list.RemoveAt(i);
         }
 
         private sealed class Chunk

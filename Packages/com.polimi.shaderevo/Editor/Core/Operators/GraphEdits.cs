@@ -27,7 +27,7 @@ namespace Polimi.ShaderEvo.Core.Operators
                 var orphans = document.Nodes.Where(n => candidates.Contains(n.Id) && n.Kind != NodeKind.Block && !feeding.Contains(n.Id)
                     && n.Slots.Any(s => s.Direction == SlotDirection.Output)).ToList();
                 if (orphans.Count == 0) return removed;
-                foreach (var orphan in orphans) document.RemoveNode(orphan);
+                document.RemoveNodes(orphans);
                 removed += orphans.Count;
             }
         }
