@@ -177,6 +177,48 @@ namespace Polimi.ShaderEvo.Core.Tests.Graph
             Assert.That(reread.UnownedObjects, Is.Empty);
         }
 
+        /// <summary>Removing a connected chain at once leaves what removing its nodes one by one leaves, byte for byte.</summary>
+        [Test]
+        public void RemovingNodesTogetherEqualsOneByOne()
+        {
+            var together = Load(Hologram);
+            var chain = together.Nodes.Where(n => n.Kind == NodeKind.Regular && together.Edges.Any(e => e.Output.NodeId == n.Id)).Take(6).ToList();
+            Assert.That(chain.Count, Is.EqualTo(6));
+            together.RemoveNodes(chain);
+            var apart = Load(Hologram);
+            foreach (var node in chain) apart.RemoveNode(apart.FindNode(node.Id)!);
+            Assert.That(together.ToText(), Is.EqualTo(apart.ToText()));
+            var reread = Reread(together);
+            Assert.That(chain.All(n => reread.FindNode(n.Id) == null), Is.True);
+            Assert.That(reread.Diagnostics, Is.Empty, "no dangling reference is left behind");
+        }
+
+        /// <summary>The edge into each input, found through the document's index, agrees with its edges after every kind of edit.</summary>
+        [Test]
+        public void EdgeIntoFollowsEdits()
+        {
+            var document = Load(Hologram);
+            void Agrees(string after)
+            {
+                foreach (var slot in document.Nodes.SelectMany(n => n.Slots).Where(s => s.Direction == SlotDirection.Input))
+                    Assert.That(document.EdgeInto(slot.Reference), Is.SameAs(document.Edges.FirstOrDefault(e => e.Input.Equals(slot.Reference))), $"{slot} after {after}");
+            }
+            Agrees("reading");
+            var fed = document.Edges.First(e => document.FindNode(e.Input.NodeId)!.Kind == NodeKind.Regular);
+            document.Disconnect(fed);
+            Assert.That(document.EdgeInto(fed.Input), Is.Null);
+            Agrees("a disconnect");
+            document.Connect(document.FindSlot(fed.Output)!, document.FindSlot(fed.Input)!);
+            Agrees("a connect");
+            var replacing = document.Edges.First(e => !e.Output.Equals(fed.Output) && e.Output.NodeId != fed.Input.NodeId);
+            var input = document.FindSlot(fed.Input)!;
+            if (!document.Reaches(input.Node.Id, replacing.Output.NodeId)) document.Connect(document.FindSlot(replacing.Output)!, input);
+            Agrees("a connect replacing an edge");
+            document.RemoveNode(document.FindNode(fed.Output.NodeId)!);
+            Agrees("removing a node");
+            Assert.That(Reread(document).Edges.Count, Is.EqualTo(document.Edges.Count));
+        }
+
         [Test]
         public void AddingAPropertyListsItInTheDefaultCategory()
         {
