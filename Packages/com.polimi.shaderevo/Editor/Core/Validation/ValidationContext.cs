@@ -39,12 +39,15 @@ namespace Polimi.ShaderEvo.Core.Validation
         /// <paramref name="start"/> and every slot upstream of it: for an input, the outputs feeding it;
         /// for an output, its node's inputs; and so on, each node's inputs once.
         /// </summary>
-        public IEnumerable<GraphSlot> SlotsUpstreamOf(GraphSlot start)
+        public IEnumerable<GraphSlot> SlotsUpstreamOf(GraphSlot start) => SlotsUpstreamOf(new[] { start });
+
+        /// <summary>The slots upstream of any of <paramref name="starts"/>, as <see cref="SlotsUpstreamOf(GraphSlot)"/> finds them, each once.</summary>
+        public IEnumerable<GraphSlot> SlotsUpstreamOf(IEnumerable<GraphSlot> starts)
         {
             var seen = new HashSet<string>(System.StringComparer.Ordinal);
             var seenInputs = new HashSet<GraphSlot>();
             var pending = new Stack<GraphSlot>();
-            pending.Push(start);
+            foreach (var start in starts) pending.Push(start);
             while (pending.Count > 0)
             {
                 var slot = pending.Pop();
