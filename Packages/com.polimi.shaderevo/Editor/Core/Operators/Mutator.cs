@@ -55,18 +55,23 @@ namespace Polimi.ShaderEvo.Core.Operators
                 var open = new List<IMutation>(mutations);
                 GraphDocument? trial = null;
                 DocumentCheckpoint? checkpoint = null;
+                MutationContext? context = null;
                 try
                 {
                     for (int attempt = 0; attempt < AttemptsPerMutation && open.Count > 0;)
                     {
                         if (trial == null) (trial, checkpoint) = Trial(current, random);
                         var mutation = open[random.Next(open.Count)];
-                        string? record = mutation.Apply(new MutationContext(trial, catalog, strength, random, locks));
+                        // The graph's genome is found once for the draws that change nothing.
+                        if (context == null || context.Document != trial || checkpoint == null || checkpoint.Edited)
+                            context = new MutationContext(trial, catalog, strength, random, locks);
+                        string? record = mutation.Apply(context);
                         if (record == null)
                         {
                             open.Remove(mutation);
                             continue;
                         }
+                        context = null;
                         attempt++;
                         checkpoint?.Dispose();
                         if (validateEach && !validator.IsValid(trial))
