@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
+using System.Linq;
 using BenchmarkDotNet.Attributes;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Evolution;
@@ -71,12 +72,15 @@ namespace Polimi.ShaderEvo.Bench
         [Benchmark(Baseline = true)]
         public int ReadTwoParents() => GraphDocument.FromBytes(bytes, Seed).Nodes.Count + GraphDocument.FromBytes(bytes, Seed).Nodes.Count;
 
-        /// <summary>Writing two graphs of the seed's size as the session does: atomically, flushed to disk.</summary>
+        /// <summary>Writing two graphs of the seed's size as the session does: atomically, flushed to disk together.</summary>
         [Benchmark]
         public int WriteTwoOffspring()
         {
-            members[1].Document!.Save(Path.Combine(folder, "first.shadergraph"));
-            members[2].Document!.Save(Path.Combine(folder, "second.shadergraph"));
+            AtomicFile.WriteAllBytes(new[]
+            {
+                (Path.Combine(folder, "first.shadergraph"), members[1].Document!.ToBytes()),
+                (Path.Combine(folder, "second.shadergraph"), members[2].Document!.ToBytes()),
+            });
             return 2;
         }
 
@@ -94,7 +98,7 @@ namespace Polimi.ShaderEvo.Bench
         {
             var population = Fresh();
             var outcome = breeder.Step(population, settings, null, random);
-            foreach (var id in outcome.Added) population.Member(id)!.Document!.Save(Path.Combine(folder, $"individual-{id}.shadergraph"));
+            AtomicFile.WriteAllBytes(outcome.Added.Select(id => (Path.Combine(folder, $"individual-{id}.shadergraph"), population.Member(id)!.Document!.ToBytes())).ToList());
             return outcome.Added.Count;
         }
     }

@@ -96,7 +96,7 @@ namespace Polimi.ShaderEvo.Core.Session
             try
             {
                 var store = new SessionStore(building);
-                foreach (var member in population.Members) store.WriteIndividual(member);
+                store.WriteIndividuals(population.Members);
                 store.WriteState(newState);
                 if (Directory.Exists(full)) Directory.Delete(full);
                 Directory.Move(building, full);
@@ -201,7 +201,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 state.Settings = kept;
                 state.Undo.Add(snapshot);
                 state.Steps.Add(outcome);
-                foreach (var id in outcome.Added) Store.WriteIndividual(population.Member(id)!);
+                Store.WriteIndividuals(outcome.Added.Select(id => population.Member(id)!));
                 Store.WriteState(state);
             }
             catch

@@ -66,12 +66,17 @@ namespace Polimi.ShaderEvo.Core.Session
             AtomicFile.WriteAllBytes(PopulationFile, new UTF8Encoding(false).GetBytes(SessionFile.Write(state)));
         }
 
-        /// <summary>Writes a member's graph (before the commit that makes it a member).</summary>
-        public void WriteIndividual(Individual individual)
+        /// <summary>Writes members' graphs (before the commit that makes them members), flushed to disk together.</summary>
+        public void WriteIndividuals(IEnumerable<Individual> individuals)
         {
             Directory.CreateDirectory(LivingFolder);
-            Change("write " + FileName(individual.Id));
-            AtomicFile.WriteAllBytes(LivingPath(individual.Id), individual.Document!.ToBytes());
+            var files = new List<(string, byte[])>();
+            foreach (var individual in individuals)
+            {
+                Change("write " + FileName(individual.Id));
+                files.Add((LivingPath(individual.Id), individual.Document!.ToBytes()));
+            }
+            AtomicFile.WriteAllBytes(files);
         }
 
         /// <summary>Moves a removed individual's file (and Unity's .meta beside it) into the history folder.</summary>
