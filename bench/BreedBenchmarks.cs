@@ -25,6 +25,7 @@ namespace Polimi.ShaderEvo.Bench
         private Random random = new Random(1);
         private string folder = "";
         private int round;
+        private int written;
 
         /// <summary>Corpus seed, relative to <c>shared/corpus/files</c>.</summary>
         [Params(
@@ -72,14 +73,14 @@ namespace Polimi.ShaderEvo.Bench
         [Benchmark(Baseline = true)]
         public int ReadTwoParents() => GraphDocument.FromBytes(bytes, Seed).Nodes.Count + GraphDocument.FromBytes(bytes, Seed).Nodes.Count;
 
-        /// <summary>Writing two graphs of the seed's size as the session does: atomically, flushed to disk together.</summary>
+        /// <summary>Writing two graphs of the seed's size as the session does: atomically, under new names, flushed to disk together.</summary>
         [Benchmark]
         public int WriteTwoOffspring()
         {
             AtomicFile.WriteAllBytes(new[]
             {
-                (Path.Combine(folder, "first.shadergraph"), members[1].Document!.ToBytes()),
-                (Path.Combine(folder, "second.shadergraph"), members[2].Document!.ToBytes()),
+                (Path.Combine(folder, $"individual-{++written}.shadergraph"), members[1].Document!.ToBytes()),
+                (Path.Combine(folder, $"individual-{++written}.shadergraph"), members[2].Document!.ToBytes()),
             });
             return 2;
         }
@@ -98,7 +99,8 @@ namespace Polimi.ShaderEvo.Bench
         {
             var population = Fresh();
             var outcome = breeder.Step(population, settings, null, random);
-            AtomicFile.WriteAllBytes(outcome.Added.Select(id => (Path.Combine(folder, $"individual-{id}.shadergraph"), population.Member(id)!.Document!.ToBytes())).ToList());
+            // New names, as a session's offspring have (ids are never reused): a rename over an older file costs more.
+            AtomicFile.WriteAllBytes(outcome.Added.Select(id => (Path.Combine(folder, $"individual-{++written}.shadergraph"), population.Member(id)!.Document!.ToBytes())).ToList());
             return outcome.Added.Count;
         }
     }
