@@ -1,0 +1,140 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Preview;
+
+namespace Polimi.ShaderEvo.Core.Simulation
+{
+    /// <summary>
+    /// A deterministic user who has a target in mind. On every screen it ranks the tiles by the
+    /// perceptual distance of their previews to the target's (<see cref="ImageMetrics.Distance"/>,
+    /// ties by id), then, in this order:
+    /// <list type="number">
+    /// <item>if the closest is within <see cref="UserRule.Threshold"/>, saves it and stops: reached;</item>
+    /// <item>if the closest is within <see cref="UserRule.SaveDistance"/> and closer than anything saved, saves it;</item>
+    /// <item>every <see cref="UserRule.PickEvery"/>-th screen, picks the two closest as parents (two actions);</item>
+    /// <item>otherwise gives a thumbs up to the <see cref="UserRule.Votes"/> closest and, when the session
+    /// has one, a thumbs down to as many of the farthest, never voting twice on the same tile;</item>
+    /// </list>
+    /// and goes on to the next step. It stops unreached when an action would exceed the budget, at the
+    /// step limit, or when the session cannot breed. Previews are rendered once per graph (by fingerprint).
+    /// </summary>
+    public sealed class SimulatedUser
+    {
+        private readonly PreviewJudge judge;
+        private readonly PreviewImage target;
+        private readonly UserRule rule;
+        private readonly Dictionary<string, double> distances = new Dictionary<string, double>(StringComparer.Ordinal);
+
+        /// <summary>A user aiming at <paramref name="target"/>, seeing previews rendered by <paramref name="judge"/>.</summary>
+        /// <exception cref="ArgumentException">The rule has problems.</exception>
+        public SimulatedUser(GraphDocument target, PreviewJudge judge, UserRule rule)
+        {
+            var problems = rule.Problems();
+            if (problems.Count > 0) throw new ArgumentException("bad simulated user: " + string.Join("; ", problems), nameof(rule));
+            this.judge = judge;
+            this.rule = rule;
+            this.target = judge.Preview(target, Genome.GraphFingerprint.Of(target));
+        }
+
+        /// <summary>The distance of <paramref name="individual"/>'s preview to the target's.</summary>
+        public double DistanceOf(Individual individual)
+        {
+            string print = individual.Fingerprint;
+            if (!distances.TryGetValue(print, out double distance))
+                distances[print] = distance = ImageMetrics.Distance(judge.Preview(individual.Document!, print), target);
+            return distance;
+        }
+
+        /// <summary>Runs <paramref name="session"/> until the target is reached or the user gives up.</summary>
+        public SimulationResult Run(ISimulatedSession session)
+        {
+            var screens = new List<SimulationStep>();
+            var voted = new HashSet<(int, Vote)>();
+            var seen = new HashSet<int>();
+            int actions = 0;
+            double best = double.PositiveInfinity, saved = double.PositiveInfinity;
+            int bestId = 0;
+            GraphDocument? bestGraph = null;
+            for (int screen = 0; ; screen++)
+            {
+                var ranked = session.Members.Select(m => (Member: m, Distance: DistanceOf(m))).OrderBy(x => x.Distance).ThenBy(x => x.Member.Id).ToList();
+                var closest = ranked[0];
+                seen.UnionWith(ranked.Select(x => x.Member.Id));
+                if (closest.Distance < best)
+                {
+                    best = closest.Distance;
+                    bestId = closest.Member.Id;
+                    bestGraph = closest.Member.Document;
+                }
+                int before = actions;
+                string? stop = null;
+                bool reached = false;
+                bool Spend(int count)
+                {
+                    if (actions + count > rule.Budget)
+                    {
+                        stop = $"budget of {rule.Budget} actions spent";
+                        return false;
+                    }
+                    actions += count;
+                    return true;
+                }
+
+                if (closest.Distance <= rule.Threshold)
+                {
+                    if (Spend(1))
+                    {
+                        session.Save(closest.Member.Id);
+                        reached = true;
+                        stop = $"#{closest.Member.Id} at {Format(closest.Distance)}";
+                    }
+                }
+                else if (closest.Distance <= rule.SaveDistance && closest.Distance < saved)
+                {
+                    if (Spend(1))
+                    {
+                        session.Save(closest.Member.Id);
+                        saved = closest.Distance;
+                    }
+                }
+                List<int>? parents = null;
+                if (stop == null && screen % rule.PickEvery == rule.PickEvery - 1 && ranked.Count >= 2)
+                {
+                    if (Spend(2)) parents = new List<int> { ranked[0].Member.Id, ranked[1].Member.Id };
+                }
+                else if (stop == null)
+                {
+                    var ups = ranked.Take(rule.Votes).Select(x => x.Member.Id).ToList();
+                    var downs = session.TakesDownVotes ? ranked.AsEnumerable().Reverse().Take(rule.Votes).Select(x => x.Member.Id).Where(id => !ups.Contains(id)).ToList() : new List<int>();
+                    foreach (var (ids, vote) in new[] { (ups, Vote.Up), (downs, Vote.Down) })
+                        foreach (int id in ids)
+                        {
+                            if (stop != null || voted.Contains((id, vote))) continue;
+                            if (!Spend(1)) break;
+                            voted.Add((id, vote));
+                            if (vote == Vote.Up) session.Up(id);
+                            else session.Down(id);
+                        }
+                }
+                screens.Add(new SimulationStep(session.Step, actions - before, actions, best, closest.Distance));
+                if (stop == null && session.Step >= rule.MaxSteps) stop = $"step limit of {rule.MaxSteps} reached";
+                if (stop != null) return new SimulationResult(reached, stop, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count);
+                try
+                {
+                    session.Next(parents);
+                }
+                catch (EvolutionException e)
+                {
+                    return new SimulationResult(false, "the session could not breed: " + e.Message, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count);
+                }
+            }
+        }
+
+        private static string Format(double distance) => distance.ToString("0.####", CultureInfo.InvariantCulture);
+    }
+}

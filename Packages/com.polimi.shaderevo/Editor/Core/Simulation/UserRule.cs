@@ -1,0 +1,43 @@
+#nullable enable
+using System.Collections.Generic;
+
+namespace Polimi.ShaderEvo.Core.Simulation
+{
+    /// <summary>
+    /// How the simulated user behaves (<see cref="SimulatedUser"/>) and when it stops. Every thumb,
+    /// parent and save counts as one action; going on to the next step is free but counted as a step.
+    /// </summary>
+    public sealed class UserRule
+    {
+        /// <summary>Thumbs up on this many closest tiles, thumbs down on this many farthest.</summary>
+        public int Votes { get; set; } = 2;
+
+        /// <summary>Every this many steps the user picks the two closest tiles as parents itself (two actions) instead of voting.</summary>
+        public int PickEvery { get; set; } = 4;
+
+        /// <summary>Success: a tile this close to the target (<see cref="Preview.ImageMetrics.Distance"/>).</summary>
+        public double Threshold { get; set; } = 0.1;
+
+        /// <summary>A tile this close, and closer than any saved before, is saved.</summary>
+        public double SaveDistance { get; set; } = 0.15;
+
+        /// <summary>Actions the user is willing to spend.</summary>
+        public int Budget { get; set; } = 60;
+
+        /// <summary>Steps the user is willing to take (fatigue does not only come from clicks).</summary>
+        public int MaxSteps { get; set; } = 60;
+
+        /// <summary>What is wrong with the rule, one line each.</summary>
+        public IReadOnlyList<string> Problems()
+        {
+            var problems = new List<string>();
+            if (Votes < 1) problems.Add($"votes must be at least 1 (is {Votes})");
+            if (PickEvery < 1) problems.Add($"pick-every must be at least 1 (is {PickEvery})");
+            if (!(Threshold >= 0 && Threshold <= 1)) problems.Add($"the threshold must be between 0 and 1 (is {Threshold})");
+            if (!(SaveDistance >= Threshold && SaveDistance <= 1)) problems.Add($"the save distance must be between the threshold and 1 (is {SaveDistance})");
+            if (Budget < 1) problems.Add($"the budget must be at least 1 action (is {Budget})");
+            if (MaxSteps < 0) problems.Add($"the step limit must be at least 0 (is {MaxSteps})");
+            return problems;
+        }
+    }
+}
