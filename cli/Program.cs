@@ -25,6 +25,8 @@ namespace Polimi.ShaderEvo.Cli
             root.Subcommands.Add(RenderCommand.Create());
             root.Subcommands.Add(SheetCommand.Create());
             root.Subcommands.Add(DemoCommand.Create());
+            root.Subcommands.Add(SimulateCommand.Create());
+            root.Subcommands.Add(SimulateSuiteCommand.Create());
             return root.Parse(args).Invoke();
         }
     }

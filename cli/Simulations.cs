@@ -1,0 +1,62 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Simulation;
+
+namespace Polimi.ShaderEvo.Cli
+{
+    /// <summary>One simulated session as <c>simulate</c> and <c>simulate-suite</c> run it: files read, previews from the seeds' project.</summary>
+    internal static class Simulations
+    {
+        /// <summary>The graphs the baseline grafts from when none are given: the package's sample seeds (the original tool shipped its own reference graphs).</summary>
+        public static IReadOnlyList<string> SampleLibrary() =>
+            Directory.EnumerateFiles(Path.Combine(AppContext.BaseDirectory, "samples"), "*.shadergraph").OrderBy(f => f, StringComparer.Ordinal).ToList();
+
+        /// <summary>A mode as options spell it (steady or baseline).</summary>
+        public static SessionMode Mode(string name) => name == "baseline" ? SessionMode.Baseline : SessionMode.Steady;
+
+        /// <summary>Runs a simulated user aiming at <paramref name="targetPath"/> through a session of <paramref name="mode"/> from <paramref name="seedPaths"/>.</summary>
+        public static SimulationResult Run(string targetPath, IReadOnlyList<string> seedPaths, IReadOnlyList<string> libraryPaths, SessionMode mode,
+            MutationStrength? strength, int population, int rng, UserRule rule)
+        {
+            if (seedPaths.Count == 0) throw new EvolutionException("give at least one --seed graph");
+            var target = EvolveOptions.LoadSeed(targetPath);
+            var seeds = seedPaths.Select(p => (EvolveOptions.LoadSeed(p), Path.GetFileName(p))).ToList();
+            var library = seeds.Select(s => s.Item1).Concat(libraryPaths.Select(EvolveOptions.LoadSeed)).ToList();
+            var settings = new EvolutionSettings
+            {
+                PopulationSize = population,
+                Strength = strength ?? SimulatedSessions.DefaultStrength(mode),
+                RngSeed = rng,
+            };
+            var judge = new PreviewJudge(SessionOptions.Resources(seedPaths[0]));
+            var random = new SessionRandom(rng);
+            var session = SimulatedSessions.Start(mode, settings, seeds, library, judge, random);
+            return new SimulatedUser(target, judge, rule).Run(session);
+        }
+
+        /// <summary>Writes <paramref name="graph"/> into <paramref name="folder"/> under a free name starting with <paramref name="name"/>; returns the file.</summary>
+        public static string WriteNew(GraphDocument graph, string folder, string name)
+        {
+            Directory.CreateDirectory(folder);
+            byte[] bytes = graph.ToBytes();
+            for (int n = 0; ; n++)
+            {
+                string path = Path.Combine(folder, name + (n == 0 ? "" : " " + n) + ".shadergraph");
+                if (File.Exists(path)) continue;
+                try
+                {
+                    AtomicFile.CreateNew(path, bytes);
+                    return path;
+                }
+                catch (IOException) when (File.Exists(path))
+                {
+                }
+            }
+        }
+    }
+}
