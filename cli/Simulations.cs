@@ -21,7 +21,7 @@ namespace Polimi.ShaderEvo.Cli
 
         /// <summary>Runs a simulated user aiming at <paramref name="targetPath"/> through a session of <paramref name="mode"/> from <paramref name="seedPaths"/>.</summary>
         public static SimulationResult Run(string targetPath, IReadOnlyList<string> seedPaths, IReadOnlyList<string> libraryPaths, SessionMode mode,
-            MutationStrength? strength, int population, int rng, UserRule rule)
+            MutationStrength? strength, int population, int rng, UserRule rule, int offspring = 2)
         {
             if (seedPaths.Count == 0) throw new EvolutionException("give at least one --seed graph");
             var target = EvolveOptions.LoadSeed(targetPath);
@@ -30,6 +30,7 @@ namespace Polimi.ShaderEvo.Cli
             var settings = new EvolutionSettings
             {
                 PopulationSize = population,
+                OffspringPerStep = offspring,
                 Strength = strength ?? SimulatedSessions.DefaultStrength(mode),
                 RngSeed = rng,
             };

@@ -1,0 +1,119 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Genome;
+using Polimi.ShaderEvo.Core.Preview;
+using Polimi.ShaderEvo.Core.Session;
+
+namespace Polimi.ShaderEvo.Cli
+{
+    /// <summary>
+    /// The benchmark's target and seed pairs, drawn from the corpus by a fixed rule so anyone gets the
+    /// same list: per project (folder, in order), the URP shader graphs of at most <see cref="MaxNodes"/>
+    /// nodes that load as seeds and whose preview is no wasted tile (a texture or custom function the
+    /// renderer cannot run gets the same stand-in in every individual, so distances stay comparable); every ordered
+    /// pair of them whose previews are between <see cref="Nearest"/> and <see cref="Farthest"/> apart
+    /// (not already there, not hopelessly far); per project the pair nearest to <see cref="Aim"/>, then
+    /// the next, round-robin over projects until the count, no graph a target twice.
+    /// </summary>
+    internal static class SuitePairs
+    {
+        /// <summary>Bigger graphs make each step slower than a benchmark of hundreds of sessions can afford.</summary>
+        public const int MaxNodes = 100;
+
+        /// <summary>Pairs nearer than this are nearly done before the user starts.</summary>
+        public const double Nearest = 0.2;
+
+        /// <summary>Pairs farther than this have little in common to evolve from.</summary>
+        public const double Farthest = 0.7;
+
+        /// <summary>The distance the rule prefers.</summary>
+        public const double Aim = 0.45;
+
+        /// <summary>A pair: paths relative to the corpus files folder and the distance between their previews.</summary>
+        public sealed class Pair
+        {
+            public Pair(string project, string seed, string target, double distance)
+            {
+                Project = project;
+                Seed = seed;
+                Target = target;
+                Distance = distance;
+            }
+
+            public string Project { get; }
+
+            public string Seed { get; }
+
+            public string Target { get; }
+
+            public double Distance { get; }
+
+            public override string ToString() => $"{Seed} -> {Target} ({Distance.ToString("0.000", CultureInfo.InvariantCulture)})";
+        }
+
+        /// <summary>Up to <paramref name="count"/> pairs from the corpus under <paramref name="corpus"/> (the folder holding MANIFEST.tsv and files/).</summary>
+        public static List<Pair> Choose(string corpus, int count)
+        {
+            string manifest = Path.Combine(corpus, "MANIFEST.tsv");
+            if (!File.Exists(manifest)) throw new IOException($"{manifest}: not found; --corpus must name the corpus folder (with MANIFEST.tsv and files/)");
+            var rows = File.ReadAllLines(manifest).Skip(1).Select(l => l.Split('\t')).Where(c => c.Length > 9).ToList();
+            var byProject = new SortedDictionary<string, List<Pair>>(StringComparer.Ordinal);
+            var validator = new Core.Validation.GraphValidator(Core.Catalog.NodeCatalog.Default);
+            foreach (var project in rows.GroupBy(c => c[0].Split('/')[1]).OrderBy(g => g.Key, StringComparer.Ordinal))
+            {
+                var previews = new List<(string Path, PreviewImage Image)>();
+                foreach (var row in project.OrderBy(c => c[0], StringComparer.Ordinal))
+                {
+                    if (!row[0].EndsWith(".shadergraph", StringComparison.Ordinal) || !row[8].Contains("URP")) continue;
+                    if (!int.TryParse(row[7], NumberStyles.None, CultureInfo.InvariantCulture, out int nodes) || nodes > MaxNodes) continue;
+                    string path = Path.Combine(corpus, row[0]);
+                    if (Preview(path, validator) is PreviewImage image) previews.Add((row[0].Substring("files/".Length), image));
+                }
+                var pairs = new List<Pair>();
+                foreach (var seed in previews)
+                    foreach (var target in previews)
+                    {
+                        if (seed.Path == target.Path) continue;
+                        double distance = ImageMetrics.Distance(seed.Image, target.Image);
+                        if (distance >= Nearest && distance <= Farthest) pairs.Add(new Pair(project.Key, seed.Path, target.Path, distance));
+                    }
+                if (pairs.Count > 0)
+                    byProject[project.Key] = pairs.OrderBy(p => Math.Abs(p.Distance - Aim)).ThenBy(p => p.Seed, StringComparer.Ordinal).ThenBy(p => p.Target, StringComparer.Ordinal).ToList();
+            }
+            var chosen = new List<Pair>();
+            var targets = new HashSet<string>(StringComparer.Ordinal);
+            while (chosen.Count < count && byProject.Values.Any(l => l.Count > 0))
+                foreach (var list in byProject.Values)
+                {
+                    var next = list.FirstOrDefault(p => !targets.Contains(p.Target));
+                    list.RemoveAll(p => targets.Contains(p.Target) || p == next);
+                    if (next == null || chosen.Count == count) continue;
+                    chosen.Add(next);
+                    targets.Add(next.Target);
+                }
+            return chosen;
+        }
+
+        /// <summary>The tile-size preview of a graph the benchmark can use, or null when it cannot.</summary>
+        private static PreviewImage? Preview(string path, Core.Validation.GraphValidator validator)
+        {
+            try
+            {
+                var document = SeedLoader.Load(path, validator);
+                var resources = SessionOptions.Resources(path);
+                var renderer = new PreviewRenderer(document, resources);
+                var image = renderer.Render(new PreviewSettings { Size = PreviewJudge.TileSize });
+                if (ImageMetrics.Degenerate(image) != null) return null;
+                return image;
+            }
+            catch (Exception e) when (e is EvolutionException || e is Core.ShaderGraphFormatException || e is IOException || e is InvalidDataException)
+            {
+                return null;
+            }
+        }
+    }
+}
