@@ -36,6 +36,7 @@ namespace Polimi.ShaderEvo.Cli
         /// <summary>A pair: paths relative to the corpus files folder and the distance between their previews.</summary>
         public sealed class Pair
         {
+            /// <summary>A pair of <paramref name="project"/>: <paramref name="seed"/> evolves towards <paramref name="target"/>, <paramref name="distance"/> apart.</summary>
             public Pair(string project, string seed, string target, double distance)
             {
                 Project = project;
@@ -44,14 +45,19 @@ namespace Polimi.ShaderEvo.Cli
                 Distance = distance;
             }
 
+            /// <summary>The project's folder under files/.</summary>
             public string Project { get; }
 
+            /// <summary>The seed, relative to files/.</summary>
             public string Seed { get; }
 
+            /// <summary>The target, relative to files/.</summary>
             public string Target { get; }
 
+            /// <summary>The distance between the seed's preview and the target's (<see cref="ImageMetrics.Distance"/>).</summary>
             public double Distance { get; }
 
+            /// <inheritdoc />
             public override string ToString() => $"{Seed} -> {Target} ({Distance.ToString("0.000", CultureInfo.InvariantCulture)})";
         }
 
