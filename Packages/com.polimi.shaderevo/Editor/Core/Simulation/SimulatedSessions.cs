@@ -13,7 +13,7 @@ namespace Polimi.ShaderEvo.Core.Simulation
     {
         /// <summary>
         /// The strength a mode runs at unless told: ShaderEvo's default (Medium, which changes every block),
-        /// and High for the baseline, the only strength at which the original's mutations reach Base Color.
+        /// and High for the baseline, the only strength at which the original's grafts reach Base Color and its noise swap applies.
         /// </summary>
         public static MutationStrength DefaultStrength(SessionMode mode) => mode == SessionMode.Baseline ? MutationStrength.High : MutationStrength.Medium;
 
