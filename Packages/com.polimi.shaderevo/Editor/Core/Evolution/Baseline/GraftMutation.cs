@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Operators;
@@ -55,7 +56,13 @@ namespace Polimi.ShaderEvo.Core.Evolution.Baseline
                 var root = roots[context.Random.Next(roots.Count)];
                 var subtree = donorGenome.Upstream(root).Append(root).ToList();
                 if (!SubtreeCopier.CanCopy(subtree, donor, document)) continue;
-                var target = targets[context.Random.Next(targets.Count)];
+                // Only targets whose type takes one of the root's outputs: a copy that cannot connect is removed
+                // again, but the properties it brought would stay on the blackboard.
+                var donorContext = new ValidationContext(donor, NodeCatalog.Empty);
+                var gives = root.Slots.Where(s => s.Direction == SlotDirection.Output).Select(s => TypeResolution.OutputType(donorContext, s)).ToList();
+                var fitting = targets.Where(t => gives.Any(g => SlotTypes.Accepts(SlotTypes.ValueTypeOf(t.TypeName), g))).ToList();
+                if (fitting.Count == 0) continue;
+                var target = fitting[context.Random.Next(fitting.Count)];
                 var copies = SubtreeCopier.Copy(document, donor, subtree, target.Node.Position.X - 260 - root.Position.X, target.Node.Position.Y - root.Position.Y);
                 var copy = copies[root.Id];
                 var outputs = copy.Slots.Where(s => s.Direction == SlotDirection.Output && ConnectionRules.CanConnect(document, s, target)).ToList();
