@@ -178,8 +178,9 @@ namespace Polimi.ShaderEvo.Core.Operators
             var genome = parent.Genome;
             var inGenome = new HashSet<GraphNode>(genome.Blocks.SelectMany(genome.Subtree));
             var points = new List<(GraphSlot, GraphSlot)>();
-            // Only keyword nodes (and kinds a shader graph does not hold) can keep a subtree home: skip the walk without them.
-            bool plain = document.Nodes.All(n => n.Kind == NodeKind.Regular || n.Kind == NodeKind.SubGraph || n.Kind == NodeKind.Property || n.Kind == NodeKind.Block);
+            // Only keyword nodes whose keyword does not fit the other graph (and kinds a shader graph does not
+            // hold) keep a subtree home: found once, so a point's subtree is walked only when there are some.
+            var stay = new HashSet<GraphNode>(document.Nodes.Where(n => n.Kind != NodeKind.Block && !SubtreeCopier.CanCopy(new[] { n }, document, other)));
             foreach (var edge in document.Edges)
             {
                 if (!(document.FindSlot(edge.Output) is GraphSlot source) || !(document.FindSlot(edge.Input) is GraphSlot place)) continue;
@@ -188,7 +189,7 @@ namespace Polimi.ShaderEvo.Core.Operators
                     ? genome.Blocks.Any(x => x.Node == consumer && !locks.IsLocked(x) && BlockDescriptors.IsUsed(document, x.Name) != false)
                     : inGenome.Contains(consumer) && genome.BlocksFedBy(consumer).All(x => !locks.IsLocked(x));
                 if (!changeable || source.Node.Kind == NodeKind.Block) continue;
-                if (!plain && !SubtreeCopier.CanCopy(genome.Upstream(source.Node).Append(source.Node), document, other)) continue;
+                if (stay.Count > 0 && (stay.Contains(source.Node) || genome.Upstream(source.Node).Any(stay.Contains))) continue;
                 points.Add((source, place));
             }
             return points;
