@@ -20,16 +20,39 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// <summary>Removes the nodes of <paramref name="candidates"/> that feed no edge any more, repeatedly up the tree; returns how many.</summary>
         public static int RemoveOrphans(GraphDocument document, HashSet<string> candidates)
         {
-            int removed = 0;
-            while (true)
+            // All found first, sinks then what fed only them, and removed together: one pass over the
+            // edges and one removal, where a level at a time cost the graph once per level.
+            var feeds = new Dictionary<string, int>(StringComparer.Ordinal);
+            var into = new Dictionary<string, List<GraphEdge>>(StringComparer.Ordinal);
+            foreach (var edge in document.Edges)
             {
-                var feeding = new HashSet<string>(document.Edges.Select(e => e.Output.NodeId), StringComparer.Ordinal);
-                var orphans = document.Nodes.Where(n => candidates.Contains(n.Id) && n.Kind != NodeKind.Block && !feeding.Contains(n.Id)
-                    && n.Slots.Any(s => s.Direction == SlotDirection.Output)).ToList();
-                if (orphans.Count == 0) return removed;
-                document.RemoveNodes(orphans);
-                removed += orphans.Count;
+                feeds[edge.Output.NodeId] = (feeds.TryGetValue(edge.Output.NodeId, out int count) ? count : 0) + 1;
+                if (!into.TryGetValue(edge.Input.NodeId, out var list)) into[edge.Input.NodeId] = list = new List<GraphEdge>();
+                list.Add(edge);
             }
+            bool Removable(GraphNode node) => candidates.Contains(node.Id) && node.Kind != NodeKind.Block
+                && !feeds.ContainsKey(node.Id) && node.Slots.Any(s => s.Direction == SlotDirection.Output);
+            var orphans = new List<GraphNode>();
+            var gone = new HashSet<string>(StringComparer.Ordinal);
+            var pending = new Queue<GraphNode>(document.Nodes.Where(Removable));
+            while (pending.Count > 0)
+            {
+                var orphan = pending.Dequeue();
+                if (!gone.Add(orphan.Id)) continue;
+                orphans.Add(orphan);
+                if (!into.TryGetValue(orphan.Id, out var fed)) continue;
+                foreach (var edge in fed)
+                {
+                    string source = edge.Output.NodeId;
+                    if (--feeds[source] == 0)
+                    {
+                        feeds.Remove(source);
+                        if (!gone.Contains(source) && document.FindNode(source) is GraphNode node && Removable(node)) pending.Enqueue(node);
+                    }
+                }
+            }
+            document.RemoveNodes(orphans);
+            return orphans.Count;
         }
 
         /// <summary>
