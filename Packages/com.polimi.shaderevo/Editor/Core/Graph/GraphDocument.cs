@@ -25,6 +25,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         internal readonly List<GraphEdge> edges = new List<GraphEdge>();
         private Dictionary<SlotReference, GraphEdge>? edgeInto;
         private bool inputFedTwice;
+        private Dictionary<string, List<GraphEdge>>? edgesOut;
         internal readonly List<ShaderInput> properties = new List<ShaderInput>();
         internal readonly List<ShaderInput> keywords = new List<ShaderInput>();
         internal readonly List<ShaderInput> dropdowns = new List<ShaderInput>();
@@ -201,12 +202,28 @@ namespace Polimi.ShaderEvo.Core.Graph
             return edgeInto = inputFedTwice ? null : index;
         }
 
+        /// <summary>The edges by the node they leave, built on first use and kept up to date as <see cref="InputIndex"/> is.</summary>
+        private Dictionary<string, List<GraphEdge>> OutputIndex()
+        {
+            if (edgesOut != null) return edgesOut;
+            edgesOut = new Dictionary<string, List<GraphEdge>>(StringComparer.Ordinal);
+            foreach (var edge in edges) Leaving(edgesOut, edge.Output.NodeId).Add(edge);
+            return edgesOut;
+        }
+
+        private static List<GraphEdge> Leaving(Dictionary<string, List<GraphEdge>> index, string nodeId)
+        {
+            if (!index.TryGetValue(nodeId, out var list)) index[nodeId] = list = new List<GraphEdge>();
+            return list;
+        }
+
         /// <summary>Adds an edge read from the file (layouts only).</summary>
         internal void AddReadEdge(GraphEdge edge)
         {
             edges.Add(edge);
             edgeInto = null;
             inputFedTwice = false;
+            edgesOut = null;
         }
 
         /// <summary>Edges leaving output slot <paramref name="output"/>.</summary>
@@ -416,6 +433,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             var edge = layout.AddEdge(output.Reference, input.Reference);
             edges.Add(edge);
             if (edgeInto != null) edgeInto[edge.Input] = edge;
+            if (edgesOut != null) Leaving(edgesOut, edge.Output.NodeId).Add(edge);
             layout.SortEdges(edges);
             return edge;
         }
@@ -434,6 +452,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         {
             if (!edges.Remove(edge)) throw new InvalidOperationException($"The edge {edge} is not in this document.");
             if (edgeInto != null && edgeInto.TryGetValue(edge.Input, out var indexed) && ReferenceEquals(indexed, edge)) edgeInto.Remove(edge.Input);
+            if (edgesOut != null && edgesOut.TryGetValue(edge.Output.NodeId, out var leaving)) leaving.Remove(edge);
             layout.RemoveEdge(edge);
         }
 
@@ -527,8 +546,9 @@ namespace Polimi.ShaderEvo.Core.Graph
             {
                 string current = pending.Pop();
                 if (current == to) return true;
-                foreach (var edge in edges)
-                    if (edge.Output.NodeId == current && seen.Add(edge.Input.NodeId)) pending.Push(edge.Input.NodeId);
+                if (OutputIndex().TryGetValue(current, out var leaving))
+                    foreach (var edge in leaving)
+                        if (seen.Add(edge.Input.NodeId)) pending.Push(edge.Input.NodeId);
             }
             return false;
         }

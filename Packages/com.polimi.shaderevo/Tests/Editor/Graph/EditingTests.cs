@@ -193,15 +193,30 @@ namespace Polimi.ShaderEvo.Core.Tests.Graph
             Assert.That(reread.Diagnostics, Is.Empty, "no dangling reference is left behind");
         }
 
-        /// <summary>The edge into each input, found through the document's index, agrees with its edges after every kind of edit.</summary>
+        /// <summary>
+        /// The edge into each input and what is downstream of each node, found through the document's
+        /// indexes, agree with its edges after every kind of edit.
+        /// </summary>
         [Test]
-        public void EdgeIntoFollowsEdits()
+        public void EdgeIndexesFollowEdits()
         {
             var document = Load(Hologram);
             void Agrees(string after)
             {
                 foreach (var slot in document.Nodes.SelectMany(n => n.Slots).Where(s => s.Direction == SlotDirection.Input))
                     Assert.That(document.EdgeInto(slot.Reference), Is.SameAs(document.Edges.FirstOrDefault(e => e.Input.Equals(slot.Reference))), $"{slot} after {after}");
+                foreach (var node in document.Nodes)
+                {
+                    var downstream = new HashSet<string> { node.Id };
+                    for (bool grew = true; grew;)
+                    {
+                        grew = false;
+                        foreach (var edge in document.Edges)
+                            if (downstream.Contains(edge.Output.NodeId) && downstream.Add(edge.Input.NodeId)) grew = true;
+                    }
+                    foreach (var other in document.Nodes)
+                        Assert.That(document.Reaches(node.Id, other.Id), Is.EqualTo(downstream.Contains(other.Id)), $"{node} reaches {other} after {after}");
+                }
             }
             Agrees("reading");
             var fed = document.Edges.First(e => document.FindNode(e.Input.NodeId)!.Kind == NodeKind.Regular);
