@@ -39,16 +39,6 @@ namespace Polimi.ShaderEvo.Core.Catalog
             "UnityEditor.ShaderGraph.Vector1MaterialSlot", "UnityEditor.ShaderGraph.DynamicVectorMaterialSlot",
         };
 
-        /// <summary>Each slot class's own members (after <c>m_StageCapability</c>) with a fresh slot's values, as the catalog's nodes have them.</summary>
-        private static readonly Lazy<Dictionary<string, JsonObject>> CatalogSlotFields = new Lazy<Dictionary<string, JsonObject>>(() =>
-        {
-            var fields = new Dictionary<string, JsonObject>(StringComparer.Ordinal);
-            foreach (var definition in NodeCatalog.Default.Nodes)
-                foreach (var slot in definition.Slots)
-                    if (!fields.ContainsKey(slot.TypeName)) fields[slot.TypeName] = slot.Fields;
-            return fields;
-        });
-
         /// <summary>
         /// Members every version writes, which carry meaning (an absent <c>m_SlotType</c> makes an input):
         /// an object and a shape that disagree on one of them mean a damaged file or object, and the
@@ -161,7 +151,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
             // mode where the file's version writes it; values are the slot's own where it has them.
             if (slotBase == null || json.IndexOf(LastSlotBaseMember) < 0) return null;
             foreach (var key in slotBase.Keys) result.Add(new KeyValuePair<string, JsonNode>(key, json[key] ?? slotBase.Fill(key, json)));
-            if (CatalogSlotFields.Value.TryGetValue(slot.TypeName, out var fields))
+            if (NodeCatalog.Default.SlotFields(slot.TypeName) is JsonObject fields)
                 foreach (var field in fields.Members) result.Add(new KeyValuePair<string, JsonNode>(field.Key, json[field.Key] ?? field.Value.Clone()));
             else
             {

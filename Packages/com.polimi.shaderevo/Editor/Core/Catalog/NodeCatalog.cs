@@ -17,6 +17,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
         private static readonly Lazy<NodeCatalog> Embedded = new Lazy<NodeCatalog>(LoadEmbedded);
         private readonly Dictionary<string, NodeDefinition> byType = new Dictionary<string, NodeDefinition>(StringComparer.Ordinal);
         private readonly List<NodeDefinition> nodes = new List<NodeDefinition>();
+        private Dictionary<string, JsonObject>? slotFields;
+        private readonly Dictionary<string, NodeDefinition> others = new Dictionary<string, NodeDefinition>(StringComparer.Ordinal);
 
         private NodeCatalog(string shaderGraphVersion) => ShaderGraphVersion = shaderGraphVersion;
 
@@ -38,6 +40,31 @@ namespace Polimi.ShaderEvo.Core.Catalog
         /// <summary>The definition of <paramref name="typeName"/> (full C# name), or null for a type not in the catalog.</summary>
         public NodeDefinition? Find(string typeName) => byType.TryGetValue(typeName, out var found) ? found : null;
 
+        /// <summary>
+        /// The shape Shader Graph 14 writes a node of <paramref name="typeName"/> in: a catalog node's
+        /// definition, or for a stock node that is not offered for creation (<c>"otherNodes"</c>: block,
+        /// property, keyword, sub-graph, sub-graph output, custom function and redirect nodes, whose
+        /// slots come from what they refer to) its version, synonyms and fields without slots. Null for other types.
+        /// </summary>
+        public NodeDefinition? FindShape(string typeName) => Find(typeName) ?? (others.TryGetValue(typeName, out var other) ? other : null);
+
+        /// <summary>
+        /// The own members (after <c>m_StageCapability</c>) of a fresh slot of class <paramref name="slotTypeName"/>,
+        /// with its values, as the first catalog node with such a slot has them; null for a class no node has.
+        /// </summary>
+        public JsonObject? SlotFields(string slotTypeName)
+        {
+            if (slotFields == null)
+            {
+                var fields = new Dictionary<string, JsonObject>(StringComparer.Ordinal);
+                foreach (var definition in nodes)
+                    foreach (var slot in definition.Slots)
+                        if (!fields.ContainsKey(slot.TypeName)) fields[slot.TypeName] = slot.Fields;
+                slotFields = fields;
+            }
+            return slotFields.TryGetValue(slotTypeName, out var found) ? found : null;
+        }
+
         /// <summary>Reads a catalog file.</summary>
         public static NodeCatalog Load(string path) => Parse(File.ReadAllText(path), path);
 
@@ -56,6 +83,14 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 if (catalog.byType.ContainsKey(node.TypeName)) throw entry.Error($"expected each type once, found {node.TypeName} again");
                 catalog.byType[node.TypeName] = node;
                 catalog.nodes.Add(node);
+            }
+            foreach (var item in JsonRead.Array(root, "otherNodes", null)?.Items ?? Array.Empty<JsonNode>())
+            {
+                var entry = item as JsonObject ?? throw item.Error("expected an \"otherNodes\" entry to be an object");
+                var node = ReadNode(entry);
+                if (catalog.byType.ContainsKey(node.TypeName) || catalog.others.ContainsKey(node.TypeName))
+                    throw entry.Error($"expected each type once, found {node.TypeName} again");
+                catalog.others[node.TypeName] = node;
             }
             return catalog;
         }

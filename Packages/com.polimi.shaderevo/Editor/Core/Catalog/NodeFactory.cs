@@ -81,7 +81,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
         /// A detached copy printed as Unity prints values: catalog numbers are written for people
         /// (0.5, 2.0), so floats are re-printed through the float formatter.
         /// </summary>
-        private static JsonNode Fresh(JsonNode value)
+        internal static JsonNode Fresh(JsonNode value)
         {
             switch (value)
             {

@@ -177,11 +177,14 @@ namespace Polimi.ShaderEvo.Core.Graph
             return name.EndsWith("MasterNode", StringComparison.Ordinal) ? NodeKind.Master : NodeKind.Regular;
         }
 
-        internal static readonly HashSet<string> CommonMultiJsonFields = new HashSet<string>(StringComparer.Ordinal)
+        /// <summary>The members every node has, in the order Shader Graph 14 writes them (before the type's own).</summary>
+        public static readonly IReadOnlyList<string> BaseMembers = new[]
         {
             "m_SGVersion", "m_Type", "m_ObjectId", "m_Group", "m_Name", "m_DrawState", "m_Slots", "synonyms",
             "m_Precision", "m_PreviewExpanded", "m_DismissedVersion", "m_PreviewMode", "m_CustomColors",
         };
+
+        internal static readonly HashSet<string> CommonMultiJsonFields = new HashSet<string>(BaseMembers, StringComparer.Ordinal);
 
         internal static readonly HashSet<string> CommonLegacyFields = new HashSet<string>(StringComparer.Ordinal)
         {

@@ -13,6 +13,12 @@ namespace Polimi.ShaderEvo.Core.Graph
             SlotId = JsonRead.Int32(json, "m_Id", node.Id) ?? throw json.Error($"expected the slot of a {node.ShortTypeName} node to have an integer \"m_Id\"", node.Id);
         }
 
+        /// <summary>The members every slot has, in the order Shader Graph 14 writes them (before the class's own).</summary>
+        public static readonly System.Collections.Generic.IReadOnlyList<string> BaseMembers = new[]
+        {
+            "m_SGVersion", "m_Type", "m_ObjectId", "m_Id", "m_DisplayName", "m_SlotType", "m_Hidden", "m_ShaderOutputName", "m_StageCapability",
+        };
+
         /// <summary>The node the slot belongs to.</summary>
         public GraphNode Node { get; }
 

@@ -62,12 +62,12 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 throw new ArgumentException($"{legacy.FilePath} was edited since it was read; Unity's ids are derived from the file as saved, so upgrade it before editing.", nameof(legacy));
             string text = new Conversion(legacy, assetGuid, target).Run();
             var upgraded = GraphDocument.Parse(text, legacy.FilePath);
-            // Unity then rebuilds every node's slots from code when it loads the result; doing the
-            // same here makes the file match the current Shader Graph. New slot ids are drawn from
-            // the graph's namespace, so an upgrade is reproducible.
+            // Unity then runs each node's upgrade on load, rebuilds every node's slots from code and
+            // writes every field of today's classes when it saves; doing the same here makes the file
+            // what Unity 2022.3 writes. New slot ids are drawn from the graph's namespace, so an upgrade is reproducible.
             var seed = GraphNamespace(assetGuid, legacy.ToText()).ToByteArray();
             upgraded.Ids = new SeededIdSource(BitConverter.ToInt32(seed, 0) ^ BitConverter.ToInt32(seed, 4));
-            NodeFactory.RebuildSlots(upgraded, NodeCatalog.Default);
+            UnityResave.Apply(upgraded, NodeCatalog.Default);
             return GraphDocument.Parse(upgraded.ToText(), legacy.FilePath);
         }
 
@@ -212,15 +212,6 @@ namespace Polimi.ShaderEvo.Core.Upgrade
 
         private static string ShortName(string type) => type.Substring(type.LastIndexOf('.') + 1);
 
-        /// <summary>Node types whose constructor sets <c>m_PreviewMode</c> to Preview3D (2).</summary>
-        private static readonly HashSet<string> Preview3DNodes = new HashSet<string>(StringComparer.Ordinal)
-        {
-            "UnityEditor.ShaderGraph.PositionNode", "UnityEditor.ShaderGraph.NormalVectorNode", "UnityEditor.ShaderGraph.TangentVectorNode",
-            "UnityEditor.ShaderGraph.BitangentVectorNode", "UnityEditor.ShaderGraph.ViewDirectionNode", "UnityEditor.ShaderGraph.FresnelNode",
-            "UnityEditor.ShaderGraph.TriplanarNode", "UnityEditor.ShaderGraph.VertexColorNode", "UnityEditor.ShaderGraph.SampleCubemapNode",
-            "UnityEditor.ShaderGraph.SampleRawCubemapNode",
-        };
-
         /// <summary>Members of a legacy node that the current format stores elsewhere or not at all.</summary>
         private static readonly HashSet<string> LegacyNodeMembers = new HashSet<string>(StringComparer.Ordinal)
         {
@@ -247,77 +238,11 @@ namespace Polimi.ShaderEvo.Core.Upgrade
 
         private delegate JsonNode? Default();
 
-        private static Default Zero => () => JsonNumber.FromFloat(0f);
-
-        private static Default Vector(int size) => () => VectorValue(size, 0f);
-
         private static Default Integer(long value) => () => JsonNumber.FromInteger(value);
 
         private static Default Boolean(bool value) => () => JsonLiteral.FromBoolean(value);
 
-        private static Default EmptyArray => () => new JsonArray();
-
-        private static Default Identity => () => MatrixValue(true);
-
-        private static Default ZeroMatrix => () => MatrixValue(false);
-
-        /// <summary>No default: the member is written only when the legacy slot has it.</summary>
-        private static readonly Default Absent = () => null;
-
         private static KeyValuePair<string, Default> F(string name, Default value) => new KeyValuePair<string, Default>(name, value);
-
-        private static KeyValuePair<string, Default>[] Concat(KeyValuePair<string, Default>[] first, params KeyValuePair<string, Default>[] rest)
-        {
-            var all = new KeyValuePair<string, Default>[first.Length + rest.Length];
-            first.CopyTo(all, 0);
-            rest.CopyTo(all, first.Length);
-            return all;
-        }
-
-        private static readonly KeyValuePair<string, Default>[] Vector1Fields = { F("m_Value", Zero), F("m_DefaultValue", Zero), F("m_Labels", EmptyArray) };
-        private static readonly KeyValuePair<string, Default>[] Vector2Fields = { F("m_Value", Vector(2)), F("m_DefaultValue", Vector(2)), F("m_Labels", EmptyArray) };
-        private static readonly KeyValuePair<string, Default>[] Vector3Fields = { F("m_Value", Vector(3)), F("m_DefaultValue", Vector(3)), F("m_Labels", EmptyArray) };
-        private static readonly KeyValuePair<string, Default>[] Vector4Fields = { F("m_Value", Vector(4)), F("m_DefaultValue", Vector(4)), F("m_Labels", EmptyArray) };
-        private static readonly KeyValuePair<string, Default>[] SpaceFields = Concat(Vector3Fields, F("m_Space", Integer(2)));
-        private static readonly KeyValuePair<string, Default>[] BareFields = { F("m_BareResource", Boolean(false)) };
-
-        /// <summary>The serialized members of the current slot types after the common ones, in order, with the C# defaults.</summary>
-        private static readonly Dictionary<string, KeyValuePair<string, Default>[]> SlotFields = new Dictionary<string, KeyValuePair<string, Default>[]>(StringComparer.Ordinal)
-        {
-            ["Vector1MaterialSlot"] = Vector1Fields,
-            ["Vector2MaterialSlot"] = Vector2Fields,
-            ["Vector3MaterialSlot"] = Vector3Fields,
-            ["Vector4MaterialSlot"] = Vector4Fields,
-            ["ColorRGBMaterialSlot"] = Concat(Vector3Fields, F("m_ColorMode", Integer(0)), F("m_DefaultColor", () => ColorValue(0.5f, 0.5f, 0.5f, 1f))),
-            ["ColorRGBAMaterialSlot"] = Vector4Fields,
-            ["VertexColorMaterialSlot"] = Vector4Fields,
-            ["ScreenPositionMaterialSlot"] = Concat(Vector4Fields, F("m_ScreenSpaceType", Integer(0))),
-            ["UVMaterialSlot"] = Concat(Vector2Fields, F("m_Channel", Integer(0))),
-            ["PositionMaterialSlot"] = SpaceFields,
-            ["NormalMaterialSlot"] = SpaceFields,
-            ["TangentMaterialSlot"] = SpaceFields,
-            ["BitangentMaterialSlot"] = SpaceFields,
-            ["ViewDirectionMaterialSlot"] = SpaceFields,
-            ["DynamicVectorMaterialSlot"] = new[] { F("m_Value", Vector(4)), F("m_DefaultValue", Vector(4)) },
-            ["DynamicValueMaterialSlot"] = new[] { F("m_Value", ZeroMatrix), F("m_DefaultValue", Identity) },
-            ["DynamicMatrixMaterialSlot"] = new[] { F("m_Value", Identity), F("m_DefaultValue", Identity) },
-            ["Matrix2MaterialSlot"] = new[] { F("m_Value", Identity), F("m_DefaultValue", Identity) },
-            ["Matrix3MaterialSlot"] = new[] { F("m_Value", Identity), F("m_DefaultValue", Identity) },
-            ["Matrix4MaterialSlot"] = new[] { F("m_Value", Identity), F("m_DefaultValue", Identity) },
-            ["BooleanMaterialSlot"] = new[] { F("m_Value", Boolean(false)), F("m_DefaultValue", Boolean(false)) },
-            ["Texture2DMaterialSlot"] = BareFields,
-            ["Texture2DArrayMaterialSlot"] = BareFields,
-            ["Texture3DMaterialSlot"] = BareFields,
-            ["CubemapMaterialSlot"] = BareFields,
-            ["SamplerStateMaterialSlot"] = BareFields,
-            ["Texture2DInputMaterialSlot"] = Concat(BareFields, F("m_Texture", Absent), F("m_DefaultType", Integer(0))),
-            ["Texture2DArrayInputMaterialSlot"] = Concat(BareFields, F("m_TextureArray", Absent)),
-            ["Texture3DInputMaterialSlot"] = Concat(BareFields, F("m_Texture", Absent)),
-            ["CubemapInputMaterialSlot"] = Concat(BareFields, F("m_Cubemap", Absent)),
-            ["GradientInputMaterialSlot"] = new[] { F("m_Value", Absent), F("m_DefaultValue", Absent) },
-            ["GradientMaterialSlot"] = new KeyValuePair<string, Default>[0],
-            ["PropertyConnectionStateMaterialSlot"] = new KeyValuePair<string, Default>[0],
-        };
 
         /// <summary>The members of the current property types after <c>m_Value</c>, in order, with the C# defaults.</summary>
         private static readonly Dictionary<string, KeyValuePair<string, Default>[]> PropertyFields = new Dictionary<string, KeyValuePair<string, Default>[]>(StringComparer.Ordinal)
@@ -386,15 +311,6 @@ namespace Polimi.ShaderEvo.Core.Upgrade
 
         internal static JsonObject ColorValue(float r, float g, float b, float a) => new JsonObject()
             .Set("r", JsonNumber.FromFloat(r)).Set("g", JsonNumber.FromFloat(g)).Set("b", JsonNumber.FromFloat(b)).Set("a", JsonNumber.FromFloat(a));
-
-        private static JsonObject MatrixValue(bool identity)
-        {
-            var matrix = new JsonObject();
-            for (int row = 0; row < 4; row++)
-                for (int column = 0; column < 4; column++)
-                    matrix.Set($"e{row}{column}", JsonNumber.FromFloat(identity && row == column ? 1f : 0f));
-            return matrix;
-        }
 
         private static JsonObject DefaultRect() => new JsonObject()
             .Set("serializedVersion", new JsonString("2"))
@@ -841,11 +757,9 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 result.Set("m_DrawState", json["m_DrawState"] is JsonObject drawState ? drawState.Clone()
                     : new JsonObject().Set("m_Expanded", JsonLiteral.FromBoolean(true)).Set("m_Position", DefaultRect()));
                 result.Set("m_Slots", slotRefs);
-                result.Set("synonyms", new JsonArray());
+                // Synonyms and the preview mode are the constructor's: the resave fills them in.
                 result.Set("m_Precision", CopyNumber(json, "m_Precision", 0));
                 result.Set("m_PreviewExpanded", CopyBoolean(json, "m_PreviewExpanded", true));
-                result.Set("m_DismissedVersion", JsonNumber.FromInteger(0));
-                result.Set("m_PreviewMode", JsonNumber.FromInteger(Preview3DNodes.Contains(type) ? 2 : 0));
                 result.Set("m_CustomColors", json["m_CustomColors"] is JsonObject colors ? colors.Clone()
                     : new JsonObject().Set("m_SerializableColors", new JsonArray()));
 
@@ -878,7 +792,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 result.Set("m_ShaderOutputName", CopyString(json, "m_ShaderOutputName", ""));
                 // 2018 files call the stage "m_ShaderStage".
                 result.Set("m_StageCapability", json["m_StageCapability"] is JsonNumber stage ? stage.Clone() : CopyNumber(json, "m_ShaderStage", 0));
-                AppendFields(result, json, SlotFields.TryGetValue(ShortName(type), out var fields) ? fields : null, LegacySlotMembers);
+                // The class's other members, in order and with Unity's values for those the legacy slot lacks, are the resave's.
+                AppendFields(result, json, null, LegacySlotMembers);
                 return result;
             }
 

@@ -190,6 +190,110 @@ namespace Polimi.ShaderEvo.Core.Tests.Upgrade
                 + $"{differences.Count} known author edits");
         }
 
+        /// <summary>
+        /// Fields of objects in both files whose value in Unity's file is not its upgrade's, each checked
+        /// against the legacy file and Unity's code: "file: type id field".
+        /// </summary>
+        private static readonly HashSet<string> NotUnitysUpgrade = new HashSet<string>(StringComparer.Ordinal)
+        {
+            // The author renamed the sub-graph input "World Pos" to "Position" (and gave it a slot label),
+            // so the sub-graph node got a second input and a property (its slots and property lists follow the sub-graph asset).
+            "Examples_ShadowReceiver.shadergraph: Vector3MaterialSlot a87c55916f4c6488b0052d9d1326b0bb m_DisplayName",
+            "Examples_ShadowReceiver.shadergraph: SubGraphNode bcaa6286f8db748fa05184ae9f24de39 m_Slots",
+            "Examples_ShadowReceiver.shadergraph: SubGraphNode bcaa6286f8db748fa05184ae9f24de39 m_PropertyGuids",
+            "Examples_ShadowReceiver.shadergraph: SubGraphNode bcaa6286f8db748fa05184ae9f24de39 m_PropertyIds",
+            "Examples_Toon.shadergraph: Vector3MaterialSlot a73521d5561ebb86934e26dfdd85f91e m_DisplayName",
+            "Examples_Toon.shadergraph: SubGraphNode 011b751ffaba868a89c4b594a3c2bdbc m_Slots",
+            "Examples_Toon.shadergraph: SubGraphNode 011b751ffaba868a89c4b594a3c2bdbc m_PropertyGuids",
+            "Examples_Toon.shadergraph: SubGraphNode 011b751ffaba868a89c4b594a3c2bdbc m_PropertyIds",
+            "Examples_Toon.shadergraph: SubGraphNode e1f3be3930cbcd868d9adb76bc7d683e m_Slots",
+            "Examples_Toon.shadergraph: SubGraphNode e1f3be3930cbcd868d9adb76bc7d683e m_PropertyGuids",
+            "Examples_Toon.shadergraph: SubGraphNode e1f3be3930cbcd868d9adb76bc7d683e m_PropertyIds",
+            "SubGraphs_Main Light Shadows.shadersubgraph: Vector3ShaderProperty 7ea1bbbacf460c879f6d8c85fd91750d m_Name",
+            "SubGraphs_Main Light Shadows.shadersubgraph: Vector3ShaderProperty 7ea1bbbacf460c879f6d8c85fd91750d m_UseCustomSlotLabel",
+            "SubGraphs_Main Light Shadows.shadersubgraph: Vector3ShaderProperty 7ea1bbbacf460c879f6d8c85fd91750d m_CustomSlotLabel",
+            "SubGraphs_Main Light Shadows.shadersubgraph: Vector3MaterialSlot 7d190f51c889ce8198ca0ecfe494d421 m_DisplayName",
+            // The author renamed the reference of "Ramp Texture" from _Ramp_Texture to _RampTexture.
+            "Examples_Toon.shadergraph: Texture2DShaderProperty bea87ff0e6dd8482be21939a4dbc4175 m_OverrideReferenceName",
+            // The author added inputs and outputs to these custom functions.
+            "SubGraphs_Additional Lights.shadersubgraph: CustomFunctionNode 438f6d908c13bc8b84c3074db8e60c56 m_Slots",
+            "SubGraphs_Main Light Shadows.shadersubgraph: CustomFunctionNode 3be2118d2270ff818ec5f0f1353e249f m_Slots",
+            "Examples_Toon.shadergraph: CustomFunctionNode 92da8b4bcc4b3d889d71e172ce5ea000 m_Slots",
+            // The author took these nodes out of their groups (the legacy file has them in one) or put them in one.
+            "SubGraphs_Additional Lights.shadersubgraph: NormalVectorNode 6a1ff5f4600b108a9f02bafeea86d5e6 m_Group",
+            "SubGraphs_Blinn Phong Specular.shadersubgraph: ViewDirectionNode d984dfb68e224a81b981ced74044519e m_Group",
+            "SubGraphs_Phong Specular.shadersubgraph: ViewDirectionNode a5cd89fdea7eba84a1a2e6e99791861a m_Group",
+            // Shader Graph 14 gave Sample Texture 2D the synonym "tex2d" (Unity's file is Shader Graph 12's).
+            "Examples_Toon.shadergraph: SampleTexture2DNode 9f513160b0ec068c893d3b3963a6c853 synonyms",
+            "Examples_Toon.shadergraph: SampleTexture2DNode c71b69da1076708fbae01fdd7c9a975c synonyms",
+            // Unity keeps a slot's m_Value on upgrade; the author set this Float node from 0.3 to 0 later.
+            "Examples_Toon.shadergraph: Vector1MaterialSlot 14f4cefd1737218184a27769b4c47f4e m_Value",
+            // Not explained: Unity's code keeps a node's m_Name from the file ("Vector 1" here), yet its file
+            // has the constructor's "Float"; the author edited this node later (its value, above).
+            "Examples_Toon.shadergraph: Vector1Node 14473fb52ff1c188953eb02e247e281b m_Name",
+            // ViewDirectionNode has no upgrade on load: version 0 keeps its old behaviour and shows a notice
+            // whose Dismiss button (a user's click) takes it to 1.
+            "SubGraphs_Additional Lights.shadersubgraph: ViewDirectionNode bab8b45d76a6788e981488ccc6e0ba34 m_SGVersion",
+            "SubGraphs_Blinn Phong Specular.shadersubgraph: ViewDirectionNode d984dfb68e224a81b981ced74044519e m_SGVersion",
+            "SubGraphs_Phong Specular.shadersubgraph: ViewDirectionNode a5cd89fdea7eba84a1a2e6e99791861a m_SGVersion",
+            "Examples_Toon.shadergraph: ViewDirectionNode 853a685cc85b4484aa84f376e6bc1d81 m_SGVersion",
+            // ColorShaderProperty.OnAfterDeserialize takes version 0 (every legacy color) to 2, keeping
+            // its old colour-space behaviour; 3 is the inspector's upgrade button's.
+            "Examples_ShadowReceiver.shadergraph: ColorShaderProperty ddb4deba1665c2848837f2dee0f96367 m_SGVersion",
+            "Examples_Toon.shadergraph: ColorShaderProperty 546063e5a7c6e08eae7b6ad69f86ce9a m_SGVersion",
+            "Examples_Toon.shadergraph: ColorShaderProperty 45fd3f0875bf6f878f0a80e54cdfc636 m_SGVersion",
+        };
+
+        /// <summary>
+        /// Whether two values of <paramref name="member"/> agree as far as the upgrade decides them: a node's
+        /// place and size come from the editor's layout (and the author moved nodes), so of
+        /// <c>m_DrawState</c> only <c>m_Expanded</c> counts; group and keyword ids are random in Unity's
+        /// upgrade, so of <c>m_Group</c> and <c>m_Keyword</c> only whether there is one.
+        /// </summary>
+        private static bool SameUpgradedValue(string member, JsonNode ours, JsonNode theirs)
+        {
+            switch (member)
+            {
+                case "m_DrawState": return Text((ours as JsonObject)?["m_Expanded"]) == Text((theirs as JsonObject)?["m_Expanded"]);
+                case "m_Group":
+                case "m_Keyword":
+                    return (Text((ours as JsonObject)?["m_Id"]) == "\"\"") == (Text((theirs as JsonObject)?["m_Id"]) == "\"\"");
+                default: return Text(ours) == Text(theirs);
+            }
+        }
+
+        [TestCaseSource(nameof(PairCases))]
+        public void WritesEveryFieldUnitysUpgradeWrote(string name)
+        {
+            // Unity's files were saved by Shader Graph 12 or 13, so ours may hold fields added since
+            // (m_DismissedVersion); every field Unity wrote must be in ours, with its value, in its order.
+            var (ours, unity, _) = UpgradePair(name);
+            var mine = ours.AllObjects.ToDictionary(o => o.Id);
+            var differences = new List<string>();
+            int objects = 0, fields = 0;
+            foreach (var theirs in unity.AllObjects)
+            {
+                if (!mine.TryGetValue(theirs.Id, out var our)) continue;
+                objects++;
+                var order = our.Json.Members.Select(m => m.Key).ToList();
+                int previous = -1;
+                foreach (var member in theirs.Json.Members)
+                {
+                    fields++;
+                    string where = $"{name}: {theirs.ShortTypeName} {theirs.Id} {member.Key}";
+                    int index = order.IndexOf(member.Key);
+                    if (index < 0) differences.Add($"{where}: missing");
+                    else if (!SameUpgradedValue(member.Key, our.Json[member.Key]!, member.Value) && !NotUnitysUpgrade.Contains(where))
+                        differences.Add($"{where}: {Text(our.Json[member.Key])} vs Unity's {Text(member.Value)}");
+                    else if (index < previous) differences.Add($"{where}: out of order");
+                    previous = Math.Max(previous, index);
+                }
+            }
+            Assert.That(objects, Is.GreaterThan(0), "no object in both files");
+            Assert.That(differences, Is.Empty, "fields of Unity's upgrade that ours lacks or writes differently");
+            TestContext.Out.WriteLine($"{name}: {objects} objects in both, {fields} of Unity's fields checked");
+        }
+
         [Test]
         public void EdgesFollowTheLegacyEdges()
         {

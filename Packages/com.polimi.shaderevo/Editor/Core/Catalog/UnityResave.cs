@@ -1,0 +1,154 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+
+namespace Polimi.ShaderEvo.Core.Catalog
+{
+    /// <summary>
+    /// Takes a multi-JSON document to what Unity 2022.3 (Shader Graph 14) writes when it loads and saves
+    /// it: Unity deserializes into today's classes, runs each node type's upgrade on load
+    /// (<see cref="NodeMigrations"/>), rebuilds slots from code and then writes every serialized field.
+    /// So every stock node the catalog knows (<see cref="NodeCatalog.FindShape"/>) gets the Shader Graph 14
+    /// base members and its type's fields, in order, with the values it has and Unity's for those it
+    /// lacks; every slot gets the slot base and its class's fields. A stock type the catalog does not
+    /// know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>) are left as they are.
+    /// </summary>
+    public static class UnityResave
+    {
+        private const string StockPrefix = "UnityEditor.";
+        private const string LastBaseMember = "m_CustomColors";
+        private const string LastSlotBaseMember = "m_StageCapability";
+
+        /// <summary>
+        /// Whether <paramref name="document"/> was written by a Shader Graph older than 14: legacy, a
+        /// graph below version 3, or stock nodes without <c>m_DismissedVersion</c> (added in 14).
+        /// </summary>
+        public static bool PredatesShaderGraph14(GraphDocument document)
+        {
+            if (document == null) throw new ArgumentNullException(nameof(document));
+            if (document.Format == DocumentFormat.Legacy) return true;
+            if ((JsonRead.Int32(document.Root.Json, "m_SGVersion", null) ?? 0) < 3) return true;
+            foreach (var node in document.Nodes)
+                if (node.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal) && node.Json[LastBaseMember] != null)
+                    return node.Json["m_DismissedVersion"] == null;
+            return false;
+        }
+
+        /// <summary>
+        /// Rewrites <paramref name="document"/> (multi-JSON, edited in place) as Unity 2022.3 re-saves it.
+        /// New slot objects take ids from the document's id source.
+        /// </summary>
+        public static void Apply(GraphDocument document, NodeCatalog catalog)
+        {
+            if (document == null) throw new ArgumentNullException(nameof(document));
+            if (catalog == null) throw new ArgumentNullException(nameof(catalog));
+            if (document.Format != DocumentFormat.MultiJson)
+                throw new ArgumentException($"{document.FilePath} is a legacy document; upgrade it first.", nameof(document));
+            // The upgrade on load comes first: it can change the settings the slots follow (a swizzle mask's length).
+            foreach (var node in document.Nodes)
+                if (IsStock(node)) NodeMigrations.Apply(node, catalog);
+            NodeFactory.RebuildSlots(document, catalog);
+            foreach (var node in document.Nodes)
+            {
+                if (!IsStock(node)) continue;
+                var shape = catalog.FindShape(node.TypeName);
+                Rewrite(node.Json, NodeMembers(node, shape));
+                foreach (var slot in node.Slots) Rewrite(slot.Json, SlotMembers(slot, shape, catalog));
+            }
+        }
+
+        private static bool IsStock(GraphNode node) => node.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal);
+
+        /// <summary>The base, then the type's fields; a stock type the catalog does not know keeps its own members after the base.</summary>
+        private static List<KeyValuePair<string, JsonNode>> NodeMembers(GraphNode node, NodeDefinition? shape)
+        {
+            var json = node.Json;
+            var members = new List<KeyValuePair<string, JsonNode>>();
+            foreach (string key in GraphNode.BaseMembers) members.Add(Member(json, key, () => BaseDefault(key, shape)));
+            if (shape != null)
+            {
+                foreach (var field in shape.Fields.Members) members.Add(Member(json, field.Key, () => NodeFactory.Fresh(field.Value)));
+                return members;
+            }
+            foreach (var member in json.Members)
+                if (!GraphNode.CommonMultiJsonFields.Contains(member.Key)) members.Add(member);
+            return members;
+        }
+
+        private static List<KeyValuePair<string, JsonNode>> SlotMembers(GraphSlot slot, NodeDefinition? shape, NodeCatalog catalog)
+        {
+            var json = slot.Json;
+            var members = new List<KeyValuePair<string, JsonNode>>();
+            foreach (string key in GraphSlot.BaseMembers) members.Add(Member(json, key, () => SlotBaseDefault(key)));
+            // The node's own slot of that id and class has the fresh values (a Position input's space);
+            // a class no catalog node has keeps the members it has.
+            var definition = shape?.FindSlot(slot.SlotId);
+            var fields = definition != null && definition.TypeName == slot.TypeName ? definition.Fields : catalog.SlotFields(slot.TypeName);
+            if (fields != null)
+            {
+                foreach (var field in fields.Members) members.Add(Member(json, field.Key, () => NodeFactory.Fresh(field.Value)));
+                return members;
+            }
+            bool own = false;
+            foreach (var member in json.Members)
+            {
+                if (own) members.Add(member);
+                own |= member.Key == LastSlotBaseMember;
+            }
+            return members;
+        }
+
+        private static KeyValuePair<string, JsonNode> Member(JsonObject json, string key, Func<JsonNode> fresh) =>
+            new KeyValuePair<string, JsonNode>(key, json[key] ?? fresh());
+
+        /// <summary>A base member a node lacks, as a node of <paramref name="shape"/>'s type (or any, for null) is constructed.</summary>
+        private static JsonNode BaseDefault(string key, NodeDefinition? shape)
+        {
+            switch (key)
+            {
+                case "m_Group": return MultiJsonObjects.Reference("");
+                case "m_Name": return new JsonString(shape?.Title ?? "");
+                case "m_DrawState":
+                    return new JsonObject().Set("m_Expanded", JsonLiteral.FromBoolean(true)).Set("m_Position", new JsonObject()
+                        .Set("serializedVersion", new JsonString("2"))
+                        .Set("x", JsonNumber.FromFloat(0f)).Set("y", JsonNumber.FromFloat(0f))
+                        .Set("width", JsonNumber.FromFloat(0f)).Set("height", JsonNumber.FromFloat(0f)));
+                case "m_Slots": return new JsonArray();
+                case "synonyms":
+                    var synonyms = new JsonArray();
+                    foreach (string synonym in shape?.Synonyms ?? Array.Empty<string>()) synonyms.Add(new JsonString(synonym));
+                    return synonyms;
+                case "m_Precision": return JsonNumber.FromInteger(shape?.Precision ?? 0);
+                case "m_PreviewExpanded": return JsonLiteral.FromBoolean(shape?.PreviewExpanded ?? true);
+                case "m_PreviewMode": return JsonNumber.FromInteger(shape?.PreviewMode ?? 0);
+                case LastBaseMember: return new JsonObject().Set("m_SerializableColors", new JsonArray());
+                default: return JsonNumber.FromInteger(0); // m_SGVersion, m_DismissedVersion
+            }
+        }
+
+        private static JsonNode SlotBaseDefault(string key)
+        {
+            switch (key)
+            {
+                case "m_DisplayName":
+                case "m_ShaderOutputName":
+                    return new JsonString("");
+                case "m_Hidden": return JsonLiteral.FromBoolean(false);
+                default: return JsonNumber.FromInteger(0); // m_SGVersion, m_SlotType (input), m_StageCapability
+            }
+        }
+
+        /// <summary>Rewrites <paramref name="json"/> to hold exactly <paramref name="members"/> in order, unless it already does.</summary>
+        private static void Rewrite(JsonObject json, List<KeyValuePair<string, JsonNode>> members)
+        {
+            bool same = json.Count == members.Count;
+            for (int i = 0; same && i < members.Count; i++) same = ReferenceEquals(json.Members[i].Value, members[i].Value) && json.Members[i].Key == members[i].Key;
+            if (same) return;
+            // Removing detaches the values the object keeps, so they can be set again in the new order.
+            while (json.Count > 0) json.Remove(json.Members[json.Count - 1].Key);
+            foreach (var member in members) json.Set(member.Key, member.Value);
+        }
+    }
+}
