@@ -17,9 +17,11 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
     /// <summary>
     /// Offspring of every multi-JSON corpus seed (mutants at each strength, and crossovers with a seed
     /// written by another Shader Graph version, mutated after) have the object shapes of their seed's
-    /// version: every stock node the base members of the seed's stock nodes, in order, vendor members
-    /// with the seed's value; every slot the member sequence the seed's slots of its class have. The
-    /// shapes are read here from the seed's text, independently of the code that makes offspring.
+    /// version, or of Shader Graph 14 for a seed older than that (offspring are written as Unity
+    /// 2022.3 re-saves them): every stock node the base members of the seed's stock nodes, in order,
+    /// vendor members with the seed's value; every slot the member sequence the seed's slots of its
+    /// class have. The shapes are read here from the seeds' text, independently of the code that makes
+    /// offspring: for an older seed, from the corpus's Shader Graph 14+ seeds of stock Unity builds.
     /// </summary>
     [TestFixture]
     public sealed class OneVersionPerFileTests
@@ -70,12 +72,16 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
         private static bool IsStock(GraphNode node) => node.TypeName.StartsWith("UnityEditor.", StringComparison.Ordinal);
 
         /// <summary>What is wrong with <paramref name="child"/>'s shapes against <paramref name="seed"/>'s: empty when nothing.</summary>
-        private static List<string> Mixes(GraphDocument seed, GraphDocument child)
+        private static List<string> Mixes(GraphDocument seed, GraphDocument child) => Mixes(new[] { seed }, child);
+
+        /// <summary>What is wrong with <paramref name="child"/>'s shapes against those of <paramref name="references"/> (one version's files).</summary>
+        private static List<string> Mixes(IReadOnlyList<GraphDocument> references, GraphDocument child)
         {
+            var seed = references[0];
             var problems = new List<string>();
-            var bases = new HashSet<string>(seed.Nodes.Where(IsStock).Select(n => NodeBase(n.Json)), StringComparer.Ordinal);
+            var bases = new HashSet<string>(references.SelectMany(r => r.Nodes).Where(IsStock).Select(n => NodeBase(n.Json)), StringComparer.Ordinal);
             var slotShapes = new Dictionary<string, HashSet<string>>(StringComparer.Ordinal);
-            foreach (var slot in seed.Nodes.SelectMany(n => n.Slots))
+            foreach (var slot in references.SelectMany(r => r.Nodes).SelectMany(n => n.Slots))
             {
                 if (!slotShapes.TryGetValue(slot.TypeName, out var set)) slotShapes[slot.TypeName] = set = new HashSet<string>(StringComparer.Ordinal);
                 set.Add(Members(slot.Json));
@@ -83,7 +89,7 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
             // A slot class the seed lacks: the seed's slot header and base, and literal mode as the seed's version writes it.
             var seedSlots = seed.Nodes.SelectMany(n => n.Slots).ToList();
             string slotBase = seedSlots.Count == 0 ? "" : SlotBase(seedSlots[0].Json);
-            bool literal = seedSlots.Any(s => s.Json["m_LiteralMode"] != null);
+            bool literal = references.SelectMany(r => r.Nodes).SelectMany(n => n.Slots).Any(s => s.Json["m_LiteralMode"] != null);
             var childShapes = new Dictionary<string, string>(StringComparer.Ordinal);
             foreach (var node in child.Nodes)
             {
@@ -153,10 +159,17 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
             var crossover = new SubtreeCrossover(catalog);
             int offspring = 0, current = 0, currentMixed = 0;
             var mixed = new List<string>();
+            // Shader Graph 14 and later write m_DismissedVersion on every node; a stock build's nodes have
+            // no vendor members (m_NodeLOD) and its slots no m_LiteralMode (Unity 6.3's).
+            bool Fourteen(GraphDocument d) => d.Nodes.First(IsStock).Json["m_DismissedVersion"] != null && (d.Root.Json["m_SGVersion"] as JsonNumber)?.Lexeme == "3";
+            var stock = seeds.Select(s => s.Seed).Where(d => Fourteen(d) && d.Nodes.All(n => n.Json["m_NodeLOD"] == null)
+                && d.Nodes.SelectMany(n => n.Slots).All(s => s.Json["m_LiteralMode"] == null)).ToList();
+            Assert.That(stock.Count, Is.GreaterThan(20), "Shader Graph 14+ seeds of stock builds");
             for (int i = 0; i < seeds.Count; i++)
             {
                 var (file, seed) = seeds[i];
                 var random = new Random(i);
+                string before = seed.ToText();
                 var children = new List<(string How, GraphDocument Child)>();
                 foreach (var strength in new[] { MutationStrength.Low, MutationStrength.Medium, MutationStrength.High })
                     children.Add(($"{strength} mutant", mutator.Mutate(seed, 4, strength, random).Child));
@@ -169,17 +182,17 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                     children.Add(($"crossover with {partner.File}", first));
                     children.Add(($"mutated crossover with {partner.File}", mutator.Mutate(first, 4, MutationStrength.High, random).Child));
                 }
-                // Shader Graph 14 and later write m_DismissedVersion on every node.
-                bool fourteen = seed.Nodes.First(IsStock).Json["m_DismissedVersion"] != null;
+                bool fourteen = Fourteen(seed);
                 foreach (var (how, child) in children)
                 {
                     offspring++;
                     if (fourteen) current++;
-                    var problems = Mixes(seed, child);
+                    var problems = fourteen ? Mixes(seed, child) : Mixes(stock, child);
                     if (problems.Count == 0) continue;
                     mixed.Add($"{file}, {how}: {problems.Count} objects, e.g. {problems[0]}");
                     if (fourteen) currentMixed++;
                 }
+                Assert.That(seed.ToText(), Is.EqualTo(before), $"the seed {file} is untouched");
             }
             TestContext.Out.WriteLine($"{mixed.Count} of {offspring} offspring of {seeds.Count} seeds mix shapes; of Shader Graph 14+ seeds' offspring, {currentMixed} of {current}");
             Assert.That(mixed, Is.Empty, $"{mixed.Count} of {offspring} offspring mix shapes:\n" + string.Join("\n", mixed.Take(40)));

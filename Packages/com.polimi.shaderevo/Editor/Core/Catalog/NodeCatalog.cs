@@ -18,6 +18,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
         private readonly Dictionary<string, NodeDefinition> byType = new Dictionary<string, NodeDefinition>(StringComparer.Ordinal);
         private readonly List<NodeDefinition> nodes = new List<NodeDefinition>();
         private Dictionary<string, JsonObject>? slotFields;
+        private readonly List<KeyValuePair<string, JsonObject>> otherSlots = new List<KeyValuePair<string, JsonObject>>();
         private readonly Dictionary<string, NodeDefinition> others = new Dictionary<string, NodeDefinition>(StringComparer.Ordinal);
 
         private NodeCatalog(string shaderGraphVersion) => ShaderGraphVersion = shaderGraphVersion;
@@ -50,7 +51,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
 
         /// <summary>
         /// The own members (after <c>m_StageCapability</c>) of a fresh slot of class <paramref name="slotTypeName"/>,
-        /// with its values, as the first catalog node with such a slot has them; null for a class no node has.
+        /// with its values, as the first catalog node with such a slot has them (<c>"otherSlots"</c> lists the
+        /// classes only other nodes use); null for a class the catalog does not know.
         /// </summary>
         public JsonObject? SlotFields(string slotTypeName)
         {
@@ -60,6 +62,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 foreach (var definition in nodes)
                     foreach (var slot in definition.Slots)
                         if (!fields.ContainsKey(slot.TypeName)) fields[slot.TypeName] = slot.Fields;
+                foreach (var other in otherSlots)
+                    if (!fields.ContainsKey(other.Key)) fields[other.Key] = other.Value;
                 slotFields = fields;
             }
             return slotFields.TryGetValue(slotTypeName, out var found) ? found : null;
@@ -91,6 +95,13 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 if (catalog.byType.ContainsKey(node.TypeName) || catalog.others.ContainsKey(node.TypeName))
                     throw entry.Error($"expected each type once, found {node.TypeName} again");
                 catalog.others[node.TypeName] = node;
+            }
+            foreach (var item in JsonRead.Array(root, "otherSlots", null)?.Items ?? Array.Empty<JsonNode>())
+            {
+                var entry = item as JsonObject ?? throw item.Error("expected an \"otherSlots\" entry to be an object");
+                string type = Required(entry, "type");
+                catalog.otherSlots.Add(new KeyValuePair<string, JsonObject>(type,
+                    JsonRead.Object(entry, "fields", type) ?? throw entry.Error($"expected the slot class {type} to list its \"fields\"")));
             }
             return catalog;
         }

@@ -12,8 +12,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
     /// (<see cref="NodeMigrations"/>), rebuilds slots from code and then writes every serialized field.
     /// So every stock node the catalog knows (<see cref="NodeCatalog.FindShape"/>) gets the Shader Graph 14
     /// base members and its type's fields, in order, with the values it has and Unity's for those it
-    /// lacks; every slot gets the slot base and its class's fields. A stock type the catalog does not
-    /// know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>) are left as they are.
+    /// lacks; every slot of a stock class gets the slot base and its class's fields. A stock type the
+    /// catalog does not know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>)
+    /// keep theirs, only their slots of Unity's classes are rewritten.
     /// </summary>
     public static class UnityResave
     {
@@ -50,13 +51,30 @@ namespace Polimi.ShaderEvo.Core.Catalog
             foreach (var node in document.Nodes)
                 if (IsStock(node)) NodeMigrations.Apply(node, catalog);
             NodeFactory.RebuildSlots(document, catalog);
-            foreach (var node in document.Nodes)
-            {
-                if (!IsStock(node)) continue;
-                var shape = catalog.FindShape(node.TypeName);
-                Rewrite(node.Json, NodeMembers(node, shape));
-                foreach (var slot in node.Slots) Rewrite(slot.Json, SlotMembers(slot, shape, catalog));
-            }
+            foreach (var node in document.Nodes) Reshape(node, catalog);
+        }
+
+        /// <summary>
+        /// Rewrites one stock node of a document as Unity 2022.3 re-saves it (its upgrade on load, its
+        /// slots rebuilt, the current shapes): for a node copied from a graph older than Shader Graph 14.
+        /// </summary>
+        public static void Apply(GraphNode node, NodeCatalog catalog)
+        {
+            if (node == null) throw new ArgumentNullException(nameof(node));
+            if (catalog == null) throw new ArgumentNullException(nameof(catalog));
+            if (IsStock(node)) NodeMigrations.Apply(node, catalog);
+            if (catalog.Find(node.TypeName) is NodeDefinition definition) node.Document.SetSlots(node, NodeFactory.SlotSpecs(definition.SlotsFor(node.Json)));
+            Reshape(node, catalog);
+        }
+
+        /// <summary>A stock node's members and its slots'; of a vendor's node only the slots of Unity's classes, which Unity writes.</summary>
+        private static void Reshape(GraphNode node, NodeCatalog catalog)
+        {
+            bool stock = IsStock(node);
+            var shape = stock ? catalog.FindShape(node.TypeName) : null;
+            if (stock) Rewrite(node.Json, NodeMembers(node, shape));
+            foreach (var slot in node.Slots)
+                if (slot.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal)) Rewrite(slot.Json, SlotMembers(slot, shape, catalog));
         }
 
         private static bool IsStock(GraphNode node) => node.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal);

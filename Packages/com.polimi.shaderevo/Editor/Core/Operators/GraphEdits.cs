@@ -35,12 +35,19 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// <summary>
         /// A working copy of <paramref name="document"/> whose new ids come from <paramref name="random"/>,
         /// and whose nodes added later take <paramref name="document"/>'s shapes (<see cref="DocumentShape.Share"/>).
+        /// The copy of a graph older than Shader Graph 14 is written as Unity 2022.3 re-saves it
+        /// (<see cref="UnityResave"/>), so offspring never mix two versions' shapes; the graph itself is untouched.
         /// </summary>
         public static GraphDocument Copy(GraphDocument document, Random random)
         {
             var copy = document.Copy();
             copy.Ids = new SeededIdSource(random);
-            DocumentShape.Share(document, copy);
+            if (UnityResave.PredatesShaderGraph14(document))
+            {
+                UnityResave.Apply(copy, NodeCatalog.Default);
+                DocumentShape.Of(copy); // learnt now, before edits remove nodes
+            }
+            else DocumentShape.Share(document, copy);
             return copy;
         }
     }

@@ -45,6 +45,8 @@ namespace Polimi.ShaderEvo.Core.Operators
             foreach (var setting in settings) spec.Settings.Add(new KeyValuePair<string, JsonNode>(setting.Key, setting.Value.Clone()));
             // The copy takes the target's shapes: its parent may have been written by another Unity version.
             var copy = target.AddNode(spec);
+            // A node of a graph older than Shader Graph 14 joins a newer one as Unity 2022.3 loads it.
+            if (UnityResave.PredatesShaderGraph14(source.Document) && !UnityResave.PredatesShaderGraph14(target)) UnityResave.Apply(copy, NodeCatalog.Default);
             DocumentShape.Of(target, copy).Conform(copy);
             return copy;
         }

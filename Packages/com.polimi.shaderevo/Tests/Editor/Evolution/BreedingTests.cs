@@ -113,9 +113,16 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
             var session = EvolutionSession.Create(temp["session"], settings, new[] { Corpus.PathOf(Hologram), Corpus.SeedGraph });
             Assert.That(session.Settings.Locks, Is.EqualTo(new[] { "BaseColor", "Emission" }), "spelled as the blocks spell them");
             int checkedOffspring = 0;
+            // Hologram was written by Shader Graph 12: its offspring are written as Unity 2022.3 re-saves it,
+            // so their locked inputs hold all it has, in order, and the members Shader Graph 14 added.
+            void Kept(GraphDocument child, GraphDocument parent, string block, string what)
+            {
+                if (BlockText.BeforeShaderGraph14(parent)) Assert.That(BlockText.Lost(parent, child, block), Is.Empty, what);
+                else Assert.That(BlockText.Of(child, block), Is.EqualTo(BlockText.Of(parent, block)), what);
+            }
             foreach (var variant in session.Members.Where(m => m.Parents.Count == 1))
                 foreach (var block in new[] { "BaseColor", "Emission" })
-                    Assert.That(BlockText.Of(variant.Document!, block), Is.EqualTo(BlockText.Of(session.Record(variant.Parents[0]).Document!, block)), $"{variant} {block}");
+                    Kept(variant.Document!, session.Record(variant.Parents[0]).Document!, block, $"{variant} {block}");
             for (int step = 0; step < 12; step++)
             {
                 var members = session.Members.ToDictionary(m => m.Id, m => m.Document!);
@@ -124,7 +131,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
                 {
                     var child = session.Member(id);
                     foreach (var block in new[] { "BaseColor", "Emission" })
-                        Assert.That(BlockText.Of(child.Document!, block), Is.EqualTo(BlockText.Of(members[child.Parents[0]], block)),
+                        Kept(child.Document!, members[child.Parents[0]], block,
                             $"step {outcome.Step}: {child}'s {block} differs from its parent {child.Parents[0]}'s: {string.Join("; ", child.Operations)}");
                     checkedOffspring++;
                 }

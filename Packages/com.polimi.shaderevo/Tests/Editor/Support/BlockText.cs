@@ -24,5 +24,46 @@ namespace Polimi.ShaderEvo.Core.Tests.Support
             }
             return string.Join("\n", parts);
         }
+
+        /// <summary>Whether <paramref name="document"/> was written before Shader Graph 14, which added m_DismissedVersion to every node.</summary>
+        public static bool BeforeShaderGraph14(GraphDocument document) =>
+            document.Nodes.First(n => n.TypeName.StartsWith("UnityEditor.", StringComparison.Ordinal)).Json["m_DismissedVersion"] == null;
+
+        /// <summary>
+        /// What of <paramref name="parent"/>'s text of the block's inputs <paramref name="child"/> lacks, holds
+        /// with another value, or in another order: for a parent written before Shader Graph 14, whose
+        /// offspring are written as Unity 2022.3 re-saves it (members are added, none lost or changed).
+        /// </summary>
+        public static List<string> Lost(GraphDocument parent, GraphDocument child, string block)
+        {
+            var lost = new List<string>();
+            var genome = new GenomeView(parent);
+            var found = genome.Blocks.Single(b => b.ShortName == block);
+            var objects = new List<GraphObject> { found.Slot };
+            foreach (var node in genome.Subtree(found))
+            {
+                objects.Add(node);
+                objects.AddRange(node.Slots);
+            }
+            foreach (var theirs in objects)
+            {
+                var mine = child.FindObject(theirs.Id);
+                if (mine == null)
+                {
+                    lost.Add($"{theirs} is gone");
+                    continue;
+                }
+                var keys = mine.Json.Members.Select(m => m.Key).ToList();
+                int previous = -1;
+                foreach (var member in theirs.Json.Members)
+                {
+                    int index = keys.IndexOf(member.Key);
+                    if (index < 0 || index < previous || mine.Json[member.Key]!.ToString() != member.Value.ToString()) lost.Add($"{theirs} {member.Key}");
+                    previous = Math.Max(previous, index);
+                }
+                if (theirs is GraphSlot slot && parent.EdgeInto(slot.Reference)?.ToString() != child.EdgeInto(slot.Reference)?.ToString()) lost.Add($"edge into {theirs}");
+            }
+            return lost;
+        }
     }
 }

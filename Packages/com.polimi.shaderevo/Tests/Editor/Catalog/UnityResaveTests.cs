@@ -1,0 +1,220 @@
+#nullable enable
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using NUnit.Framework;
+using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
+using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Tests.Support;
+using Polimi.ShaderEvo.Core.Upgrade;
+
+namespace Polimi.ShaderEvo.Core.Tests.Catalog
+{
+    /// <summary>
+    /// Upgraded legacy graphs and offspring of graphs older than Shader Graph 14 are what Unity 2022.3
+    /// writes: object shapes are checked against those of the corpus's files saved by stock Unity
+    /// 2022.2/2022.3 (read from their text), and each node type's upgrade on load against the legacy
+    /// JSON it starts from.
+    /// </summary>
+    [TestFixture]
+    public sealed class UnityResaveTests
+    {
+        private const string Ns = "UnityEditor.ShaderGraph.";
+
+        /// <summary>Legacy HDRP master nodes the upgrader refuses (LegacyUpgraderTests checks the refusal).</summary>
+        private static readonly HashSet<string> Refused = new HashSet<string>(StringComparer.Ordinal)
+        {
+            "StackLitMasterNode", "HairMasterNode", "EyeMasterNode", "DecalMasterNode", "FabricMasterNode",
+        };
+
+        private static IEnumerable<(string File, GraphDocument Legacy)> LegacyFiles()
+        {
+            foreach (var row in Corpus.Manifest().Where(r => r.Value["format"] == "legacy").OrderBy(r => r.Key, StringComparer.Ordinal))
+                if (!Refused.Contains(row.Value["subtargets_or_master"])) yield return (row.Key, GraphDocument.Load(Corpus.PathOf(row.Key)));
+        }
+
+        private static string Keys(JsonObject json) => string.Join(",", json.Members.Select(m => m.Key));
+
+        private static string TypeOf(JsonObject json) => (json["m_Type"] as JsonString)?.Value ?? "";
+
+        /// <summary>
+        /// Per object type, the member sequences stock Unity 2022.2/2022.3 wrote in the corpus (files whose
+        /// nodes have m_DismissedVersion, without a vendor's m_NodeLOD).
+        /// </summary>
+        private static readonly Lazy<Dictionary<string, HashSet<string>>> UnityShapes = new Lazy<Dictionary<string, HashSet<string>>>(() =>
+        {
+            var shapes = new Dictionary<string, HashSet<string>>(StringComparer.Ordinal);
+            foreach (var row in Corpus.Manifest())
+            {
+                if (row.Value["format"] != "multijson" || !row.Value["project_unity_version"].StartsWith("2022.", StringComparison.Ordinal)) continue;
+                var document = GraphDocument.Load(Corpus.PathOf(row.Key));
+                var stock = document.Nodes.Where(n => n.TypeName.StartsWith("UnityEditor.", StringComparison.Ordinal)).ToList();
+                if (stock.Count == 0 || stock.Any(n => n.Json["m_DismissedVersion"] == null || n.Json["m_NodeLOD"] != null)) continue;
+                foreach (var json in new[] { document.Root.Json }.Concat(document.AllObjects.Select(o => o.Json)))
+                {
+                    if (!shapes.TryGetValue(TypeOf(json), out var set)) shapes[TypeOf(json)] = set = new HashSet<string>(StringComparer.Ordinal);
+                    set.Add(Keys(json));
+                }
+            }
+            return shapes;
+        });
+
+        /// <summary>The objects of <paramref name="document"/> whose type Unity 2022.x wrote in the corpus, in a shape it never wrote.</summary>
+        private static List<string> ShapesUnityNeverWrote(GraphDocument document)
+        {
+            var problems = new List<string>();
+            foreach (var json in new[] { document.Root.Json }.Concat(document.AllObjects.Select(o => o.Json)))
+                if (UnityShapes.Value.TryGetValue(TypeOf(json), out var known) && !known.Contains(Keys(json)))
+                    problems.Add($"{TypeOf(json).Substring(TypeOf(json).LastIndexOf('.') + 1)}: {Keys(json)}");
+            return problems;
+        }
+
+        [Test]
+        public void UpgradedLegacyGraphsHaveOnlyShapesUnityWrote()
+        {
+            Assert.That(UnityShapes.Value.Count, Is.GreaterThan(100), "object types of the corpus's Unity 2022 files");
+            int files = 0, objects = 0, unknown = 0;
+            var failing = new List<string>();
+            foreach (var (file, legacy) in LegacyFiles())
+            {
+                var upgraded = LegacyUpgrader.Upgrade(legacy, null);
+                files++;
+                foreach (var obj in upgraded.AllObjects)
+                {
+                    objects++;
+                    if (!UnityShapes.Value.ContainsKey(obj.TypeName)) unknown++;
+                }
+                var problems = ShapesUnityNeverWrote(upgraded);
+                if (problems.Count > 0) failing.Add($"{file}: {problems.Count} objects, e.g. {problems[0]}");
+            }
+            TestContext.Out.WriteLine($"{failing.Count} of {files} upgraded legacy graphs hold a shape Unity 2022 never wrote; "
+                + $"{unknown} of {objects} objects are of types no Unity 2022 file of the corpus has");
+            Assert.That(files, Is.GreaterThan(90));
+            Assert.That(failing, Is.Empty, string.Join("\n", failing.Take(30)));
+        }
+
+        [Test]
+        public void OldNoiseNodesKeepTheirLookWithTheLegacyModHash()
+        {
+            var noises = new[] { Ns + "GradientNoiseNode", Ns + "NoiseNode", Ns + "VoronoiNode" };
+            int seen = 0;
+            foreach (var (file, legacy) in LegacyFiles())
+            {
+                int count = legacy.Nodes.Count(n => noises.Contains(LegacyUpgrader.CurrentTypeName(n.TypeName)));
+                if (count == 0) continue;
+                var upgraded = LegacyUpgrader.Upgrade(legacy, null);
+                var upgradedNoises = upgraded.Nodes.Where(n => noises.Contains(n.TypeName)).ToList();
+                Assert.That(upgradedNoises.Count, Is.EqualTo(count), file);
+                foreach (var node in upgradedNoises)
+                {
+                    Assert.That(node.SgVersion, Is.EqualTo(1), $"{file}: {node}");
+                    Assert.That(node.Json["m_HashType"]?.ToString(), Is.EqualTo("1"), $"{file}: {node} is Legacy Mod");
+                }
+                seen += count;
+            }
+            Assert.That(seen, Is.GreaterThan(20), "noise nodes in the legacy corpus");
+        }
+
+        [Test]
+        public void OldSwizzlesTakeTheirChannelsAsTheMask()
+        {
+            int seen = 0;
+            foreach (var (file, legacy) in LegacyFiles())
+            {
+                var swizzles = legacy.Nodes.Where(n => n.TypeName == Ns + "SwizzleNode").ToList();
+                if (swizzles.Count == 0) continue;
+                var upgraded = LegacyUpgrader.Upgrade(legacy, null);
+                foreach (var old in swizzles)
+                {
+                    // TextureChannel: 0 red, 1 green, 2 blue, 3 alpha; a channel the file lacks is red.
+                    string mask = string.Concat(new[] { "m_RedChannel", "m_GreenChannel", "m_BlueChannel", "m_AlphaChannel" }
+                        .Select(c => "rgba"[(old.Json[c] as JsonNumber)?.TryToInt64(out long v) == true ? (int)v : 0]));
+                    var node = upgraded.FindNode(NameBasedGuid.CreateId(old.Id, "node"))!;
+                    Assert.That(node.SgVersion, Is.EqualTo(1), file);
+                    Assert.That((node.Json["_maskInput"] as JsonString)?.Value, Is.EqualTo(mask), file);
+                    Assert.That(node.Json["m_RedChannel"], Is.Null, "the channels are gone");
+                    Assert.That(node.FindSlot(1)!.TypeName, Is.EqualTo(Ns + "Vector4MaterialSlot"), "a four-letter mask gives a Vector4 output");
+                    seen++;
+                }
+            }
+            Assert.That(seen, Is.GreaterThan(0), "swizzle nodes in the legacy corpus");
+        }
+
+        [Test]
+        public void OldCustomFunctionsHaveBareTexturesAndTheirFunctionsName()
+        {
+            int seen = 0, textures = 0;
+            foreach (var (file, legacy) in LegacyFiles())
+            {
+                var functions = legacy.Nodes.Where(n => n.TypeName == Ns + "CustomFunctionNode").ToList();
+                if (functions.Count == 0) continue;
+                var upgraded = LegacyUpgrader.Upgrade(legacy, null);
+                foreach (var old in functions)
+                {
+                    var node = upgraded.FindNode(NameBasedGuid.CreateId(old.Id, "node"))!;
+                    string name = ((JsonString)old.Json["m_FunctionName"]!).Value;
+                    Assert.That(node.SgVersion, Is.EqualTo(1), file);
+                    Assert.That(node.Name, Is.EqualTo(name == "Enter function name here..." ? "Custom Function" : name + " (Custom Function)"), file);
+                    foreach (var slot in node.Slots.Where(s => s.TypeName.Contains("Texture") || s.TypeName.Contains("Cubemap") || s.TypeName.Contains("SamplerState")))
+                    {
+                        Assert.That(slot.Json["m_BareResource"]?.ToString(), Is.EqualTo("true"), $"{file}: {node} {slot}");
+                        textures++;
+                    }
+                    seen++;
+                }
+            }
+            Assert.That(seen, Is.GreaterThan(0), "custom function nodes in the legacy corpus");
+            TestContext.Out.WriteLine($"{seen} custom functions, {textures} texture slots");
+        }
+
+        [Test]
+        public void TellsGraphsOlderThanShaderGraph14()
+        {
+            string pair = System.IO.Path.Combine(Corpus.Require(), "corpus", "upgrade-pairs", "github-Cyanilux-URP_ShaderGraphCustomLighting");
+            Assert.That(UnityResave.PredatesShaderGraph14(GraphDocument.Load(System.IO.Path.Combine(pair, "legacy-31cd47b", "Examples_Toon.shadergraph"))), Is.True, "legacy");
+            Assert.That(UnityResave.PredatesShaderGraph14(GraphDocument.Load(System.IO.Path.Combine(pair, "upgraded-b3fbbdc", "Examples_Toon.shadergraph"))), Is.True, "saved by Shader Graph 12");
+            var fourteen = GraphDocument.Load(Corpus.PathOf("github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph"));
+            Assert.That(UnityResave.PredatesShaderGraph14(fourteen), Is.False, "saved by Unity 2022.3");
+            var upgraded = LegacyUpgrader.Upgrade(GraphDocument.Load(System.IO.Path.Combine(pair, "legacy-31cd47b", "Examples_Toon.shadergraph")), null);
+            Assert.That(UnityResave.PredatesShaderGraph14(upgraded), Is.False, "upgraded");
+        }
+
+        [Test]
+        public void TheResaveOfAShaderGraph14FileChangesNothing()
+        {
+            var document = GraphDocument.Load(Corpus.PathOf("github-daniel-ilett-shader-graph-basics-2022-3/IntersectionGlow.shadergraph"));
+            string text = document.ToText();
+            UnityResave.Apply(document, NodeCatalog.Default);
+            Assert.That(document.ToText(), Is.EqualTo(text));
+        }
+
+        [Test]
+        public void OffspringOfAShaderGraph12SeedAreWrittenAsUnity2022Writes()
+        {
+            string path = System.IO.Path.Combine(Corpus.Require(), "corpus", "upgrade-pairs", "github-Cyanilux-URP_ShaderGraphCustomLighting", "upgraded-b3fbbdc", "Examples_Toon.shadergraph");
+            var seed = GraphDocument.Load(path);
+            string before = seed.ToText();
+            Assert.That(ShapesUnityNeverWrote(seed), Is.Not.Empty, "the seed has Shader Graph 12's shapes");
+            var settings = new EvolutionSettings { PopulationSize = 5, Strength = MutationStrength.High, RngSeed = 3 };
+            var breeder = new Breeder(NodeCatalog.Default);
+            var random = new SessionRandom(settings.RngSeed);
+            var (population, _) = breeder.Start(settings, new[] { (seed, "Examples_Toon") }, random);
+            breeder.Step(population, settings, null, random);
+            var offspring = population.Members.Where(m => !ReferenceEquals(m.Document, seed)).Select(m => m.Document!).ToList();
+            Assert.That(offspring.Count, Is.GreaterThanOrEqualTo(4));
+            foreach (var child in offspring)
+            {
+                var stock = child.Nodes.Where(n => n.TypeName.StartsWith("UnityEditor.", StringComparison.Ordinal)).ToList();
+                Assert.That(stock.Where(n => n.Json["m_DismissedVersion"] == null).Select(n => n.ToString()), Is.Empty, "every stock node has Shader Graph 14's base");
+                // Nodes and slots only: the seed's properties and graph keep Shader Graph 12's shape.
+                var nodeShapes = child.Nodes.SelectMany(n => new[] { n.Json }.Concat(n.Slots.Select(s => s.Json)))
+                    .Where(j => UnityShapes.Value.TryGetValue(TypeOf(j), out var known) && !known.Contains(Keys(j))).Select(Keys).ToList();
+                Assert.That(nodeShapes, Is.Empty, "node and slot shapes Unity 2022 never wrote");
+            }
+            Assert.That(seed.ToText(), Is.EqualTo(before), "the seed is untouched");
+        }
+    }
+}
