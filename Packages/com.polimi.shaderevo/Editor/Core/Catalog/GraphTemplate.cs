@@ -76,6 +76,24 @@ namespace Polimi.ShaderEvo.Core.Catalog
             return GraphDocument.Parse(document.ToText(), path);
         }
 
+        /// <summary>
+        /// A new target or sub-target of <paramref name="typeName"/> as Shader Graph 14 writes it (URP and
+        /// Built-in targets, their lit and unlit sub-targets, HDRP's lit and unlit sub-targets), for its
+        /// members, their order and fresh values; null for other types.
+        /// </summary>
+        internal static JsonObject? Shape(string typeName)
+        {
+            switch (typeName)
+            {
+                case UniversalNamespace + "UniversalTarget": return UniversalTarget("", "");
+                case BuiltInNamespace + "BuiltInTarget": return BuiltInTarget("", "");
+            }
+            foreach (var pipeline in new[] { RenderPipeline.Universal, RenderPipeline.BuiltIn, RenderPipeline.HighDefinition })
+                foreach (bool lit in new[] { true, false })
+                    if (SubTarget(pipeline, lit, "") is var subTarget && ((JsonString)subTarget["m_Type"]!).Value == typeName) return subTarget;
+            return null;
+        }
+
         private static JsonObject UniversalTarget(string id, string subTargetId) =>
             MultiJsonObjects.Header(UniversalNamespace + "UniversalTarget", id, SgVersions.Latest(UniversalNamespace + "UniversalTarget"))
                 .Set("m_Datas", new JsonArray())

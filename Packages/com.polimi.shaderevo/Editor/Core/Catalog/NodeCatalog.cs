@@ -19,6 +19,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
         private readonly List<NodeDefinition> nodes = new List<NodeDefinition>();
         private Dictionary<string, JsonObject>? slotFields;
         private readonly List<KeyValuePair<string, JsonObject>> otherSlots = new List<KeyValuePair<string, JsonObject>>();
+        private readonly Dictionary<string, JsonObject> inputs = new Dictionary<string, JsonObject>(StringComparer.Ordinal);
         private readonly Dictionary<string, NodeDefinition> others = new Dictionary<string, NodeDefinition>(StringComparer.Ordinal);
 
         private NodeCatalog(string shaderGraphVersion) => ShaderGraphVersion = shaderGraphVersion;
@@ -69,6 +70,13 @@ namespace Polimi.ShaderEvo.Core.Catalog
             return slotFields.TryGetValue(slotTypeName, out var found) ? found : null;
         }
 
+        /// <summary>
+        /// The members (after <see cref="ShaderInput.BaseMembers"/>) Shader Graph 14 writes for a blackboard
+        /// input of <paramref name="typeName"/> (a property type, or the keyword), in order, with a new
+        /// one's values (<c>"inputs"</c>); null for a type the catalog does not know.
+        /// </summary>
+        public JsonObject? InputFields(string typeName) => inputs.TryGetValue(typeName, out var found) ? found : null;
+
         /// <summary>Reads a catalog file.</summary>
         public static NodeCatalog Load(string path) => Parse(File.ReadAllText(path), path);
 
@@ -95,6 +103,13 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 if (catalog.byType.ContainsKey(node.TypeName) || catalog.others.ContainsKey(node.TypeName))
                     throw entry.Error($"expected each type once, found {node.TypeName} again");
                 catalog.others[node.TypeName] = node;
+            }
+            foreach (var item in JsonRead.Array(root, "inputs", null)?.Items ?? Array.Empty<JsonNode>())
+            {
+                var entry = item as JsonObject ?? throw item.Error("expected an \"inputs\" entry to be an object");
+                string type = Required(entry, "type");
+                if (catalog.inputs.ContainsKey(type)) throw entry.Error($"expected each input type once, found {type} again");
+                catalog.inputs[type] = JsonRead.Object(entry, "fields", type) ?? throw entry.Error($"expected the input type {type} to list its \"fields\"");
             }
             foreach (var item in JsonRead.Array(root, "otherSlots", null)?.Items ?? Array.Empty<JsonNode>())
             {

@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using System.Linq;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
 
@@ -14,7 +15,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
     /// base members and its type's fields, in order, with the values it has and Unity's for those it
     /// lacks; every slot of a stock class gets the slot base and its class's fields. A stock type the
     /// catalog does not know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>)
-    /// keep theirs, only their slots of Unity's classes are rewritten.
+    /// keep theirs, only their slots of Unity's classes are rewritten. Properties and keywords get the
+    /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>); URP and Built-in
+    /// targets and the sub-targets a new graph has, the members of new ones (<see cref="GraphTemplate"/>).
     /// </summary>
     public static class UnityResave
     {
@@ -52,6 +55,52 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 if (IsStock(node)) NodeMigrations.Apply(node, catalog);
             NodeFactory.RebuildSlots(document, catalog);
             foreach (var node in document.Nodes) Reshape(node, catalog);
+            foreach (var input in document.Properties.Concat(document.Keywords))
+                if (input.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal)) Rewrite(input.Json, InputMembers(input, catalog));
+            foreach (var target in document.Targets)
+                foreach (var obj in new[] { target, target.SubTarget })
+                    if (obj != null && GraphTemplate.Shape(obj.TypeName) is JsonObject shape) Rewrite(obj.Json, TargetMembers(obj.Json, shape));
+        }
+
+        /// <summary>A target's or sub-target's members as a new one of its type has them, with the values it has.</summary>
+        private static List<KeyValuePair<string, JsonNode>> TargetMembers(JsonObject json, JsonObject shape)
+        {
+            var members = new List<KeyValuePair<string, JsonNode>>();
+            foreach (var member in shape.Members)
+                members.Add(member.Key == "m_SGVersion" ? new KeyValuePair<string, JsonNode>(member.Key, json[member.Key] ?? JsonNumber.FromInteger(0)) : Member(json, member.Key, () => member.Value.Clone()));
+            return members;
+        }
+
+        /// <summary>The input base, then the type's members as the catalog has them (a type it does not know keeps its own).</summary>
+        private static List<KeyValuePair<string, JsonNode>> InputMembers(ShaderInput input, NodeCatalog catalog)
+        {
+            var json = input.Json;
+            var members = new List<KeyValuePair<string, JsonNode>>();
+            foreach (string key in ShaderInput.BaseMembers) members.Add(Member(json, key, () => InputBaseDefault(key)));
+            if (catalog.InputFields(input.TypeName) is JsonObject fields)
+            {
+                foreach (var field in fields.Members) members.Add(Member(json, field.Key, () => NodeFactory.Fresh(field.Value)));
+                return members;
+            }
+            var known = new HashSet<string>(ShaderInput.BaseMembers, StringComparer.Ordinal);
+            foreach (var member in json.Members)
+                if (!known.Contains(member.Key)) members.Add(member);
+            return members;
+        }
+
+        private static JsonNode InputBaseDefault(string key)
+        {
+            switch (key)
+            {
+                case "m_Guid": return new JsonObject().Set("m_GuidSerialized", new JsonString(""));
+                case "m_GeneratePropertyBlock": return JsonLiteral.FromBoolean(true);
+                case "m_UseCustomSlotLabel": return JsonLiteral.FromBoolean(false);
+                case "m_SGVersion":
+                case "m_DefaultRefNameVersion":
+                case "m_DismissedVersion":
+                    return JsonNumber.FromInteger(0);
+                default: return new JsonString(""); // names
+            }
         }
 
         /// <summary>

@@ -15,6 +15,13 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>Property, keyword or dropdown.</summary>
         public ShaderInputKind Kind { get; }
 
+        /// <summary>The members every blackboard input has, in the order Shader Graph 14 writes them (before its kind's own).</summary>
+        public static readonly System.Collections.Generic.IReadOnlyList<string> BaseMembers = new[]
+        {
+            "m_SGVersion", "m_Type", "m_ObjectId", "m_Guid", "m_Name", "m_DefaultRefNameVersion", "m_RefNameGeneratedByDisplayName",
+            "m_DefaultReferenceName", "m_OverrideReferenceName", "m_GeneratePropertyBlock", "m_UseCustomSlotLabel", "m_CustomSlotLabel", "m_DismissedVersion",
+        };
+
         /// <summary>The input's GUID (<c>m_Guid.m_GuidSerialized</c>, dashed form), or null.</summary>
         public string? Guid
         {

@@ -236,34 +236,6 @@ namespace Polimi.ShaderEvo.Core.Upgrade
             "m_SGVersion", "m_Type", "m_ObjectId",
         };
 
-        private delegate JsonNode? Default();
-
-        private static Default Integer(long value) => () => JsonNumber.FromInteger(value);
-
-        private static Default Boolean(bool value) => () => JsonLiteral.FromBoolean(value);
-
-        private static KeyValuePair<string, Default> F(string name, Default value) => new KeyValuePair<string, Default>(name, value);
-
-        /// <summary>The members of the current property types after <c>m_Value</c>, in order, with the C# defaults.</summary>
-        private static readonly Dictionary<string, KeyValuePair<string, Default>[]> PropertyFields = new Dictionary<string, KeyValuePair<string, Default>[]>(StringComparer.Ordinal)
-        {
-            ["Vector1ShaderProperty"] = new[] { F("m_FloatType", Integer(0)), F("m_RangeValues", () => new JsonObject().Set("x", JsonNumber.FromFloat(0f)).Set("y", JsonNumber.FromFloat(1f))) },
-            ["Vector2ShaderProperty"] = new KeyValuePair<string, Default>[0],
-            ["Vector3ShaderProperty"] = new KeyValuePair<string, Default>[0],
-            ["Vector4ShaderProperty"] = new KeyValuePair<string, Default>[0],
-            ["ColorShaderProperty"] = new[] { F("isMainColor", Boolean(false)), F("m_ColorMode", Integer(0)) },
-            ["BooleanShaderProperty"] = new KeyValuePair<string, Default>[0],
-            ["Texture2DShaderProperty"] = new[] { F("isMainTexture", Boolean(false)), F("useTilingAndOffset", Boolean(false)), F("m_Modifiable", Boolean(true)), F("m_DefaultType", Integer(0)) },
-            ["Texture2DArrayShaderProperty"] = new[] { F("m_Modifiable", Boolean(true)) },
-            ["Texture3DShaderProperty"] = new[] { F("m_Modifiable", Boolean(true)) },
-            ["CubemapShaderProperty"] = new[] { F("m_Modifiable", Boolean(true)) },
-            ["GradientShaderProperty"] = new KeyValuePair<string, Default>[0],
-            ["Matrix2ShaderProperty"] = new KeyValuePair<string, Default>[0],
-            ["Matrix3ShaderProperty"] = new KeyValuePair<string, Default>[0],
-            ["Matrix4ShaderProperty"] = new KeyValuePair<string, Default>[0],
-            ["SamplerStateShaderProperty"] = new KeyValuePair<string, Default>[0],
-        };
-
         /// <summary>The <c>ConcreteSlotValueType</c> name in a property's old default reference name.</summary>
         private static readonly Dictionary<string, string> ConcreteValueTypes = new Dictionary<string, string>(StringComparer.Ordinal)
         {
@@ -618,7 +590,8 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     result.Set("m_Hidden", CopyBoolean(json, "m_Hidden", false));
                     var value = json["m_Value"]?.Clone();
                     if (value != null) result.Set("m_Value", NormalizePropertyValue(shortType, value));
-                    AppendFields(result, json, PropertyFields.TryGetValue(shortType, out var fields) ? fields : null, LegacyInputMembers);
+                    // The type's other members, in order and with Unity's values for those the legacy property lacks, are the resave's.
+                    AppendFields(result, json, LegacyInputMembers);
 
                     Add(id, result);
                     properties.Add(MultiJsonObjects.Reference(id));
@@ -666,21 +639,9 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 result.Set("m_DismissedVersion", JsonNumber.FromInteger(0));
             }
 
-            /// <summary>
-            /// Appends a type's own members: those of <paramref name="schema"/> in its order (the legacy
-            /// value, else the C# default), then any other legacy member not in <paramref name="skip"/>.
-            /// </summary>
-            private static void AppendFields(JsonObject result, JsonObject legacyJson, KeyValuePair<string, Default>[]? schema, HashSet<string> skip)
+            /// <summary>Appends the legacy object's other members, those not in <paramref name="skip"/>, in its order.</summary>
+            private static void AppendFields(JsonObject result, JsonObject legacyJson, HashSet<string> skip)
             {
-                if (schema != null)
-                {
-                    foreach (var field in schema)
-                    {
-                        if (result[field.Key] != null) continue;
-                        var value = legacyJson[field.Key]?.Clone() ?? field.Value();
-                        if (value != null) result.Set(field.Key, value);
-                    }
-                }
                 foreach (var member in legacyJson.Members)
                 {
                     if (skip.Contains(member.Key) || result[member.Key] != null) continue;
@@ -793,7 +754,7 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 // 2018 files call the stage "m_ShaderStage".
                 result.Set("m_StageCapability", json["m_StageCapability"] is JsonNumber stage ? stage.Clone() : CopyNumber(json, "m_ShaderStage", 0));
                 // The class's other members, in order and with Unity's values for those the legacy slot lacks, are the resave's.
-                AppendFields(result, json, null, LegacySlotMembers);
+                AppendFields(result, json, LegacySlotMembers);
                 return result;
             }
 
@@ -882,11 +843,6 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                         else if (model == 1) Map(B.Metallic, 2);
                         subTarget.Add(new KeyValuePair<string, JsonNode>("m_WorkflowMode", JsonNumber.FromInteger(model)));
                         subTarget.Add(new KeyValuePair<string, JsonNode>("m_NormalDropOffSpace", JsonNumber.FromInteger(normalSpace)));
-                        if (target == UpgradeTarget.Universal)
-                        {
-                            subTarget.Add(new KeyValuePair<string, JsonNode>("m_ClearCoat", JsonLiteral.FromBoolean(false)));
-                            subTarget.Add(new KeyValuePair<string, JsonNode>("m_BlendModePreserveSpecular", JsonLiteral.FromBoolean(true)));
-                        }
                         subTargetType = target == UpgradeTarget.Universal ? UniversalNamespace + "UniversalLitSubTarget" : BuiltInNamespace + "BuiltInLitSubTarget";
                         break;
                     }
@@ -915,41 +871,18 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                 bool alphaClip = !sprite && AlphaClipUsed(master);
                 string editorGui = BooleanOf(json, "m_OverrideEnabled", false) ? StringOf(json, "m_ShaderGUIOverride") : "";
 
-                JsonObject targetJson;
-                if (target == UpgradeTarget.Universal)
-                {
-                    targetJson = MultiJsonObjects.Header(UniversalTargetType, targetId, SgVersions.Latest(UniversalTargetType))
-                        .Set("m_Datas", new JsonArray())
-                        .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
-                        .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
-                        .Set("m_SurfaceType", JsonNumber.FromInteger(surfaceType))
-                        .Set("m_ZTestMode", JsonNumber.FromInteger(4))
-                        .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
-                        .Set("m_AlphaMode", JsonNumber.FromInteger(alphaMode))
-                        .Set("m_RenderFace", JsonNumber.FromInteger(renderFace))
-                        .Set("m_AlphaClip", JsonLiteral.FromBoolean(alphaClip))
-                        .Set("m_CastShadows", JsonLiteral.FromBoolean(true))
-                        .Set("m_ReceiveShadows", JsonLiteral.FromBoolean(true))
-                        .Set("m_SupportsLODCrossFade", JsonLiteral.FromBoolean(false))
-                        .Set("m_CustomEditorGUI", new JsonString(editorGui))
-                        .Set("m_SupportVFX", JsonLiteral.FromBoolean(false));
-                }
-                else
-                {
-                    targetJson = MultiJsonObjects.Header(BuiltInTargetType, targetId, SgVersions.Latest(BuiltInTargetType))
-                        .Set("m_Datas", new JsonArray())
-                        .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
-                        .Set("m_AllowMaterialOverride", JsonLiteral.FromBoolean(false))
-                        .Set("m_SurfaceType", JsonNumber.FromInteger(surfaceType))
-                        .Set("m_ZWriteControl", JsonNumber.FromInteger(0))
-                        .Set("m_ZTestMode", JsonNumber.FromInteger(4))
-                        .Set("m_AlphaMode", JsonNumber.FromInteger(alphaMode))
-                        .Set("m_RenderFace", JsonNumber.FromInteger(renderFace))
-                        .Set("m_AlphaClip", JsonLiteral.FromBoolean(alphaClip))
-                        .Set("m_CustomEditorGUI", new JsonString(editorGui));
-                }
+                // A new target of the type (GraphTemplate's, Shader Graph 14's), with what the master node sets.
+                var targetJson = GraphTemplate.Shape(target == UpgradeTarget.Universal ? UniversalTargetType : BuiltInTargetType)!
+                    .Set("m_ObjectId", new JsonString(targetId))
+                    .Set("m_ActiveSubTarget", MultiJsonObjects.Reference(subTargetId))
+                    .Set("m_SurfaceType", JsonNumber.FromInteger(surfaceType))
+                    .Set("m_AlphaMode", JsonNumber.FromInteger(alphaMode))
+                    .Set("m_RenderFace", JsonNumber.FromInteger(renderFace))
+                    .Set("m_AlphaClip", JsonLiteral.FromBoolean(alphaClip))
+                    .Set("m_CustomEditorGUI", new JsonString(editorGui));
                 Add(targetId, targetJson);
-                var subTargetJson = MultiJsonObjects.Header(subTargetType, subTargetId, SgVersions.Latest(subTargetType));
+                var subTargetJson = GraphTemplate.Shape(subTargetType)?.Set("m_ObjectId", new JsonString(subTargetId))
+                    ?? MultiJsonObjects.Header(subTargetType, subTargetId, SgVersions.Latest(subTargetType));
                 foreach (var field in subTarget) subTargetJson.Set(field.Key, field.Value);
                 Add(subTargetId, subTargetJson);
                 activeTargets.Add(MultiJsonObjects.Reference(targetId));

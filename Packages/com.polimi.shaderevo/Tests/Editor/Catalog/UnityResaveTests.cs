@@ -209,10 +209,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             {
                 var stock = child.Nodes.Where(n => n.TypeName.StartsWith("UnityEditor.", StringComparison.Ordinal)).ToList();
                 Assert.That(stock.Where(n => n.Json["m_DismissedVersion"] == null).Select(n => n.ToString()), Is.Empty, "every stock node has Shader Graph 14's base");
-                // Nodes and slots only: the seed's properties and graph keep Shader Graph 12's shape.
-                var nodeShapes = child.Nodes.SelectMany(n => new[] { n.Json }.Concat(n.Slots.Select(s => s.Json)))
-                    .Where(j => UnityShapes.Value.TryGetValue(TypeOf(j), out var known) && !known.Contains(Keys(j))).Select(Keys).ToList();
-                Assert.That(nodeShapes, Is.Empty, "node and slot shapes Unity 2022 never wrote");
+                Assert.That(ShapesUnityNeverWrote(child), Is.Empty, "shapes Unity 2022 never wrote");
             }
             Assert.That(seed.ToText(), Is.EqualTo(before), "the seed is untouched");
         }
