@@ -18,6 +18,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
         private const string UniversalNamespace = "UnityEditor.Rendering.Universal.ShaderGraph.";
         private const string BuiltInNamespace = "UnityEditor.Rendering.BuiltIn.ShaderGraph.";
         private const string HighDefinitionNamespace = "UnityEditor.Rendering.HighDefinition.ShaderGraph.";
+        private const string GraphDataType = "UnityEditor.ShaderGraph.GraphData";
 
         /// <summary>
         /// A new graph for <paramref name="pipeline"/> (Universal, BuiltIn or HighDefinition), lit or
@@ -45,11 +46,24 @@ namespace Polimi.ShaderEvo.Core.Catalog
             else
                 objects.Add(pipeline == RenderPipeline.Universal ? UniversalTarget(targetId, subTargetId) : BuiltInTarget(targetId, subTargetId));
             objects.Sort((a, b) => string.CompareOrdinal(((JsonString)a["m_ObjectId"]!).Value, ((JsonString)b["m_ObjectId"]!).Value));
-            var root = MultiJsonObjects.Header("UnityEditor.ShaderGraph.GraphData", rootId, SgVersions.Latest("UnityEditor.ShaderGraph.GraphData"))
+            var root = Root(rootId, List(categoryId), List(targetId));
+            var text = new StringBuilder();
+            foreach (var obj in new[] { root }.Concat(objects)) text.Append(JsonPrinter.Print(obj, 0, "\n")).Append("\n\n");
+
+            var document = GraphDocument.Parse(text.ToString(), path);
+            document.Ids = ids;
+            foreach (var block in BlockDefinition.VertexBlocks) document.AddNode(block.Spec(0, 0));
+            foreach (var block in BlockDefinition.FragmentBlocks(pipeline, lit)) document.AddNode(block.Spec(0, 200));
+            return GraphDocument.Parse(document.ToText(), path);
+        }
+
+        /// <summary>The graph object of a new graph, as Shader Graph 14 writes it.</summary>
+        private static JsonObject Root(string id, JsonArray categories, JsonArray targets) =>
+            MultiJsonObjects.Header(GraphDataType, id, SgVersions.Latest(GraphDataType))
                 .Set("m_Properties", new JsonArray())
                 .Set("m_Keywords", new JsonArray())
                 .Set("m_Dropdowns", new JsonArray())
-                .Set("m_CategoryData", List(categoryId))
+                .Set("m_CategoryData", categories)
                 .Set("m_Nodes", new JsonArray())
                 .Set("m_GroupDatas", new JsonArray())
                 .Set("m_StickyNoteDatas", new JsonArray())
@@ -65,26 +79,18 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 .Set("m_GraphPrecision", JsonNumber.FromInteger(1))
                 .Set("m_PreviewMode", JsonNumber.FromInteger(2))
                 .Set("m_OutputNode", MultiJsonObjects.Reference(""))
-                .Set("m_ActiveTargets", List(targetId));
-            var text = new StringBuilder();
-            foreach (var obj in new[] { root }.Concat(objects)) text.Append(JsonPrinter.Print(obj, 0, "\n")).Append("\n\n");
-
-            var document = GraphDocument.Parse(text.ToString(), path);
-            document.Ids = ids;
-            foreach (var block in BlockDefinition.VertexBlocks) document.AddNode(block.Spec(0, 0));
-            foreach (var block in BlockDefinition.FragmentBlocks(pipeline, lit)) document.AddNode(block.Spec(0, 200));
-            return GraphDocument.Parse(document.ToText(), path);
-        }
+                .Set("m_ActiveTargets", targets);
 
         /// <summary>
-        /// A new target or sub-target of <paramref name="typeName"/> as Shader Graph 14 writes it (URP and
-        /// Built-in targets, their lit and unlit sub-targets, HDRP's lit and unlit sub-targets), for its
+        /// A new graph object, target or sub-target of <paramref name="typeName"/> as Shader Graph 14 writes
+        /// it (URP and Built-in targets, their lit and unlit sub-targets, HDRP's lit and unlit sub-targets), for its
         /// members, their order and fresh values; null for other types.
         /// </summary>
         internal static JsonObject? Shape(string typeName)
         {
             switch (typeName)
             {
+                case GraphDataType: return Root("", new JsonArray(), new JsonArray());
                 case UniversalNamespace + "UniversalTarget": return UniversalTarget("", "");
                 case BuiltInNamespace + "BuiltInTarget": return BuiltInTarget("", "");
             }

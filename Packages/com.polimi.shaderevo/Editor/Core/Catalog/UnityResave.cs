@@ -17,7 +17,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
     /// catalog does not know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>)
     /// keep theirs, only their slots of Unity's classes are rewritten. Properties and keywords get the
     /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>); URP and Built-in
-    /// targets and the sub-targets a new graph has, the members of new ones (<see cref="GraphTemplate"/>).
+    /// targets and the sub-targets a new graph has, and the graph object, the members of new ones
+    /// (<see cref="GraphTemplate"/>).
     /// </summary>
     public static class UnityResave
     {
@@ -54,12 +55,42 @@ namespace Polimi.ShaderEvo.Core.Catalog
             foreach (var node in document.Nodes)
                 if (IsStock(node)) NodeMigrations.Apply(node, catalog);
             NodeFactory.RebuildSlots(document, catalog);
+            RewriteGraph(document);
             foreach (var node in document.Nodes) Reshape(node, catalog);
             foreach (var input in document.Properties.Concat(document.Keywords))
                 if (input.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal)) Rewrite(input.Json, InputMembers(input, catalog));
             foreach (var target in document.Targets)
                 foreach (var obj in new[] { target, target.SubTarget })
                     if (obj != null && GraphTemplate.Shape(obj.TypeName) is JsonObject shape) Rewrite(obj.Json, TargetMembers(obj.Json, shape));
+            // Every object begins with its version (JsonObject's m_SGVersion), which Shader Graph 10 previews did not write.
+            foreach (var obj in document.AllObjects)
+                if (obj.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal) && obj.Json["m_SGVersion"] == null) obj.Json.Insert(0, "m_SGVersion", JsonNumber.FromInteger(0));
+        }
+
+        /// <summary>
+        /// The graph object as version 3 (Shader Graph 12+) writes it: a version 2 graph's concrete precision
+        /// becomes its graph precision (GraphData's upgrade on load: Single 0 stays 0, Half 1 becomes 2),
+        /// Shader Graph 10 previews' m_Version is the version, dropdowns and categories are added, and the
+        /// inputs no category lists go in the default one, as the blackboard puts them when the graph is opened.
+        /// </summary>
+        private static void RewriteGraph(GraphDocument document)
+        {
+            var root = document.Root.Json;
+            var shape = GraphTemplate.Shape(root["m_Type"] is JsonString type ? type.Value : "")!;
+            int version = JsonRead.Int32(root, "m_SGVersion", null) ?? JsonRead.Int32(root, "m_Version", null) ?? 0;
+            var members = new List<KeyValuePair<string, JsonNode>>();
+            foreach (var member in shape.Members)
+            {
+                JsonNode? value = root[member.Key];
+                if (member.Key == "m_SGVersion") value = JsonNumber.FromInteger(Math.Max(version, 3));
+                else if (member.Key == "m_GraphPrecision" && value == null)
+                    value = JsonNumber.FromInteger((JsonRead.Int32(root, "m_ConcretePrecision", null) ?? 0) == 1 ? 2 : 0);
+                members.Add(new KeyValuePair<string, JsonNode>(member.Key, value ?? member.Value.Clone()));
+                // Newer versions' members the shape does not have (m_SubDatas) stay where they were written.
+                if (member.Key == "m_OutputNode" && root["m_SubDatas"] is JsonNode subDatas) members.Add(new KeyValuePair<string, JsonNode>("m_SubDatas", subDatas));
+            }
+            Rewrite(root, members);
+            document.CategorizeInputs();
         }
 
         /// <summary>A target's or sub-target's members as a new one of its type has them, with the values it has.</summary>

@@ -457,6 +457,20 @@ namespace Polimi.ShaderEvo.Core.Graph
             objects[obj.Id] = obj;
         }
 
+        /// <summary>
+        /// Lists every property, keyword and dropdown that no category lists in the default (unnamed)
+        /// category, made when there is none, as Shader Graph's blackboard does when it opens a graph
+        /// from before categories (multi-JSON with <c>m_CategoryData</c> only).
+        /// </summary>
+        public void CategorizeInputs()
+        {
+            var multi = RequireMulti("categorize inputs");
+            var listed = new HashSet<string>(StringComparer.Ordinal);
+            foreach (var category in categories) listed.UnionWith(category.ChildIds);
+            foreach (var input in properties.Concat(keywords).Concat(dropdowns))
+                if (!listed.Contains(input.Id)) multi.AddToDefaultCategory(input.Id);
+        }
+
         internal void Warn(string? objectId, string message) => diagnostics.Add(new GraphDiagnostic(DiagnosticSeverity.Warning, objectId, message));
 
         internal void Fail(string? objectId, string message) => diagnostics.Add(new GraphDiagnostic(DiagnosticSeverity.Error, objectId, message));

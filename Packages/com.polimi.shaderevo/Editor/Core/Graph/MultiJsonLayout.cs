@@ -446,7 +446,8 @@ namespace Polimi.ShaderEvo.Core.Graph
             return new ShaderInput(document, json, id, source.TypeName, source.Kind);
         }
 
-        private void AddToDefaultCategory(string id)
+        /// <summary>Lists <paramref name="id"/> (a blackboard input) in the default category, made when the graph has none.</summary>
+        public void AddToDefaultCategory(string id)
         {
             var document = Document;
             if (chunks[0].Json["m_CategoryData"] is JsonArray categoryList)

@@ -192,6 +192,30 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
         }
 
         [Test]
+        public void AShaderGraph10GraphGetsVersion3WithItsPrecisionAndTheDefaultCategory()
+        {
+            // BoatAttack's CliffShader: graph version 2 (Unity 2020.3), half precision, eight properties, no categories.
+            var seed = GraphDocument.Load(Corpus.PathOf("github-Unity-Technologies-BoatAttack/CliffShader.ShaderGraph"));
+            Assert.That(seed.Root.Json["m_SGVersion"]?.ToString(), Is.EqualTo("2"));
+            Assert.That(seed.Root.Json["m_ConcretePrecision"]?.ToString(), Is.EqualTo("1"));
+            var copy = seed.Copy();
+            copy.Ids = new SeededIdSource(1);
+            UnityResave.Apply(copy, NodeCatalog.Default);
+            var root = copy.Root.Json;
+            Assert.That(root["m_SGVersion"]?.ToString(), Is.EqualTo("3"));
+            Assert.That(root["m_GraphPrecision"]?.ToString(), Is.EqualTo("2"), "Half (1) becomes the graph precision Half (2)");
+            Assert.That(root["m_ConcretePrecision"], Is.Null);
+            Assert.That(root["m_Dropdowns"]?.ToString(), Is.EqualTo("[]"));
+            var category = copy.Categories.Single();
+            Assert.That(category.ChildIds, Is.EqualTo(seed.Properties.Select(p => p.Id).Concat(seed.Keywords.Select(k => k.Id))), "every input, in blackboard order");
+            Assert.That(ShapesUnityNeverWrote(copy), Is.Empty);
+            var reread = GraphDocument.Parse(copy.ToText(), copy.FilePath);
+            Assert.That(reread.Diagnostics.Select(d => d.ToString()), Is.Empty, "reads back cleanly");
+            Assert.That(reread.Categories.Single().ChildIds.Count, Is.EqualTo(seed.Properties.Count + seed.Keywords.Count));
+            Assert.That(UnityResave.PredatesShaderGraph14(copy), Is.False, "re-saved once, not again");
+        }
+
+        [Test]
         public void OffspringOfAShaderGraph12SeedAreWrittenAsUnity2022Writes()
         {
             string path = System.IO.Path.Combine(Corpus.Require(), "corpus", "upgrade-pairs", "github-Cyanilux-URP_ShaderGraphCustomLighting", "upgraded-b3fbbdc", "Examples_Toon.shadergraph");
