@@ -42,7 +42,7 @@ namespace Polimi.ShaderEvo.Core.Operators
         {
             var copy = document.Copy();
             copy.Ids = new SeededIdSource(random);
-            if (UnityResave.PredatesShaderGraph14(document))
+            if (document.Format == DocumentFormat.MultiJson && UnityResave.PredatesShaderGraph14(document))
             {
                 UnityResave.Apply(copy, NodeCatalog.Default);
                 DocumentShape.Of(copy); // learnt now, before edits remove nodes
