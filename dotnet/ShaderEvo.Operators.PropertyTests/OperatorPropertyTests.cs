@@ -16,7 +16,8 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
     /// <summary>
     /// Ten thousand random operator applications (every mutation, every strength, crossover, a quarter
     /// of them with a block locked) on corpus seeds, legacy (upgraded) and multi-JSON, single-block
-    /// unlit ones among them: each result validates clean, leaves a locked block as it was, uses only stock nodes
+    /// unlit ones among them: each result validates clean, leaves a locked block as it was (as Unity 2022.3
+    /// re-saves it, for a parent older than Shader Graph 14), uses only stock nodes
     /// (plus what its parents already had), re-reads to the same text, grows boundedly, and is the
     /// same when made again from the same seed.
     /// </summary>
@@ -75,8 +76,11 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                         child = crossover.Cross(parent, seeds[second], new Random(seed), locks).First;
                     else
                         child = new Mutator(StandardMutations.Create(catalog, 0.5), catalog).Mutate(parent, 1, (MutationStrength)kind, new Random(seed), locks).Child;
+                    // Offspring of a parent older than Shader Graph 14 are written as Unity 2022.3 re-saves it:
+                    // a locked block's inputs keep all the parent's members, values and order, and gain Shader Graph 14's.
                     foreach (var name in locks.Names)
-                        if (BlockText.Of(child, name) != BlockText.Of(parent, name)) throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): the locked block {name} changed");
+                        if (BlockText.BeforeShaderGraph14(parent) ? BlockText.Lost(parent, child, name).Count > 0 : BlockText.Of(child, name) != BlockText.Of(parent, name))
+                            throw new AssertionException($"{parent.FilePath} (kind {kind}, seed {seed}): the locked block {name} changed");
                     // What is written is what counts: the child as its text reads back.
                     string text = child.ToText();
                     var reread = GraphDocument.Parse(text, child.FilePath);

@@ -4,6 +4,7 @@ using System.Collections.Generic;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Json;
 
 namespace Polimi.ShaderEvo.Core.Tests.Support
 {
@@ -32,7 +33,8 @@ namespace Polimi.ShaderEvo.Core.Tests.Support
         /// <summary>
         /// What of <paramref name="parent"/>'s text of the block's inputs <paramref name="child"/> lacks, holds
         /// with another value, or in another order: for a parent written before Shader Graph 14, whose
-        /// offspring are written as Unity 2022.3 re-saves it (members are added, none lost or changed).
+        /// offspring are written as Unity 2022.3 re-saves it (members are added, none lost or changed; slot
+        /// defaults are refreshed from the node's code, and versions may rise).
         /// </summary>
         public static List<string> Lost(GraphDocument parent, GraphDocument child, string block)
         {
@@ -57,8 +59,13 @@ namespace Polimi.ShaderEvo.Core.Tests.Support
                 int previous = -1;
                 foreach (var member in theirs.Json.Members)
                 {
+                    // A slot's default is its node's code's: Unity refreshes it when it loads the graph.
+                    if (theirs is GraphSlot && member.Key == "m_DefaultValue") continue;
                     int index = keys.IndexOf(member.Key);
-                    if (index < 0 || index < previous || mine.Json[member.Key]!.ToString() != member.Value.ToString()) lost.Add($"{theirs} {member.Key}");
+                    // A version may rise: Unity runs the node type's upgrade on load (checked in UnityResaveTests).
+                    bool same = index >= 0 && (mine.Json[member.Key]!.ToString() == member.Value.ToString()
+                        || member.Key == "m_SGVersion" && mine.Json[member.Key] is JsonNumber now && member.Value is JsonNumber was && now.ToDouble() > was.ToDouble());
+                    if (!same || index < previous) lost.Add($"{theirs} {member.Key}");
                     previous = Math.Max(previous, index);
                 }
                 if (theirs is GraphSlot slot && parent.EdgeInto(slot.Reference)?.ToString() != child.EdgeInto(slot.Reference)?.ToString()) lost.Add($"edge into {theirs}");
