@@ -942,17 +942,10 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     Add(slotId, block.CreateSlot(slotId, masterSlot));
                     var slots = new JsonArray();
                     slots.Add(MultiJsonObjects.Reference(slotId));
+                    // The block's other members, with a new block's values, are the resave's.
                     Add(blockId, MultiJsonObjects.Header(BlockNodeType, blockId, SgVersions.Latest(BlockNodeType))
-                        .Set("m_Group", MultiJsonObjects.Reference(""))
                         .Set("m_Name", new JsonString(block.Name))
-                        .Set("m_DrawState", new JsonObject().Set("m_Expanded", JsonLiteral.FromBoolean(true)).Set("m_Position", DefaultRect()))
                         .Set("m_Slots", slots)
-                        .Set("synonyms", new JsonArray())
-                        .Set("m_Precision", JsonNumber.FromInteger(0))
-                        .Set("m_PreviewExpanded", JsonLiteral.FromBoolean(true))
-                        .Set("m_DismissedVersion", JsonNumber.FromInteger(0))
-                        .Set("m_PreviewMode", JsonNumber.FromInteger(0))
-                        .Set("m_CustomColors", new JsonObject().Set("m_SerializableColors", new JsonArray()))
                         .Set("m_SerializedDescriptor", new JsonString(block.Name)));
                     nodes.Add(MultiJsonObjects.Reference(blockId));
                     (block.Vertex ? vertexBlocks : fragmentBlocks).Add(MultiJsonObjects.Reference(blockId));

@@ -78,6 +78,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             Assert.That(UnityShapes.Value.Count, Is.GreaterThan(100), "object types of the corpus's Unity 2022 files");
             int files = 0, objects = 0, unknown = 0;
             var failing = new List<string>();
+            var unknownTypes = new SortedSet<string>(StringComparer.Ordinal);
             foreach (var (file, legacy) in LegacyFiles())
             {
                 var upgraded = LegacyUpgrader.Upgrade(legacy, null);
@@ -85,13 +86,13 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
                 foreach (var obj in upgraded.AllObjects)
                 {
                     objects++;
-                    if (!UnityShapes.Value.ContainsKey(obj.TypeName)) unknown++;
+                    if (!UnityShapes.Value.ContainsKey(obj.TypeName)) { unknown++; unknownTypes.Add(obj.ShortTypeName); }
                 }
                 var problems = ShapesUnityNeverWrote(upgraded);
                 if (problems.Count > 0) failing.Add($"{file}: {problems.Count} objects, e.g. {problems[0]}");
             }
             TestContext.Out.WriteLine($"{failing.Count} of {files} upgraded legacy graphs hold a shape Unity 2022 never wrote; "
-                + $"{unknown} of {objects} objects are of types no Unity 2022 file of the corpus has");
+                + $"{unknown} of {objects} objects are of types no Unity 2022 file of the corpus has ({string.Join(", ", unknownTypes)})");
             Assert.That(files, Is.GreaterThan(90));
             Assert.That(failing, Is.Empty, string.Join("\n", failing.Take(30)));
         }
