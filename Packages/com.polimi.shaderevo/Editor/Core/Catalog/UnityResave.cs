@@ -68,6 +68,19 @@ namespace Polimi.ShaderEvo.Core.Catalog
         }
 
         /// <summary>
+        /// Rewrites one node of a document as Unity 2022.3 re-saves it (its upgrade on load, its slots
+        /// rebuilt, the current shapes): for a node copied from a graph older than Shader Graph 14.
+        /// </summary>
+        public static void Apply(GraphNode node, NodeCatalog catalog)
+        {
+            if (node == null) throw new ArgumentNullException(nameof(node));
+            if (catalog == null) throw new ArgumentNullException(nameof(catalog));
+            if (IsStock(node)) NodeMigrations.Apply(node, catalog);
+            if (catalog.Find(node.TypeName) is NodeDefinition definition) node.Document.SetSlots(node, NodeFactory.SlotSpecs(definition.SlotsFor(node.Json)));
+            Reshape(node, catalog);
+        }
+
+        /// <summary>
         /// The graph object as version 3 (Shader Graph 12+) writes it: a version 2 graph's concrete precision
         /// becomes its graph precision (GraphData's upgrade on load: Single 0 stays 0, Half 1 becomes 2),
         /// Shader Graph 10 previews' m_Version is the version, dropdowns and categories are added, and the
@@ -76,7 +89,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
         private static void RewriteGraph(GraphDocument document)
         {
             var root = document.Root.Json;
-            var shape = GraphTemplate.Shape(root["m_Type"] is JsonString type ? type.Value : "")!;
+            if (!(GraphTemplate.Shape(root["m_Type"] is JsonString type ? type.Value : "") is JsonObject shape)) return;
             int version = JsonRead.Int32(root, "m_SGVersion", null) ?? JsonRead.Int32(root, "m_Version", null) ?? 0;
             var members = new List<KeyValuePair<string, JsonNode>>();
             foreach (var member in shape.Members)
@@ -132,19 +145,6 @@ namespace Polimi.ShaderEvo.Core.Catalog
                     return JsonNumber.FromInteger(0);
                 default: return new JsonString(""); // names
             }
-        }
-
-        /// <summary>
-        /// Rewrites one stock node of a document as Unity 2022.3 re-saves it (its upgrade on load, its
-        /// slots rebuilt, the current shapes): for a node copied from a graph older than Shader Graph 14.
-        /// </summary>
-        public static void Apply(GraphNode node, NodeCatalog catalog)
-        {
-            if (node == null) throw new ArgumentNullException(nameof(node));
-            if (catalog == null) throw new ArgumentNullException(nameof(catalog));
-            if (IsStock(node)) NodeMigrations.Apply(node, catalog);
-            if (catalog.Find(node.TypeName) is NodeDefinition definition) node.Document.SetSlots(node, NodeFactory.SlotSpecs(definition.SlotsFor(node.Json)));
-            Reshape(node, catalog);
         }
 
         /// <summary>A stock node's members and its slots'; of a vendor's node only the slots of Unity's classes, which Unity writes.</summary>
