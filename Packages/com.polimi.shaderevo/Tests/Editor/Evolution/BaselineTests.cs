@@ -108,10 +108,20 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
             var b = Load(ForceField);
             var blocks = BlockPointCrossover.SharedBlocks(a, b);
             Assert.That(blocks.Count, Is.GreaterThanOrEqualTo(2), "the two lit graphs share their stack");
-            var printA = new GraphFingerprint(a);
-            var printB = new GraphFingerprint(b);
-            var genomeA = new GenomeView(a);
-            var genomeB = new GenomeView(b);
+            // Both seeds predate Shader Graph 14, so children are written as Unity 2022.3 re-saves them:
+            // their blocks are compared with the parents' re-saved (which changes versions, not looks).
+            GraphDocument Resaved(GraphDocument parent)
+            {
+                var copy = parent.Copy();
+                UnityResave.Apply(copy, NodeCatalog.Default);
+                return copy;
+            }
+            var resavedA = Resaved(a);
+            var resavedB = Resaved(b);
+            var printA = new GraphFingerprint(resavedA);
+            var printB = new GraphFingerprint(resavedB);
+            var genomeA = new GenomeView(resavedA);
+            var genomeB = new GenomeView(resavedB);
             var cuts = new HashSet<int>();
             for (int seed = 1; seed <= 6; seed++)
             {
