@@ -7,6 +7,7 @@ using System.IO;
 using System.Linq;
 using System.Text;
 using System.Threading.Tasks;
+using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Simulation;
 

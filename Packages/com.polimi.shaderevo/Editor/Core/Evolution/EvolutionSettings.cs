@@ -29,6 +29,12 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>How many individuals each tournament compares.</summary>
         public int TournamentSize { get; set; } = 3;
 
+        /// <summary>
+        /// The algorithm: ShaderEvo's steady state (the default) or the original tool's generational
+        /// baseline. Chosen when a session starts and kept for its life.
+        /// </summary>
+        public SessionMode Mode { get; set; } = SessionMode.Steady;
+
         /// <summary>Seeded or random start.</summary>
         public StartMode Start { get; set; } = StartMode.Seeded;
 
@@ -77,6 +83,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
                 problems.Add($"tournament size must be between 1 and population size - 1 = {PopulationSize - 1} (is {TournamentSize})");
             if (!(LookAlikeDistance >= 0 && LookAlikeDistance <= 1)) problems.Add($"the look-alike distance must be between 0 and 1 (is {LookAlikeDistance})");
             if (!(FlatSpread >= 0 && FlatSpread <= 100)) problems.Add($"the flat spread must be between 0 and 100 ΔE (is {FlatSpread})");
+            if (Mode != SessionMode.Steady && Mode != SessionMode.Baseline) problems.Add($"the mode must be steady or baseline (is {Mode})");
+            if (Mode == SessionMode.Baseline && Start == StartMode.Random) problems.Add("the baseline mode starts from seed graphs, not at random");
+            if (Mode == SessionMode.Baseline && Locks.Count > 0) problems.Add("the baseline mode has no block locks (the original tool had none)");
             if (Pipeline != RenderPipeline.Universal && Pipeline != RenderPipeline.HighDefinition && Pipeline != RenderPipeline.BuiltIn)
                 problems.Add($"the pipeline must be URP, HDRP or Built-in (is {Pipeline})");
             return problems;

@@ -5,6 +5,7 @@ using System.IO;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Evolution.Baseline;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Preview;
@@ -84,9 +85,19 @@ namespace Polimi.ShaderEvo.Core.Session
             if (settings.Start == StartMode.Seeded) settings.Locks = ResolveLocks(settings.Locks, seeds.Select(s => s.Item1));
             var random = new SessionRandom(settings.RngSeed);
             var judge = new PreviewJudge(resources);
-            var (population, start) = new Breeder(catalog, null, judge).Start(settings.Clone(), seeds, random);
+            var ranges = new Dictionary<int, ConstantGenes>();
+            Population population;
+            StepOutcome start;
+            if (settings.Mode == SessionMode.Baseline)
+            {
+                var first = new BaselineBreeder(catalog, seeds.Select(s => s.Item1).ToList()).Start(settings.Clone(), seeds, random);
+                population = first.Population;
+                foreach (var genes in first.Genes) ranges.Add(genes.Key, genes.Value);
+                start = new StepOutcome(0, Array.Empty<int>(), false, population.Members.Select(m => m.Id).ToList(), Array.Empty<int>());
+            }
+            else (population, start) = new Breeder(catalog, null, judge).Start(settings.Clone(), seeds, random);
             if (settings.Start == StartMode.Random) settings.Locks = ResolveLocks(settings.Locks, population.Members.Select(m => m.Document!));
-            var newState = new SessionState(settings, random, population, new List<UndoSnapshot>(), new List<StepOutcome> { start });
+            var newState = new SessionState(settings, random, population, new List<UndoSnapshot>(), new List<StepOutcome> { start }, ranges);
 
             // Built beside the target and renamed into place: an interrupted start leaves no half session.
             string parent = Path.GetDirectoryName(full) ?? throw new EvolutionException($"{full}: a session cannot be a drive's root");
@@ -160,10 +171,13 @@ namespace Polimi.ShaderEvo.Core.Session
         }
 
         /// <summary>
-        /// One step: parents <paramref name="parents"/> (two member ids) or by tournament, offspring by
-        /// crossover and mutation replacing random non-elite members. <paramref name="overrides"/> change
-        /// the settings for this step only; <paramref name="lasting"/> changes them from this step on,
-        /// committed with it (a step that fails changes neither).
+        /// One step. In the steady mode: parents <paramref name="parents"/> (two member ids) or by tournament,
+        /// offspring by crossover and mutation replacing random non-elite members. In the baseline mode, one
+        /// generation (<see cref="BaselineBreeder.Next"/>): the marked members are <paramref name="parents"/>
+        /// (any number of member ids) or else those with a positive score (more ups than downs), and their
+        /// children replace every member, saved elites included; none marked gives a fresh population.
+        /// <paramref name="overrides"/> change the settings for this step only; <paramref name="lasting"/>
+        /// changes them from this step on, committed with it (a step that fails changes neither).
         /// </summary>
         public StepOutcome Breed(IReadOnlyList<int>? parents = null, Action<EvolutionSettings>? overrides = null, Action<EvolutionSettings>? lasting = null)
         {
@@ -171,6 +185,7 @@ namespace Polimi.ShaderEvo.Core.Session
             var kept = lasting == null ? state.Settings : Changed(state.Settings, lasting);
             var settings = kept.Clone();
             overrides?.Invoke(settings);
+            if (settings.Mode != state.Settings.Mode) throw ModeIsFixed();
             return TakeStep(parents, kept, settings, null);
         }
 
@@ -178,6 +193,8 @@ namespace Polimi.ShaderEvo.Core.Session
         /// Replaces member <paramref name="id"/>, whose shader Unity could not compile, by one new
         /// offspring in its place: of its own two parents when both are still members, else of a
         /// tournament's. It is an ordinary step (recorded, undoable); a saved elite is never replaced.
+        /// The baseline mode replaces it the same way (the original tool had no such step), and the new
+        /// member's constant ranges start as a seed's do (<see cref="ConstantGenes.First"/>).
         /// </summary>
         public StepOutcome ReplaceBroken(int id)
         {
@@ -197,7 +214,7 @@ namespace Polimi.ShaderEvo.Core.Session
             StepOutcome outcome;
             try
             {
-                outcome = new Breeder(catalog, replacement, judge).Step(population, settings, parents, state.Random);
+                outcome = Offspring(parents, settings, replacement);
                 state.Settings = kept;
                 state.Undo.Add(snapshot);
                 state.Steps.Add(outcome);
@@ -240,6 +257,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 population.SetMembers(snapshot.Members);
                 foreach (var member in population.Members) (member.Ups, member.Downs) = snapshot.Votes[member.Id];
                 foreach (var id in offspring) population.Forget(id);
+                foreach (var id in offspring) state.Ranges.Remove(id);
                 population.Step = snapshot.Step - 1;
                 state.Undo.RemoveAt(state.Undo.Count - 1);
                 state.Steps.RemoveAll(s => s.Step == snapshot.Step);
@@ -260,8 +278,9 @@ namespace Polimi.ShaderEvo.Core.Session
 
         /// <summary>
         /// Saves member <paramref name="id"/> as an ordinary <c>.shadergraph</c> in <paramref name="folder"/>
-        /// (a project's Assets folder, typically) under a name no file has there, and protects it from
-        /// removal. Returns the file written.
+        /// (a project's Assets folder, typically) under a name no file has there, and, in the steady mode,
+        /// protects it from removal. In the baseline mode the save is only the copy: the next generation
+        /// replaces the member like any other (the original tool kept no elites). Returns the file written.
         /// </summary>
         public string SaveElite(int id, string folder)
         {
@@ -295,6 +314,39 @@ namespace Polimi.ShaderEvo.Core.Session
                 throw new EvolutionException($"cannot save #{id} into {target}: {e.Message}", e);
             }
         }
+
+        /// <summary>
+        /// Breeds one step's offspring into the population with <paramref name="settings"/>: by the steady
+        /// mode's <see cref="Breeder"/> (always so for a chosen <paramref name="replacement"/>), or as one
+        /// baseline generation, whose constant ranges join <see cref="SessionState.Ranges"/>.
+        /// </summary>
+        private StepOutcome Offspring(IReadOnlyList<int>? parents, EvolutionSettings settings, IReplacement? replacement)
+        {
+            var population = state.Population;
+            if (settings.Mode == SessionMode.Steady || replacement != null)
+            {
+                var outcome = new Breeder(catalog, replacement, judge).Step(population, settings, parents, state.Random);
+                if (settings.Mode == SessionMode.Baseline)
+                    foreach (var id in outcome.Added) state.Ranges[id] = ConstantGenes.First(population.Member(id)!.Document!);
+                return outcome;
+            }
+            var marked = (parents ?? population.Members.Where(m => m.Score > 0).Select(m => m.Id).ToList()).Distinct().ToList();
+            var before = population.Members.Select(m => m.Id).ToList();
+            var current = new BaselineGeneration(population, before.ToDictionary(id => id, id => state.Ranges[id]));
+            var next = new BaselineBreeder(catalog, Library()).Next(current, marked, settings, state.Random);
+            foreach (var genes in next.Genes) state.Ranges[genes.Key] = genes.Value;
+            return new StepOutcome(population.Step, marked, true, population.Members.Select(m => m.Id).ToList(), before);
+        }
+
+        /// <summary>
+        /// What the baseline grafts from: the session's seeds (the first population's individuals with no
+        /// parents), read from the session's own files, so a session needs nothing outside its folder.
+        /// </summary>
+        private IReadOnlyList<GraphDocument> Library() =>
+            Records.Where(r => r.Born == 0 && r.Parents.Count == 0).Select(r => r.Document ?? Store.LoadRecord(r.Id)).ToList();
+
+        private static EvolutionException ModeIsFixed() =>
+            new EvolutionException("the mode (steady or baseline) is chosen when a session starts and cannot change; start a new session for the other");
 
         private void Commit(Action change)
         {
@@ -348,6 +400,7 @@ namespace Polimi.ShaderEvo.Core.Session
         {
             var changed = settings.Clone();
             change(changed);
+            if (changed.Mode != settings.Mode) throw ModeIsFixed();
             var problems = changed.Problems();
             if (problems.Count > 0) throw new EvolutionException("bad settings: " + string.Join("; ", problems));
             changed.Locks = ResolveLocks(changed.Locks, Members.Select(m => m.Document!));

@@ -3,14 +3,16 @@ using System.Collections.Generic;
 using System.Linq;
 using Newtonsoft.Json.Linq;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Evolution.Baseline;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Operators;
 
 namespace Polimi.ShaderEvo.Core.Session
 {
     /// <summary>
-    /// The population file (<c>population.json</c>): settings, the random generator's state, the step
-    /// counter, the members, every individual's record and the undo snapshots. Written with no
+    /// The population file (<c>population.json</c>): settings (the mode among them), the random generator's
+    /// state, the step counter, the members, every individual's record, the undo snapshots, the step log
+    /// and, in the baseline mode, every individual's constant ranges. Written with no
     /// timestamps or absolute paths, so the same seed and commands give the same bytes. Plain JSON,
     /// so Newtonsoft reads and writes it (in <see cref="PlainJson"/>'s layout); only Shader Graph
     /// files need the lossless model, whose point is keeping a file's exact text.
@@ -20,8 +22,11 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>The value of the <c>format</c> member.</summary>
         public const string Format = "ShaderEvo session";
 
-        /// <summary>The layout version this code writes. Versions 1 (no block locks, no step log) and 2 (no preview check settings) are read too.</summary>
-        public const int Version = 3;
+        /// <summary>
+        /// The layout version this code writes. Versions 1 (no block locks, no step log), 2 (no preview check
+        /// settings) and 3 (no mode, so steady, and no constant ranges) are read too.
+        /// </summary>
+        public const int Version = 4;
 
         /// <summary>The file's text.</summary>
         public static string Write(SessionState state)
@@ -66,6 +71,15 @@ namespace Polimi.ShaderEvo.Core.Session
                     ["removed"] = new JArray(step.Removed),
                     ["discarded"] = new JArray(step.Discarded),
                 })),
+                ["ranges"] = new JArray(state.Ranges.OrderBy(r => r.Key).Select(genes => new JObject
+                {
+                    ["id"] = genes.Key,
+                    ["constants"] = new JArray(genes.Value.Places.Select(place => new JObject
+                    {
+                        ["place"] = place,
+                        ["bounds"] = new JArray(genes.Value.RangeOf(place)!.SelectMany(r => new[] { PlainJson.Number(r.Low), PlainJson.Number(r.High) })),
+                    })),
+                })),
             };
             return PlainJson.Print(root) + "\n";
         }
@@ -73,6 +87,7 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>The settings as JSON (also printed by <c>shaderevo list --json</c>).</summary>
         public static JObject WriteSettings(EvolutionSettings settings) => new JObject
         {
+            ["mode"] = ModeName(settings.Mode),
             ["populationSize"] = settings.PopulationSize,
             ["offspringPerStep"] = settings.OffspringPerStep,
             ["mutationsPerOffspring"] = settings.MutationsPerOffspring,
@@ -155,9 +170,60 @@ namespace Polimi.ShaderEvo.Core.Session
                         reader.Array(json, "discarded", where).Select((d, j) => reader.StringValue(d, $"{where}.discarded[{j}]")).ToList()));
                 }
             }
+            var ranges = version >= 4 ? ReadRanges(reader, root, population) : new Dictionary<int, ConstantGenes>();
+            if (settings.Mode == SessionMode.Baseline)
+                foreach (var member in population.Members)
+                    if (!ranges.ContainsKey(member.Id)) throw reader.Fail("ranges", $"expected the constant ranges of member #{member.Id} (a baseline session keeps every member's)");
             var problems = settings.Problems();
             if (problems.Count > 0) throw reader.Fail("settings", string.Join("; ", problems));
-            return new SessionState(settings, random, population, undo, steps);
+            return new SessionState(settings, random, population, undo, steps, ranges);
+        }
+
+        /// <summary>A mode as the file (and <c>shaderevo init --mode</c>) spells it.</summary>
+        public static string ModeName(SessionMode mode) => mode == SessionMode.Baseline ? "baseline" : "steady";
+
+        /// <summary>The mode spelled <paramref name="name"/> (<see cref="ModeName"/>), or null.</summary>
+        public static SessionMode? ModeFromName(string name) => name switch
+        {
+            "steady" => SessionMode.Steady,
+            "baseline" => SessionMode.Baseline,
+            _ => (SessionMode?)null,
+        };
+
+        private static Dictionary<int, ConstantGenes> ReadRanges(SessionFileReader reader, JObject root, Population population)
+        {
+            var ranges = new Dictionary<int, ConstantGenes>();
+            var list = reader.Array(root, "ranges");
+            for (int i = 0; i < list.Count; i++)
+            {
+                string where = $"ranges[{i}]";
+                var json = reader.Object(list[i], where);
+                int id = (int)reader.Integer(json, "id", where);
+                if (population.Record(id) == null || ranges.ContainsKey(id))
+                    throw reader.Fail(where + ".id", $"expected the id of a recorded individual not listed before, found {id}");
+                var constants = reader.Array(json, "constants", where);
+                var genes = new List<(string, IReadOnlyList<(double, double)>)>();
+                var places = new HashSet<string>(System.StringComparer.Ordinal);
+                for (int j = 0; j < constants.Count; j++)
+                {
+                    string at = $"{where}.constants[{j}]";
+                    var constant = reader.Object(constants[j], at);
+                    string place = reader.String(constant, "place", at);
+                    if (!places.Add(place)) throw reader.Fail(at + ".place", $"{place} is listed twice");
+                    var bounds = reader.Array(constant, "bounds", at);
+                    if (bounds.Count == 0 || bounds.Count % 2 != 0) throw reader.Fail(at + ".bounds", $"expected low and high of each component, found {bounds.Count} numbers");
+                    var range = new List<(double, double)>();
+                    for (int k = 0; k < bounds.Count; k += 2)
+                    {
+                        double low = reader.NumberValue(bounds[k], $"{at}.bounds[{k}]"), high = reader.NumberValue(bounds[k + 1], $"{at}.bounds[{k + 1}]");
+                        if (low > high) throw reader.Fail($"{at}.bounds[{k}]", $"expected a low bound no greater than the high one, found {low} and {high}");
+                        range.Add((low, high));
+                    }
+                    genes.Add((place, range));
+                }
+                ranges[id] = ConstantGenes.FromRanges(genes);
+            }
+            return ranges;
         }
 
         private static List<int> Integers(SessionFileReader reader, JObject json, string name, string where) =>
@@ -165,6 +231,10 @@ namespace Polimi.ShaderEvo.Core.Session
 
         private static EvolutionSettings ReadSettings(SessionFileReader reader, JObject json, long version) => new EvolutionSettings
         {
+            // Sessions from before the mode ran the steady state, the only one there was.
+            Mode = version < 4 ? SessionMode.Steady
+                : reader.String(json, "mode", "settings") is var mode && ModeFromName(mode) is SessionMode knownMode
+                    ? knownMode : throw reader.Fail("settings.mode", $"expected steady or baseline, found {mode}"),
             Locks = version < 2 ? System.Array.Empty<string>()
                 : (IReadOnlyList<string>)reader.Array(json, "locks", "settings").Select((l, j) => reader.StringValue(l, $"settings.locks[{j}]")).ToList(),
             PopulationSize = (int)reader.Integer(json, "populationSize", "settings"),

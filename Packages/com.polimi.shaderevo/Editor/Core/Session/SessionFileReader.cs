@@ -80,6 +80,13 @@ namespace Polimi.ShaderEvo.Core.Session
                 : throw Fail(node ?? json, Name(owner, name), $"expected a finite number, found {Describe(node)}");
         }
 
+        /// <summary>A finite number that is an element of an array (<paramref name="node"/> is never missing there).</summary>
+        public double NumberValue(JToken node, string member)
+        {
+            double value = node is JValue { Type: JTokenType.Integer } || node is JValue { Type: JTokenType.Float } ? (double)node : double.NaN;
+            return !double.IsNaN(value) && !double.IsInfinity(value) ? value : throw Fail(node, member, $"expected a finite number, found {Describe(node)}");
+        }
+
         public bool Boolean(JObject json, string name, string owner) =>
             json[name] is JValue { Type: JTokenType.Boolean, Value: bool value } ? value
                 : throw Fail(json[name] ?? json, Name(owner, name), $"expected true or false, found {Describe(json[name])}");

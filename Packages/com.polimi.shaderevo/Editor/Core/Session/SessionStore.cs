@@ -109,6 +109,22 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>Deletes the history copy of a restored member.</summary>
         public void DropHistoryCopy(int id) => DeleteWithMeta(HistoryPath(id));
 
+        /// <summary>The graph of recorded individual <paramref name="id"/>, a member's or, once removed, its history copy.</summary>
+        /// <exception cref="EvolutionException">Neither file is there, or the graph cannot be read.</exception>
+        public GraphDocument LoadRecord(int id)
+        {
+            string path = File.Exists(LivingPath(id)) ? LivingPath(id) : HistoryPath(id);
+            if (!File.Exists(path)) throw new EvolutionException($"the session in {Folder} is damaged: the graph of #{id} ({HistoryPath(id)}) is missing");
+            try
+            {
+                return GraphDocument.Load(path);
+            }
+            catch (ShaderGraphFormatException e)
+            {
+                throw new EvolutionException($"the session in {Folder} is damaged: {e.Message}", e);
+            }
+        }
+
         /// <summary>Reads the session, finishes any interrupted action's tidying, and loads the members' graphs.</summary>
         public SessionState Read()
         {

@@ -31,9 +31,10 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
 
         [TestCase("\"step\": 1,", "\"step\": 1", "population.json:", "step: expected valid JSON: After parsing a value an unexpected character")]
         [TestCase("\"step\": 1,", "\"step\": 1,\n    \"step\": 2,", "population.json:", "step: expected valid JSON: Property with the name 'step' already exists")]
-        [TestCase("\"version\": 3,", "\"version\": 7,", "version: expected 1 to 3", "found 7")]
+        [TestCase("\"version\": 4,", "\"version\": 7,", "version: expected 1 to 4", "found 7")]
         [TestCase("\"locks\": []", "\"locks\": 3", "settings.locks: expected an array", "")]
         [TestCase("\"selection\": \"start\"", "\"selection\": \"luck\"", "steps[0].selection: expected start, user or tournament", "luck")]
+        [TestCase("\"mode\": \"steady\"", "\"mode\": \"fast\"", "settings.mode: expected steady or baseline", "found fast")]
         [TestCase("\"strength\": \"medium\"", "\"strength\": \"huge\"", "settings.strength: expected low, medium or high", "huge")]
         [TestCase("\"rng\": \"", "\"rng\": \"zz", "rng: expected 64 hexadecimal digits", "")]
         [TestCase("\"populationSize\": 4", "\"populationSize\": 2", "settings: population size must be at least", "")]
@@ -142,6 +143,23 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
             Assert.That(settings.LookCheck, Is.False, "a session started before the check breeds as it did");
             Assert.That(settings.LookAlikeDistance, Is.EqualTo(0.01));
             Assert.That(settings.FlatSpread, Is.EqualTo(2.0));
+        }
+
+        [Test]
+        public void AVersion3FileIsASteadySession()
+        {
+            using var temp = new TempFolder("session");
+            string folder = MakeSession(temp);
+            string path = Path.Combine(folder, SessionStore.PopulationFileName);
+            var json = (JsonObject)JsonParser.ParseValue(new JsonSource(File.ReadAllText(path), path), 0, File.ReadAllText(path).Length, "a session");
+            json.Set("version", JsonNumber.FromInteger(3));
+            Assert.That(((JsonObject)json["settings"]!).Remove("mode"), Is.True);
+            Assert.That(json.Remove("ranges"), Is.True);
+            File.WriteAllText(path, JsonPrinter.Print(json, 0, "\n") + "\n");
+            var session = EvolutionSession.Open(folder);
+            Assert.That(session.Settings.Mode, Is.EqualTo(SessionMode.Steady), "a session from before the mode ran the steady state");
+            Assert.That(session.Breed().Added.Count, Is.EqualTo(2), "and goes on breeding steady-state steps");
+            Assert.That(File.ReadAllText(path), Does.Contain("\"mode\": \"steady\","), "written back with its mode");
         }
 
         [Test]

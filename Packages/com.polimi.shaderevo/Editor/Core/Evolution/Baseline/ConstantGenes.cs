@@ -36,6 +36,23 @@ namespace Polimi.ShaderEvo.Core.Evolution.Baseline
         /// <summary>Every constant's place, sorted (the order draws are made in).</summary>
         public IReadOnlyList<string> Places => ranges.Keys.OrderBy(k => k, StringComparer.Ordinal).ToList();
 
+        /// <summary>
+        /// Genes with exactly these <paramref name="ranges"/> (each constant's place and its components'
+        /// ranges): genes read back from a session file, as <see cref="Places"/> and <see cref="RangeOf"/> gave them.
+        /// </summary>
+        /// <exception cref="System.ArgumentException">A place is given twice, or has no component.</exception>
+        public static ConstantGenes FromRanges(IEnumerable<(string Place, IReadOnlyList<(double Low, double High)> Range)> ranges)
+        {
+            var result = new Dictionary<string, (double Low, double High)[]>(StringComparer.Ordinal);
+            foreach (var (place, range) in ranges)
+            {
+                if (range.Count == 0) throw new ArgumentException($"the constant at {place} has no range", nameof(ranges));
+                if (result.ContainsKey(place)) throw new ArgumentException($"the constant at {place} is given twice", nameof(ranges));
+                result[place] = range.ToArray();
+            }
+            return new ConstantGenes(result);
+        }
+
         /// <summary>The genes of a graph seen for the first time: every constant gets its first range (<see cref="FirstSpread"/>).</summary>
         public static ConstantGenes First(GraphDocument document) => Inherit(document, _ => null);
 
