@@ -9,16 +9,22 @@ using Polimi.ShaderEvo.Core.Session;
 
 namespace Polimi.ShaderEvo.Cli
 {
-    /// <summary><c>shaderevo breed DIR [--parents A,B] [settings overrides] [--json]</c>: one steady-state step.</summary>
+    /// <summary>
+    /// <c>shaderevo breed DIR [--parents A,B] [settings overrides] [--json]</c>: one step of the session's mode, a
+    /// steady-state step or a baseline generation (whose <c>--parents</c> may list any number of members).
+    /// </summary>
     internal static class BreedCommand
     {
         public static Command Create()
         {
             var folder = ListCommand.SessionFolder();
-            var parents = new Option<string?>("--parents") { Description = "Two member ids, A,B (default: tournament selection on the scores)" };
+            var parents = new Option<string?>("--parents")
+            {
+                Description = "Two member ids, A,B (default: tournament selection on the scores); in baseline mode, the marked members, any number (default: those with a positive score)",
+            };
             var json = new Option<bool>("--json") { Description = "Print the step as JSON" };
             var options = new SessionOptions();
-            var command = new Command("breed", "One step: crossover and mutation of two parents; the offspring replace random members that are neither saved nor parents. Options override the settings for this step, except --lock, which is kept.")
+            var command = new Command("breed", "One step: crossover and mutation of two parents; the offspring replace random members that are neither saved nor parents. In baseline mode, one generation: children of the marked members (thumbs up, or --parents) replace every member; none marked gives a fresh population. Options override the settings for this step, except --lock, which is kept.")
                 { folder, parents };
             foreach (var option in options.StepOptions) command.Options.Add(option);
             command.Options.Add(options.Lock);
@@ -26,11 +32,12 @@ namespace Polimi.ShaderEvo.Cli
             command.SetAction(result => SessionOptions.Guard(() =>
             {
                 var session = EvolutionSession.Open(result.GetValue(folder)!, null, SessionOptions.Resources(Path.Combine(result.GetValue(folder)!, "population.json")));
+                bool baseline = session.Settings.Mode == SessionMode.Baseline;
                 int[]? chosen = null;
                 if (result.GetValue(parents) is string text)
                 {
                     var parts = text.Split(',');
-                    if (parts.Length != 2) throw new EvolutionException($"--parents takes two ids, A,B (got '{text}')");
+                    if (!baseline && parts.Length != 2) throw new EvolutionException($"--parents takes two ids, A,B (got '{text}')");
                     chosen = parts.Select(p => SessionOptions.ParseId(p.Trim())).ToArray();
                 }
                 var outcome = session.Breed(chosen, settings => options.Apply(result, settings), settings => options.ApplyLocks(result, settings));
@@ -40,14 +47,16 @@ namespace Polimi.ShaderEvo.Cli
                     {
                         ["step"] = outcome.Step,
                         ["parents"] = new JArray(outcome.Parents),
-                        ["selection"] = outcome.ChosenByUser ? "user" : "tournament",
+                        ["selection"] = baseline ? (chosen != null ? "user" : "marks") : outcome.ChosenByUser ? "user" : "tournament",
                         ["added"] = new JArray(outcome.Added.Select(id => ListCommand.Json(session, session.Member(id)))),
                         ["removed"] = new JArray(outcome.Removed),
                         ["discarded"] = new JArray(outcome.Discarded),
                     }));
                     return 0;
                 }
-                Console.WriteLine($"step {outcome.Step}: parents #{outcome.Parents[0]} and #{outcome.Parents[1]} ({(outcome.ChosenByUser ? "chosen" : "tournament")})");
+                if (!baseline) Console.WriteLine($"step {outcome.Step}: parents #{outcome.Parents[0]} and #{outcome.Parents[1]} ({(outcome.ChosenByUser ? "chosen" : "tournament")})");
+                else if (outcome.Parents.Count == 0) Console.WriteLine($"step {outcome.Step}: baseline generation, none marked: a fresh population");
+                else Console.WriteLine($"step {outcome.Step}: baseline generation from {string.Join(", ", outcome.Parents.Select(id => "#" + id))} ({(chosen != null ? "chosen" : "thumbs up")})");
                 foreach (var id in outcome.Added)
                 {
                     Console.WriteLine($"added #{id}: {session.FileOf(id)}");

@@ -4,10 +4,11 @@ using System.IO;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Session;
+using Polimi.ShaderEvo.Core.Simulation;
 
 namespace Polimi.ShaderEvo.Cli
 {
-    /// <summary><c>shaderevo init DIR (--seed FILE... | --random [--unlit] [--target P]) [settings]</c>: starts a session.</summary>
+    /// <summary><c>shaderevo init DIR (--seed FILE... | --random [--unlit] [--target P]) [--mode steady|baseline] [settings]</c>: starts a session.</summary>
     internal static class InitCommand
     {
         public static Command Create()
@@ -18,8 +19,14 @@ namespace Polimi.ShaderEvo.Cli
             var unlit = new Option<bool>("--unlit") { Description = "With --random: unlit graphs (default lit)" };
             var target = new Option<string>("--target") { Description = "With --random: urp (default), hdrp or builtin", DefaultValueFactory = _ => "urp" };
             target.AcceptOnlyFromAmong("urp", "hdrp", "builtin");
+            var mode = new Option<string>("--mode")
+            {
+                Description = "steady (default): ShaderEvo's steady state; baseline: the original tool's generational algorithm (seeds only; strength high unless given)",
+                DefaultValueFactory = _ => "steady",
+            };
+            mode.AcceptOnlyFromAmong("steady", "baseline");
             var options = new SessionOptions();
-            var command = new Command("init", "Start an evolution session in a folder, from seed graphs or at random.") { folder, seeds, random, unlit, target };
+            var command = new Command("init", "Start an evolution session in a folder, from seed graphs or at random.") { folder, seeds, random, unlit, target, mode };
             foreach (var option in options.All) command.Options.Add(option);
             command.SetAction(result => SessionOptions.Guard(() =>
             {
@@ -28,8 +35,11 @@ namespace Polimi.ShaderEvo.Cli
                 if (isRandom == (chosenSeeds.Length > 0)) throw new EvolutionException("give either --seed FILE... or --random");
                 if (!isRandom && (result.GetValue(unlit) || result.GetResult(target) is { Implicit: false }))
                     throw new EvolutionException("--unlit and --target only apply to --random");
+                var chosenMode = SessionFile.ModeFromName(result.GetValue(mode)!) ?? SessionMode.Steady;
                 var settings = new EvolutionSettings
                 {
+                    Mode = chosenMode,
+                    Strength = SimulatedSessions.DefaultStrength(chosenMode),
                     Start = isRandom ? StartMode.Random : StartMode.Seeded,
                     Lit = !result.GetValue(unlit),
                     Pipeline = RenderPipelineNames.FromKey(result.GetValue(target)!) ?? RenderPipeline.Universal,

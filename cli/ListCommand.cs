@@ -30,7 +30,7 @@ namespace Polimi.ShaderEvo.Cli
 
         public static void PrintTable(EvolutionSession session)
         {
-            Console.WriteLine($"step {session.Step}, {session.Members.Count} members{(session.CanUndo ? "" : ", nothing to undo")}");
+            Console.WriteLine($"step {session.Step}, {session.Members.Count} members{(session.Settings.Mode == SessionMode.Baseline ? ", baseline mode" : "")}{(session.CanUndo ? "" : ", nothing to undo")}");
             if (session.Settings.Locks.Count > 0) Console.WriteLine("locked: " + string.Join(", ", session.Settings.Locks));
             Console.WriteLine("  id  score  up  down  saved  born  parents  file");
             foreach (var member in session.Members)
