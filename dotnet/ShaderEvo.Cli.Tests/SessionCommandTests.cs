@@ -86,6 +86,37 @@ namespace Polimi.ShaderEvo.Cli.Tests
         }
 
         [Test]
+        public void ABaselineSessionFromTheCommandLine()
+        {
+            Init("--mode", "baseline");
+            var settings = (JsonObject)JsonParse(Ok("list", Session, "--json").Out)["settings"]!;
+            Assert.That(settings["mode"]!.ToString(), Is.EqualTo("\"baseline\""));
+            Assert.That(settings["strength"]!.ToString(), Is.EqualTo("\"high\""), "the baseline's strength unless told");
+            Assert.That(Ok("list", Session).Out, Does.Contain("6 members, baseline mode"));
+            Ok("rate", Session, "3", "up");
+            Ok("rate", Session, "5", "up");
+
+            var step = JsonParse(Ok("breed", Session, "--json").Out);
+            Assert.That(step["selection"]!.ToString(), Is.EqualTo("\"marks\""));
+            Assert.That(((JsonArray)step["parents"]!).Items.Select(p => p.ToString()), Is.EqualTo(new[] { "3", "5" }), "the thumbs up are the marks");
+            Assert.That(((JsonArray)step["removed"]!).Items.Select(p => p.ToString()), Is.EqualTo(new[] { "1", "2", "3", "4", "5", "6" }), "the whole population is replaced");
+            var added = ((JsonArray)step["added"]!).Items.Cast<JsonObject>().ToList();
+            Assert.That(added.Count, Is.EqualTo(6));
+            foreach (var child in added)
+                Assert.That(((JsonArray)child["parents"]!).Items.Select(p => p.ToString()).OrderBy(p => p), Is.EqualTo(new[] { "3", "5" }));
+            Assert.That(Directory.GetFiles(Path.Combine(Session, "population"), "*.shadergraph").Select(Path.GetFileName),
+                Is.EquivalentTo(Enumerable.Range(7, 6).Select(id => $"individual-{id:D4}.shadergraph")), "the new generation's graphs, and no other");
+
+            string text = Ok("breed", Session, "--parents", "8").Out;
+            Assert.That(text, Does.StartWith("step 2: baseline generation from #8 (chosen)"));
+            Assert.That(Ok("breed", Session).Out, Does.StartWith("step 3: baseline generation, none marked: a fresh population"));
+            Assert.That(Ok("undo", Session).Out, Does.StartWith("undid step 3"));
+            Assert.That(Fails("breed", Session, "--parents", "2"), Does.Contain("#2 is not in the population"));
+            Assert.That(Fails("init", Path.Combine(folder, "other"), "--random", "--mode", "baseline"), Does.Contain("the baseline mode starts from seed graphs"));
+            Assert.That(Fails("init", Path.Combine(folder, "other"), "--seed", Corpus.SeedGraph, "--mode", "fast"), Does.Contain("fast"));
+        }
+
+        [Test]
         public void ARandomStart()
         {
             Ok("init", Session, "--random", "--unlit", "--target", "builtin", "--population", "4");
