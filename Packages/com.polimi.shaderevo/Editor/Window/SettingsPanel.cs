@@ -26,6 +26,10 @@ namespace Polimi.ShaderEvo.Editor.Window
         private readonly RunSetup setup;
         private readonly Func<Action<EvolutionSettings>, bool> changeBreeding;
         private readonly Label seeds = new Label();
+        private readonly EnumField mode = new EnumField("Mode", SessionMode.Steady)
+        {
+            tooltip = "Steady: ShaderEvo's steady state, a few offspring per step replace unsaved members. Baseline: the original tool's algorithm, every step a new generation bred from the thumbs up (seeds only, no locks)",
+        };
         private readonly Toggle random = new Toggle("Random start") { tooltip = "Start from random graphs instead of seeds" };
         private readonly TextField folder = new TextField("Session folder") { tooltip = "A new or empty folder under Assets" };
         private readonly Toggle lit = new Toggle("Lit") { tooltip = "Random graphs are lit (else unlit)" };
@@ -76,8 +80,10 @@ namespace Polimi.ShaderEvo.Editor.Window
                 lit.SetEnabled(change.newValue);
                 pipeline.SetEnabled(change.newValue);
             });
+            mode.RegisterValueChangedCallback(change => settings.Mode = (SessionMode)change.newValue);
             lit.RegisterValueChangedCallback(change => settings.Lit = change.newValue);
             pipeline.RegisterValueChangedCallback(change => settings.Pipeline = (RenderPipeline)change.newValue);
+            run.Add(mode);
             run.Add(random);
             run.Add(lit);
             run.Add(pipeline);
@@ -146,6 +152,7 @@ namespace Polimi.ShaderEvo.Editor.Window
         /// <summary>Shows the form's seeds, start and folder as <see cref="RunSetup"/> has them now (after a run started, or seeds came from the Project window).</summary>
         public void ShowForm()
         {
+            mode.SetValueWithoutNotify(setup.Settings.Mode);
             random.SetValueWithoutNotify(setup.Settings.Start == StartMode.Random);
             lit.SetEnabled(random.value);
             pipeline.SetEnabled(random.value);

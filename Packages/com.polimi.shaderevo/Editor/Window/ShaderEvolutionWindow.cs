@@ -112,8 +112,8 @@ namespace Polimi.ShaderEvo.Editor.Window
 
             var toolbar = new VisualElement();
             toolbar.AddToClassList("shaderevo-row");
-            AddAction(toolbar, "Breed selected", "Two parents you selected make the offspring", () => Step(m => m.BreedSelected()));
-            AddAction(toolbar, "Breed", "Tournament selection on the scores picks the parents", () => Step(m => m.BreedTournament()));
+            AddAction(toolbar, "Breed selected", "Two parents you selected make the offspring (baseline mode: a new generation from the selected)", () => Step(m => m.BreedSelected()));
+            AddAction(toolbar, "Breed", "Tournament selection on the scores picks the parents (baseline mode: a new generation from the thumbs up)", () => Step(m => m.BreedTournament()));
             AddAction(toolbar, "Undo", "Take the last step back", () => Step(m => m.Undo()));
             AddAction(toolbar, "Save selected as elite", "Write the selected individuals into the elites folder as .shadergraph files", SaveSelected);
             AddAction(toolbar, "Open in Shader Graph", "Open the selected individuals' graphs", () => ForSelectedAssets(o => AssetDatabase.OpenAsset(o)));

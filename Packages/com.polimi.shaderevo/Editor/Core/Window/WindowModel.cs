@@ -106,8 +106,11 @@ namespace Polimi.ShaderEvo.Core.Window
         /// <summary>The preview state of member <paramref name="id"/>, and its shader's errors when it has some.</summary>
         public (TileState State, string? Error) Tile(int id) => tiles.TryGetValue(id, out var tile) ? tile : (TileState.Queued, null);
 
-        /// <summary>Whether "Breed selected" is enabled: exactly two members selected.</summary>
-        public bool CanBreedSelected => selection.Count == 2;
+        /// <summary>Whether "Breed selected" is enabled: exactly two members selected (in the baseline mode, the marks: at least one).</summary>
+        public bool CanBreedSelected => Baseline ? selection.Count > 0 : selection.Count == 2;
+
+        /// <summary>Whether the session runs the original tool's generational baseline (<see cref="SessionMode.Baseline"/>).</summary>
+        public bool Baseline => Session.Settings.Mode == SessionMode.Baseline;
 
         /// <summary>Whether "Breed" (tournament) is enabled: a population to choose from.</summary>
         public bool CanBreed => Session.Members.Count >= 2;
@@ -121,18 +124,25 @@ namespace Polimi.ShaderEvo.Core.Window
         /// <summary>A thumbs up or down (or clear) on member <paramref name="id"/>.</summary>
         public void Rate(int id, Vote vote) => Act(() => Session.Rate(id, vote));
 
-        /// <summary>"Breed selected": the two selected members are the parents. Returns the step, or null with a <see cref="Message"/>.</summary>
+        /// <summary>
+        /// "Breed selected": the two selected members are the parents (in the baseline mode, the selected
+        /// members are the marks of the next generation). Returns the step, or null with a <see cref="Message"/>.
+        /// </summary>
         public StepOutcome? BreedSelected()
         {
             if (!CanBreedSelected)
             {
-                Message = $"select exactly two individuals to breed them ({selection.Count} selected)";
+                Message = Baseline ? "select the individuals to breed the next generation from"
+                    : $"select exactly two individuals to breed them ({selection.Count} selected)";
                 return null;
             }
             return Breed(selection.ToList());
         }
 
-        /// <summary>"Breed": tournament selection on the scores. Returns the step, or null with a <see cref="Message"/>.</summary>
+        /// <summary>
+        /// "Breed": tournament selection on the scores (in the baseline mode, the next generation from the
+        /// members with a thumbs up). Returns the step, or null with a <see cref="Message"/>.
+        /// </summary>
         public StepOutcome? BreedTournament() => Breed(null);
 
         /// <summary>"Undo": the last step back. Returns it, or null with a <see cref="Message"/>.</summary>

@@ -112,5 +112,24 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
             Assert.That(session.Settings.Start, Is.EqualTo(StartMode.Random));
             Assert.That(session.Records.SelectMany(r => r.Operations), Has.None.StartsWith("seed "));
         }
-    }
+    
+        [Test]
+        public void ANewRunMayChooseTheBaselineMode()
+        {
+            using var project = new TempFolder("project");
+            var form = Form(project);
+            form.Settings.Mode = SessionMode.Baseline;
+            form.Settings.Start = StartMode.Random;
+            Assert.That(form.Problems(), Does.Contain("the baseline mode starts from seed graphs, not at random"));
+            form.Settings.Start = StartMode.Seeded;
+            form.Seeds.Add(Seed);
+            form.Settings.PopulationSize = 5;
+            Assert.That(form.Problems(), Is.Empty);
+            var session = form.Start();
+            Assert.That(session.Settings.Mode, Is.EqualTo(SessionMode.Baseline));
+            Assert.That(session.Members.Skip(1).All(m => m.Operations[0] == "clone of #1"), Is.True, "the baseline's first generation: clones of the seed");
+            session.Rate(2, Vote.Up);
+            Assert.That(session.Breed().Removed, Is.EqualTo(Enumerable.Range(1, 5)), "a baseline step replaces the whole population");
+        }
+}
 }

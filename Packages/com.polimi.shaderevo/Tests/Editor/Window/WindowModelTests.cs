@@ -60,6 +60,29 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
         }
 
         [Test]
+        public void InTheBaselineModeTheSelectedAreTheMarks()
+        {
+            using var temp = new TempFolder("window");
+            var settings = new EvolutionSettings { Mode = SessionMode.Baseline, PopulationSize = 6, Strength = MutationStrength.High };
+            var model = new WindowModel(EvolutionSession.Create(temp["session"], settings, new[] { Corpus.SeedGraph }));
+            Assert.That(model.Baseline, Is.True);
+            Assert.That(model.CanBreedSelected, Is.False);
+            Assert.That(model.BreedSelected(), Is.Null);
+            Assert.That(model.Message, Is.EqualTo("select the individuals to breed the next generation from"));
+            model.ToggleSelection(4);
+            Assert.That(model.CanBreedSelected, Is.True, "one mark is enough: its clones");
+            var outcome = model.BreedSelected()!;
+            Assert.That(outcome.Parents, Is.EqualTo(new[] { 4 }));
+            Assert.That(model.Session.Members.All(m => m.Parents.SequenceEqual(new[] { 4 })), Is.True);
+            Assert.That(model.Selection, Is.Empty, "the whole population is new");
+            Assert.That(model.Session.Members.All(m => model.Tile(m.Id).State == TileState.Queued), Is.True, "every tile waits for its preview");
+            model.Rate(model.Session.Members[0].Id, Vote.Up);
+            model.Rate(model.Session.Members[5].Id, Vote.Up);
+            var marked = new[] { model.Session.Members[0].Id, model.Session.Members[5].Id };
+            Assert.That(model.BreedTournament()!.Parents, Is.EqualTo(marked), "\"Breed\" breeds from the thumbs up");
+        }
+
+        [Test]
         public void TournamentBreedingUndoAndTheirTiles()
         {
             using var temp = new TempFolder("window");
