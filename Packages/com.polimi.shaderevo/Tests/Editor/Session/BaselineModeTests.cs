@@ -158,6 +158,25 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         }
 
         [Test]
+        public void ABrokenMemberIsReplacedInItsPlaceWithFreshRanges()
+        {
+            using var temp = new TempFolder("baseline");
+            var session = New(temp);
+            session.Rate(2, Vote.Up);
+            session.Breed();
+            int broken = session.Members[3].Id;
+            var outcome = session.ReplaceBroken(broken);
+            Assert.That(outcome.Removed, Is.EqualTo(new[] { broken }));
+            int replacement = outcome.Added.Single();
+            Assert.That(session.Members[3].Id, Is.EqualTo(replacement), "in the broken member's place");
+            var reopened = EvolutionSession.Open(session.Folder);
+            Assert.That(reopened.Store.Read().Ranges.ContainsKey(replacement), Is.True, "the replacement has ranges for the next generation");
+            reopened.Rate(replacement, Vote.Up);
+            Assert.That(reopened.Breed().Parents, Is.EqualTo(new[] { replacement }));
+            Assert.That(reopened.Members.All(m => m.Parents.SequenceEqual(new[] { replacement })), Is.True);
+        }
+
+        [Test]
         public void TheModeIsChosenAtTheStartOnly()
         {
             using var temp = new TempFolder("baseline");

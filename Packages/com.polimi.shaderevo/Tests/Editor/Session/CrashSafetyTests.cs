@@ -29,10 +29,11 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         /// Runs <paramref name="action"/> on a fresh session copy, interrupted before its k-th change
         /// for every k, and checks each reopened session.
         /// </summary>
-        private static void InterruptEverywhere(Action<EvolutionSession> prepare, Action<EvolutionSession, string> action)
+        private static void InterruptEverywhere(Action<EvolutionSession> prepare, Action<EvolutionSession, string> action, EvolutionSettings? settings = null)
         {
+            settings ??= Settings;
             using var temp = new TempFolder("crash");
-            var reference = EvolutionSession.Create(temp["reference"], Settings, new[] { Corpus.SeedGraph });
+            var reference = EvolutionSession.Create(temp["reference"], settings, new[] { Corpus.SeedGraph });
             prepare(reference);
             string before = State(reference);
             var earlier = reference.Records.Select(r => r.Id).ToList();
@@ -48,7 +49,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
             for (int k = 1; k <= changes; k++)
             {
                 string folder = temp[$"run{k}"];
-                var session = EvolutionSession.Create(folder, Settings, new[] { Corpus.SeedGraph });
+                var session = EvolutionSession.Create(folder, settings, new[] { Corpus.SeedGraph });
                 prepare(session);
                 int seen = 0;
                 string stoppedAt = "";
@@ -87,6 +88,22 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
             session.Breed();
             session.Breed();
         }, (session, _) => session.Undo());
+
+        private static EvolutionSettings Baseline => new EvolutionSettings { Mode = SessionMode.Baseline, PopulationSize = 6, RngSeed = 21, Strength = Polimi.ShaderEvo.Core.Operators.MutationStrength.High };
+
+        [Test]
+        public void ABaselineGenerationInterruptedAnywhere() => InterruptEverywhere(session =>
+        {
+            session.Rate(2, Vote.Up);
+            session.Rate(5, Vote.Up);
+        }, (session, _) => session.Breed(), Baseline);
+
+        [Test]
+        public void ABaselineUndoInterruptedAnywhere() => InterruptEverywhere(session =>
+        {
+            session.Breed(new[] { 3 });
+            session.Breed(new[] { session.Members[0].Id, session.Members[1].Id });
+        }, (session, _) => session.Undo(), Baseline);
 
         [Test]
         public void ASaveInterruptedAnywhere() => InterruptEverywhere(_ => { }, (session, assets) => session.SaveElite(3, assets));
