@@ -85,6 +85,10 @@ namespace Polimi.ShaderEvo.Bench
             return 2;
         }
 
+        /// <summary>The part of writing two offspring that is not the disk: their bytes.</summary>
+        [Benchmark]
+        public int SerializeTwoOffspring() => members[1].Document!.ToBytes().Length + members[2].Document!.ToBytes().Length;
+
         /// <summary>One steady-state step in memory: selection, crossover, mutation with validation, the no-copies check.</summary>
         [Benchmark]
         public int Step()
