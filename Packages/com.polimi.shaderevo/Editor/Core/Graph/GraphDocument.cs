@@ -23,9 +23,7 @@ namespace Polimi.ShaderEvo.Core.Graph
 
         internal readonly List<GraphNode> nodes = new List<GraphNode>();
         internal readonly List<GraphEdge> edges = new List<GraphEdge>();
-        private Dictionary<SlotReference, GraphEdge>? edgeInto;
-        private bool inputFedTwice;
-        private Dictionary<string, List<GraphEdge>>? edgesOut;
+        private readonly EdgeIndex edgeIndex;
         internal readonly List<ShaderInput> properties = new List<ShaderInput>();
         internal readonly List<ShaderInput> keywords = new List<ShaderInput>();
         internal readonly List<ShaderInput> dropdowns = new List<ShaderInput>();
@@ -46,6 +44,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             FilePath = path;
             this.byteOrderMark = byteOrderMark;
             Format = format;
+            edgeIndex = new EdgeIndex(edges);
             layout = makeLayout(this);
         }
 
@@ -180,50 +179,13 @@ namespace Polimi.ShaderEvo.Core.Graph
         public ShaderInput? FindInput(string id) => FindObject(id) as ShaderInput;
 
         /// <summary>The edge feeding input slot <paramref name="input"/>, or null.</summary>
-        public GraphEdge? EdgeInto(SlotReference input)
-        {
-            var index = InputIndex();
-            if (index == null) return edges.Find(e => e.Input.Equals(input));
-            return index.TryGetValue(input, out var edge) ? edge : null;
-        }
-
-        /// <summary>
-        /// The edges by the input they end at, built on first use and kept up to date by <see cref="Connect"/>
-        /// and <see cref="Disconnect(GraphEdge)"/>; null for a file that feeds an input twice (broken, and
-        /// searched edge by edge, the first found as before).
-        /// </summary>
-        private Dictionary<SlotReference, GraphEdge>? InputIndex()
-        {
-            if (edgeInto != null || inputFedTwice) return edgeInto;
-            var index = new Dictionary<SlotReference, GraphEdge>(edges.Count);
-            foreach (var edge in edges)
-                if (!index.ContainsKey(edge.Input)) index[edge.Input] = edge;
-                else inputFedTwice = true;
-            return edgeInto = inputFedTwice ? null : index;
-        }
-
-        /// <summary>The edges by the node they leave, built on first use and kept up to date as <see cref="InputIndex"/> is.</summary>
-        private Dictionary<string, List<GraphEdge>> OutputIndex()
-        {
-            if (edgesOut != null) return edgesOut;
-            edgesOut = new Dictionary<string, List<GraphEdge>>(StringComparer.Ordinal);
-            foreach (var edge in edges) Leaving(edgesOut, edge.Output.NodeId).Add(edge);
-            return edgesOut;
-        }
-
-        private static List<GraphEdge> Leaving(Dictionary<string, List<GraphEdge>> index, string nodeId)
-        {
-            if (!index.TryGetValue(nodeId, out var list)) index[nodeId] = list = new List<GraphEdge>();
-            return list;
-        }
+        public GraphEdge? EdgeInto(SlotReference input) => edgeIndex.Into(input);
 
         /// <summary>Adds an edge read from the file (layouts only).</summary>
         internal void AddReadEdge(GraphEdge edge)
         {
             edges.Add(edge);
-            edgeInto = null;
-            inputFedTwice = false;
-            edgesOut = null;
+            edgeIndex.Reset();
         }
 
         /// <summary>Edges leaving output slot <paramref name="output"/>.</summary>
@@ -432,8 +394,7 @@ namespace Polimi.ShaderEvo.Core.Graph
             }
             var edge = layout.AddEdge(output.Reference, input.Reference);
             edges.Add(edge);
-            if (edgeInto != null) edgeInto[edge.Input] = edge;
-            if (edgesOut != null) Leaving(edgesOut, edge.Output.NodeId).Add(edge);
+            edgeIndex.Added(edge);
             layout.SortEdges(edges);
             return edge;
         }
@@ -451,8 +412,7 @@ namespace Polimi.ShaderEvo.Core.Graph
         public void Disconnect(GraphEdge edge)
         {
             if (!edges.Remove(edge)) throw new InvalidOperationException($"The edge {edge} is not in this document.");
-            if (edgeInto != null && edgeInto.TryGetValue(edge.Input, out var indexed) && ReferenceEquals(indexed, edge)) edgeInto.Remove(edge.Input);
-            if (edgesOut != null && edgesOut.TryGetValue(edge.Output.NodeId, out var leaving)) leaving.Remove(edge);
+            edgeIndex.Removed(edge);
             layout.RemoveEdge(edge);
         }
 
@@ -560,9 +520,8 @@ namespace Polimi.ShaderEvo.Core.Graph
             {
                 string current = pending.Pop();
                 if (current == to) return true;
-                if (OutputIndex().TryGetValue(current, out var leaving))
-                    foreach (var edge in leaving)
-                        if (seen.Add(edge.Input.NodeId)) pending.Push(edge.Input.NodeId);
+                foreach (var edge in edgeIndex.Leaving(current))
+                    if (seen.Add(edge.Input.NodeId)) pending.Push(edge.Input.NodeId);
             }
             return false;
         }
