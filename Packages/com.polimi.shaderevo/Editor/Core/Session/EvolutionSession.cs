@@ -25,6 +25,7 @@ namespace Polimi.ShaderEvo.Core.Session
         private readonly PreviewJudge judge;
         private SessionState state;
         private bool broken;
+        private IReadOnlyList<GraphDocument>? library;
 
         private EvolutionSession(SessionStore store, SessionState state, NodeCatalog catalog, PreviewJudge judge)
         {
@@ -341,9 +342,11 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>
         /// What the baseline grafts from: the session's seeds (the first population's individuals with no
         /// parents), read from the session's own files, so a session needs nothing outside its folder.
+        /// Seeds never change, so they are read once per open session, not at every generation (after the
+        /// first, the seeds are no longer members and would each be read again from the history folder).
         /// </summary>
         private IReadOnlyList<GraphDocument> Library() =>
-            Records.Where(r => r.Born == 0 && r.Parents.Count == 0).Select(r => r.Document ?? Store.LoadRecord(r.Id)).ToList();
+            library ??= Records.Where(r => r.Born == 0 && r.Parents.Count == 0).Select(r => r.Document ?? Store.LoadRecord(r.Id)).ToList();
 
         private static EvolutionException ModeIsFixed() =>
             new EvolutionException("the mode (steady or baseline) is chosen when a session starts and cannot change; start a new session for the other");
