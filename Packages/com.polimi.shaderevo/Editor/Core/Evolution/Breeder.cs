@@ -189,7 +189,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
                         throw OnlyCopies(discarded, seedMembers.Count == 1 ? $"the seed {seedMembers[0]}" : "the seeds", settings);
                     break;
                 }
-                var (child, lines) = mutator.Mutate(parent.Document!, Math.Max(1, settings.MutationsPerOffspring), settings.Strength, random, locks);
+                var (child, lines) = mutator.Mutate(parent.View.Document, Math.Max(1, settings.MutationsPerOffspring), settings.Strength, random, locks);
                 string what = $"variant of {parent}";
                 if (Discard(taken, child, what, discarded, out var view)) continue;
                 var operations = new List<string> { what };

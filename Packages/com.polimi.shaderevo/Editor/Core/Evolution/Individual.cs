@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
 
 namespace Polimi.ShaderEvo.Core.Evolution
 {
@@ -47,12 +48,15 @@ namespace Polimi.ShaderEvo.Core.Evolution
         public string Fingerprint => View.Graph;
 
         /// <summary>
-        /// The fingerprints of the graph and of its parts, computed once: breeding makes them for each
-        /// offspring, and crossover reads a parent's subtrees from them (the graph is never edited).
+        /// The fingerprints of the graph as breeding starts from it and of its parts, computed once:
+        /// breeding makes them for each offspring, and crossover reads a parent's subtrees from them (the
+        /// graph is never edited). For a graph older than Shader Graph 14 they are of its Unity 2022.3
+        /// re-save (<see cref="GraphEdits.AsUnityWrites"/>), which every offspring of it is, so an
+        /// offspring that only re-saves it is a copy, and its copies need not re-save it again.
         /// </summary>
         internal GraphFingerprint View
         {
-            get => view ??= new GraphFingerprint(Document ?? throw new InvalidOperationException($"{this} is no longer in the population"));
+            get => view ??= new GraphFingerprint(GraphEdits.AsUnityWrites(Document ?? throw new InvalidOperationException($"{this} is no longer in the population")));
             set => view = value;
         }
 

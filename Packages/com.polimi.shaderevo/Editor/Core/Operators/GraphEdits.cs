@@ -1,8 +1,10 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using System.Globalization;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Catalog;
+using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 
 namespace Polimi.ShaderEvo.Core.Operators
@@ -59,18 +61,49 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// A working copy of <paramref name="document"/> whose new ids come from <paramref name="random"/>,
         /// and whose nodes added later take <paramref name="document"/>'s shapes (<see cref="DocumentShape.Share"/>).
         /// The copy of a graph older than Shader Graph 14 is written as Unity 2022.3 re-saves it
-        /// (<see cref="UnityResave"/>), so offspring never mix two versions' shapes; the graph itself is untouched.
+        /// (<see cref="AsUnityWrites"/>), so offspring never mix two versions' shapes; the graph itself is untouched.
         /// </summary>
         public static GraphDocument Copy(GraphDocument document, Random random)
         {
-            var copy = document.Copy();
-            copy.Ids = new SeededIdSource(random);
-            if (document.Format == DocumentFormat.MultiJson && UnityResave.PredatesShaderGraph14(document))
+            GraphDocument copy;
+            if (IsOlder(document))
             {
-                UnityResave.Apply(copy, NodeCatalog.Default);
+                copy = Resave(document);
                 DocumentShape.Of(copy); // learnt now, before edits remove nodes
             }
-            else DocumentShape.Share(document, copy);
+            else
+            {
+                copy = document.Copy();
+                DocumentShape.Share(document, copy);
+            }
+            copy.Ids = new SeededIdSource(random);
+            return copy;
+        }
+
+        /// <summary>
+        /// <paramref name="document"/> as breeding starts from it: itself, or, for a multi-JSON graph older
+        /// than Shader Graph 14, a copy re-saved as Unity 2022.3 writes it (<see cref="UnityResave"/>). Its
+        /// new slots take ids drawn from the graph's content, so a graph re-saves to the same bytes in every
+        /// process and however often: a population keeps the re-save of an older seed once
+        /// (its copies then cost a copy), and compares offspring with it.
+        /// </summary>
+        public static GraphDocument AsUnityWrites(GraphDocument document)
+        {
+            if (!IsOlder(document)) return document;
+            var resaved = Resave(document);
+            DocumentShape.Of(resaved);
+            return resaved;
+        }
+
+        private static bool IsOlder(GraphDocument document) =>
+            document.Format == DocumentFormat.MultiJson && UnityResave.PredatesShaderGraph14(document);
+
+        private static GraphDocument Resave(GraphDocument document)
+        {
+            var copy = document.Copy();
+            string print = new GraphFingerprint(document).Graph;
+            copy.Ids = new SeededIdSource(int.Parse(print.Substring(0, 8), NumberStyles.HexNumber, CultureInfo.InvariantCulture));
+            UnityResave.Apply(copy, NodeCatalog.Default);
             return copy;
         }
     }

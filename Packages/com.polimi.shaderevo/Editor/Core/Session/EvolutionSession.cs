@@ -108,8 +108,7 @@ namespace Polimi.ShaderEvo.Core.Session
             try
             {
                 var store = new SessionStore(building);
-                store.WriteIndividuals(population.Members);
-                store.WriteState(newState);
+                store.Commit(newState, population.Members);
                 if (Directory.Exists(full)) Directory.Delete(full);
                 Directory.Move(building, full);
             }
@@ -219,8 +218,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 state.Settings = kept;
                 state.Undo.Add(snapshot);
                 state.Steps.Add(outcome);
-                Store.WriteIndividuals(outcome.Added.Select(id => population.Member(id)!));
-                Store.WriteState(state);
+                Store.Commit(state, outcome.Added.Select(id => population.Member(id)!));
             }
             catch
             {

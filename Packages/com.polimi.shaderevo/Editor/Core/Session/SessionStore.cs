@@ -66,16 +66,22 @@ namespace Polimi.ShaderEvo.Core.Session
             AtomicFile.WriteAllBytes(PopulationFile, new UTF8Encoding(false).GetBytes(SessionFile.Write(state)));
         }
 
-        /// <summary>Writes members' graphs (before the commit that makes them members), flushed to disk together.</summary>
-        public void WriteIndividuals(IEnumerable<Individual> individuals)
+        /// <summary>
+        /// Writes the graphs of new members and then commits <paramref name="state"/> that names them, with
+        /// one flush to disk for all: every file is flushed before any is renamed into place, and
+        /// <c>population.json</c> is renamed last, so the commit never names a graph that is not there.
+        /// </summary>
+        public void Commit(SessionState state, IEnumerable<Individual> added)
         {
             Directory.CreateDirectory(LivingFolder);
             var files = new List<(string, byte[])>();
-            foreach (var individual in individuals)
+            foreach (var individual in added)
             {
                 Change("write " + FileName(individual.Id));
                 files.Add((LivingPath(individual.Id), individual.Document!.ToBytes()));
             }
+            Change("write " + PopulationFileName);
+            files.Add((PopulationFile, new UTF8Encoding(false).GetBytes(SessionFile.Write(state))));
             AtomicFile.WriteAllBytes(files);
         }
 

@@ -238,5 +238,25 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             }
             Assert.That(seed.ToText(), Is.EqualTo(before), "the seed is untouched");
         }
+
+        [Test]
+        public void AnOlderSeedIsBredAndComparedAsItsOneResave()
+        {
+            string path = System.IO.Path.Combine(Corpus.Require(), "corpus", "upgrade-pairs", "github-Cyanilux-URP_ShaderGraphCustomLighting", "upgraded-b3fbbdc", "Examples_Toon.shadergraph");
+            var seed = GraphDocument.Load(path);
+            var resave = GraphEdits.AsUnityWrites(seed);
+            Assert.That(resave, Is.Not.SameAs(seed));
+            Assert.That(resave.ToText(), Is.EqualTo(GraphEdits.AsUnityWrites(GraphDocument.Load(path)).ToText()), "a graph re-saves to the same bytes every time");
+            // New slots' ids come from the graph, not from the copy's random draws.
+            Assert.That(GraphEdits.Copy(seed, new Random(1)).ToText(), Is.EqualTo(resave.ToText()));
+            Assert.That(GraphEdits.Copy(seed, new Random(2)).ToText(), Is.EqualTo(resave.ToText()));
+
+            // An offspring that only re-saves the seed is a copy of it.
+            var individual = new Individual(1, seed, Array.Empty<int>(), new[] { "seed" }, 0);
+            string copy = new Polimi.ShaderEvo.Core.Genome.GraphFingerprint(GraphEdits.Copy(seed, new Random(3))).Graph;
+            Assert.That(new Polimi.ShaderEvo.Core.Genome.GraphFingerprint(seed).Graph, Is.Not.EqualTo(copy), "the re-save changes what the fingerprint reads");
+            Assert.That(individual.Fingerprint, Is.EqualTo(copy));
+            Assert.That(individual.Document, Is.SameAs(seed), "the seed itself is kept as it is");
+        }
     }
 }
