@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Text;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Json;
 
@@ -18,8 +19,8 @@ namespace Polimi.ShaderEvo.Core.Graph
         /// <summary>Fills the document's model from the parsed JSON.</summary>
         public abstract void Build();
 
-        /// <summary>The document's text.</summary>
-        public abstract string Write();
+        /// <summary>Appends the document's text to <paramref name="builder"/>.</summary>
+        public abstract void Write(StringBuilder builder);
 
         /// <summary>A way back to this layout's present state for a new document, or null when the format has none (see <see cref="GraphDocument.Checkpoint"/>).</summary>
         public virtual Func<GraphDocument, DocumentLayout>? Snapshot() => null;

@@ -295,10 +295,18 @@ namespace Polimi.ShaderEvo.Core.Graph
         // ---- writing ----
 
         /// <summary>The document's text: identical to what was read for an unchanged document.</summary>
-        public string ToText() => layout.Write();
+        public string ToText() => Print().ToString();
 
         /// <summary>The document's bytes (UTF-8, with the byte order mark the file had).</summary>
-        public byte[] ToBytes() => ShaderGraphText.Encode(ToText(), byteOrderMark);
+        /// <remarks>Encoded from the text's pieces: the whole text as one string would be a large object, each of which costs the collector a full collection.</remarks>
+        public byte[] ToBytes() => ShaderGraphText.Encode(Print(), byteOrderMark);
+
+        private StringBuilder Print()
+        {
+            var builder = new StringBuilder();
+            layout.Write(builder);
+            return builder;
+        }
 
         /// <summary>Writes the document to <paramref name="path"/> atomically: a reader sees the old file or the new one, never a mix.</summary>
         public void Save(string path) => AtomicFile.WriteAllBytes(path, ToBytes());

@@ -157,11 +157,11 @@ namespace Polimi.ShaderEvo.Core.Graph
             return new SlotReference(node, slot);
         }
 
-        public override string Write()
+        public override void Write(StringBuilder builder)
         {
-            var builder = new StringBuilder(prefix);
+            builder.Append(prefix);
             JsonPrinter.Append(builder, root, 0, newline);
-            return builder.Append(suffix).ToString();
+            builder.Append(suffix);
         }
 
         public override GraphEdge AddEdge(SlotReference output, SlotReference input)

@@ -261,9 +261,9 @@ namespace Polimi.ShaderEvo.Core.Graph
             return context;
         }
 
-        public override string Write()
+        public override void Write(StringBuilder builder)
         {
-            var builder = new StringBuilder(prefix);
+            builder.Append(prefix);
             IList<Chunk> order = chunks;
             if (reordered)
             {
@@ -278,7 +278,6 @@ namespace Polimi.ShaderEvo.Core.Graph
                 if (i + 1 == order.Count) builder.Append(suffix);
                 else builder.Append(reordered || order[i].Separator == null ? separator : order[i].Separator);
             }
-            return builder.ToString();
         }
 
         // ---- edits ----

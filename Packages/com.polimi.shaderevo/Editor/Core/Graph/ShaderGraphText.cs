@@ -1,5 +1,6 @@
 #nullable enable
 using System;
+using System.Buffers;
 using System.Text;
 
 namespace Polimi.ShaderEvo.Core.Graph
@@ -32,19 +33,46 @@ namespace Polimi.ShaderEvo.Core.Graph
         }
 
         /// <summary>Encodes text as UTF-8, with a byte order mark when asked.</summary>
-        public static byte[] Encode(string text, bool byteOrderMark)
+        public static byte[] Encode(string text, bool byteOrderMark) => Encode(new StringBuilder(text), byteOrderMark);
+
+        /// <summary>Encodes <paramref name="text"/> as UTF-8 piece by piece, never as one string, with a byte order mark when asked.</summary>
+        public static byte[] Encode(StringBuilder text, bool byteOrderMark)
         {
-            int length = StrictUtf8.GetByteCount(text);
-            int start = byteOrderMark ? 3 : 0;
-            var bytes = new byte[start + length];
-            if (byteOrderMark)
+            const int Piece = 8192;
+            var buffer = ArrayPool<char>.Shared.Rent(Piece);
+            try
             {
-                bytes[0] = 0xEF;
-                bytes[1] = 0xBB;
-                bytes[2] = 0xBF;
+                // A character pair may be split between two pieces: the encoder carries its first half over.
+                var encoder = StrictUtf8.GetEncoder();
+                int length = 0;
+                for (int i = 0; i < text.Length; i += Piece)
+                {
+                    int count = Math.Min(Piece, text.Length - i);
+                    text.CopyTo(i, buffer.AsSpan(0, count), count);
+                    length += encoder.GetByteCount(buffer.AsSpan(0, count), i + count == text.Length);
+                }
+                int start = byteOrderMark ? 3 : 0;
+                var bytes = new byte[start + length];
+                if (byteOrderMark)
+                {
+                    bytes[0] = 0xEF;
+                    bytes[1] = 0xBB;
+                    bytes[2] = 0xBF;
+                }
+                encoder.Reset();
+                int at = start;
+                for (int i = 0; i < text.Length; i += Piece)
+                {
+                    int count = Math.Min(Piece, text.Length - i);
+                    text.CopyTo(i, buffer.AsSpan(0, count), count);
+                    at += encoder.GetBytes(buffer.AsSpan(0, count), bytes.AsSpan(at), i + count == text.Length);
+                }
+                return bytes;
             }
-            StrictUtf8.GetBytes(text, 0, text.Length, bytes, start);
-            return bytes;
+            finally
+            {
+                ArrayPool<char>.Shared.Return(buffer);
+            }
         }
     }
 }

@@ -90,7 +90,9 @@ namespace Polimi.ShaderEvo.Core.Operators
         public static GraphDocument AsUnityWrites(GraphDocument document)
         {
             if (!IsOlder(document)) return document;
-            var resaved = Resave(document);
+            // Read back from its text, as a file is: copies then print and fingerprint the objects their
+            // edits leave alone from that text instead of anew.
+            var resaved = GraphDocument.FromBytes(Resave(document).ToBytes(), document.FilePath);
             DocumentShape.Of(resaved);
             return resaved;
         }
