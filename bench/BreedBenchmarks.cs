@@ -12,7 +12,7 @@ namespace Polimi.ShaderEvo.Bench
     /// <summary>
     /// One breed step in process, as the editor window takes it on an open session of 8: tournament
     /// selection, crossover, mutation with its validation, the no-copies check, and writing the two
-    /// offspring to files; against reading two parents of that size from bytes, in the same run.
+    /// offspring to files as the session writes them; against reading two parents of that size from bytes, in the same run.
     /// Seeds: a small, the median and the largest corpus shader graph.
     /// </summary>
     [MemoryDiagnoser]
@@ -73,15 +73,21 @@ namespace Polimi.ShaderEvo.Bench
         [Benchmark(Baseline = true)]
         public int ReadTwoParents() => GraphDocument.FromBytes(bytes, Seed).Nodes.Count + GraphDocument.FromBytes(bytes, Seed).Nodes.Count;
 
-        /// <summary>Writing two graphs of the seed's size as the session does: atomically, under new names, flushed to disk together.</summary>
+        /// <summary>Writing two graphs of the seed's size as the session does: atomically, under new names, together.</summary>
         [Benchmark]
-        public int WriteTwoOffspring()
+        public int WriteTwoOffspring() => WriteTwo(false);
+
+        /// <summary>As <see cref="WriteTwoOffspring"/>, flushed to disk together before they are renamed into place (the session does not).</summary>
+        [Benchmark]
+        public int WriteTwoOffspringFlushed() => WriteTwo(true);
+
+        private int WriteTwo(bool flush)
         {
             AtomicFile.WriteAllBytes(new[]
             {
                 (Path.Combine(folder, $"individual-{++written}.shadergraph"), members[1].Document!.ToBytes()),
                 (Path.Combine(folder, $"individual-{++written}.shadergraph"), members[2].Document!.ToBytes()),
-            });
+            }, flush);
             return 2;
         }
 
@@ -104,7 +110,7 @@ namespace Polimi.ShaderEvo.Bench
             var population = Fresh();
             var outcome = breeder.Step(population, settings, null, random);
             // New names, as a session's offspring have (ids are never reused): a rename over an older file costs more.
-            AtomicFile.WriteAllBytes(outcome.Added.Select(id => (Path.Combine(folder, $"individual-{++written}.shadergraph"), population.Member(id)!.Document!.ToBytes())).ToList());
+            AtomicFile.WriteAllBytes(outcome.Added.Select(id => (Path.Combine(folder, $"individual-{++written}.shadergraph"), population.Member(id)!.Document!.ToBytes())).ToList(), flush: false);
             return outcome.Added.Count;
         }
     }

@@ -9,26 +9,31 @@ namespace Polimi.ShaderEvo.Core.Graph
 {
     /// <summary>
     /// Whole-file writes that never leave a half-written file: the bytes go to a temporary file in
-    /// the same folder, are flushed to disk, and the temporary file is then renamed over the target.
+    /// the same folder, which is then renamed over the target, so a reader, or a process killed at any
+    /// moment, sees the old file or the new one. Writes of files the user keeps are also flushed to
+    /// disk before the rename, so they survive a power cut too; a session's working files need not be
+    /// (<see cref="WriteAllBytes(IReadOnlyList{ValueTuple{string, byte[]}}, bool)"/>).
     /// </summary>
     public static class AtomicFile
     {
-        /// <summary>Replaces (or creates) <paramref name="path"/> with <paramref name="bytes"/>.</summary>
-        public static void WriteAllBytes(string path, byte[] bytes) => Write(new[] { (path, bytes) }, true);
+        /// <summary>Replaces (or creates) <paramref name="path"/> with <paramref name="bytes"/>, flushed to disk.</summary>
+        public static void WriteAllBytes(string path, byte[] bytes) => Write(new[] { (path, bytes) }, true, true);
 
         /// <summary>
-        /// Replaces (or creates) each file of <paramref name="files"/>, each atomically as <see cref="WriteAllBytes(string, byte[])"/>
-        /// does, in order. Their flushes to disk run together, which costs about one flush rather than one per file.
+        /// Replaces (or creates) each file of <paramref name="files"/>, each atomically, renamed into place in
+        /// order once all are written. When <paramref name="flush"/>, all are flushed to disk first, together,
+        /// which costs about one flush rather than one per file; otherwise they reach the disk when the system
+        /// writes them back, as an editor's saves do (a flush costs more than reading a median graph on some disks).
         /// </summary>
-        public static void WriteAllBytes(IReadOnlyList<(string Path, byte[] Bytes)> files) => Write(files, true);
+        public static void WriteAllBytes(IReadOnlyList<(string Path, byte[] Bytes)> files, bool flush) => Write(files, true, flush);
 
         /// <summary>
-        /// Creates <paramref name="path"/> with <paramref name="bytes"/>; an <see cref="IOException"/>
+        /// Creates <paramref name="path"/> with <paramref name="bytes"/>, flushed to disk; an <see cref="IOException"/>
         /// when it exists (even if it appears while writing): never overwrites.
         /// </summary>
-        public static void CreateNew(string path, byte[] bytes) => Write(new[] { (path, bytes) }, false);
+        public static void CreateNew(string path, byte[] bytes) => Write(new[] { (path, bytes) }, false, true);
 
-        private static void Write(IReadOnlyList<(string Path, byte[] Bytes)> files, bool replace)
+        private static void Write(IReadOnlyList<(string Path, byte[] Bytes)> files, bool replace, bool flush)
         {
             var targets = new string[files.Count];
             var temps = new string?[files.Count];
@@ -43,8 +48,11 @@ namespace Polimi.ShaderEvo.Core.Graph
                     streams[i] = new FileStream(temps[i]!, FileMode.CreateNew, FileAccess.Write, FileShare.None);
                     streams[i]!.Write(files[i].Bytes, 0, files[i].Bytes.Length);
                 }
-                if (streams.Length == 1) streams[0]!.Flush(true);
-                else Parallel.For(0, streams.Length, i => streams[i]!.Flush(true));
+                if (flush)
+                {
+                    if (streams.Length == 1) streams[0]!.Flush(true);
+                    else Parallel.For(0, streams.Length, i => streams[i]!.Flush(true));
+                }
                 for (int i = 0; i < streams.Length; i++)
                 {
                     streams[i]!.Dispose();

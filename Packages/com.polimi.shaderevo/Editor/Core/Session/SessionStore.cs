@@ -15,8 +15,10 @@ namespace Polimi.ShaderEvo.Core.Session
     /// <c>population/</c>, and the files of removed individuals in <c>.history/</c> (kept for undo;
     /// Unity ignores dot folders, so they are never imported). Every write is atomic, and an action
     /// is committed by the one write of <c>population.json</c>: what comes before it only adds
-    /// files, what comes after only tidies, so a crash at any point leaves the previous or the
-    /// next state, which <see cref="Read"/> completes.
+    /// files, what comes after only tidies, so a crash or kill at any point leaves the previous or
+    /// the next state, which <see cref="Read"/> completes. The session's files are not flushed to disk
+    /// at each action (the system writes them back within seconds, as it does Unity's own saves): a
+    /// flush would cost a step more than reading its parents, for every thumb and step of a session.
     /// </summary>
     internal sealed class SessionStore
     {
@@ -63,13 +65,13 @@ namespace Polimi.ShaderEvo.Core.Session
         public void WriteState(SessionState state)
         {
             Change("write " + PopulationFileName);
-            AtomicFile.WriteAllBytes(PopulationFile, new UTF8Encoding(false).GetBytes(SessionFile.Write(state)));
+            AtomicFile.WriteAllBytes(new[] { (PopulationFile, StateBytes(state)) }, flush: false);
         }
 
         /// <summary>
-        /// Writes the graphs of new members and then commits <paramref name="state"/> that names them, with
-        /// one flush to disk for all: every file is flushed before any is renamed into place, and
-        /// <c>population.json</c> is renamed last, so the commit never names a graph that is not there.
+        /// Writes the graphs of new members and then commits <paramref name="state"/> that names them:
+        /// every file is written before any is renamed into place, and <c>population.json</c> is renamed
+        /// last, so the commit never names a graph that is not there.
         /// </summary>
         public void Commit(SessionState state, IEnumerable<Individual> added)
         {
@@ -81,9 +83,12 @@ namespace Polimi.ShaderEvo.Core.Session
                 files.Add((LivingPath(individual.Id), individual.Document!.ToBytes()));
             }
             Change("write " + PopulationFileName);
-            files.Add((PopulationFile, new UTF8Encoding(false).GetBytes(SessionFile.Write(state))));
-            AtomicFile.WriteAllBytes(files);
+            files.Add((PopulationFile, StateBytes(state)));
+            AtomicFile.WriteAllBytes(files, flush: false);
         }
+
+
+        private static byte[] StateBytes(SessionState state) => new UTF8Encoding(false).GetBytes(SessionFile.Write(state));
 
         /// <summary>Moves a removed individual's file (and Unity's .meta beside it) into the history folder.</summary>
         public void Retire(int id)
@@ -100,9 +105,9 @@ namespace Polimi.ShaderEvo.Core.Session
             if (!File.Exists(HistoryPath(id)))
                 throw new EvolutionException($"the session in {Folder} is damaged: the graph of removed individual #{id} ({HistoryPath(id)}) is missing, so it cannot be restored");
             Change("restore " + FileName(id));
-            AtomicFile.WriteAllBytes(LivingPath(id), File.ReadAllBytes(HistoryPath(id)));
+            AtomicFile.WriteAllBytes(new[] { (LivingPath(id), File.ReadAllBytes(HistoryPath(id))) }, flush: false);
             if (File.Exists(HistoryPath(id) + ".meta") && !File.Exists(LivingPath(id) + ".meta"))
-                AtomicFile.WriteAllBytes(LivingPath(id) + ".meta", File.ReadAllBytes(HistoryPath(id) + ".meta"));
+                AtomicFile.WriteAllBytes(new[] { (LivingPath(id) + ".meta", File.ReadAllBytes(HistoryPath(id) + ".meta")) }, flush: false);
         }
 
         /// <summary>Deletes every file of an individual that no longer exists (undone offspring).</summary>

@@ -47,25 +47,28 @@ namespace Polimi.ShaderEvo.Core.Tests.Graph
             Assert.That(Directory.GetFiles(folder).Select(Path.GetFileName), Is.EqualTo(new[] { "Graph.shadergraph" }), "no temporary file is left behind");
             Assert.That(() => AtomicFile.WriteAllBytes(Path.Combine(folder, "missing", "x.shadergraph"), new byte[] { 1 }), Throws.InstanceOf<DirectoryNotFoundException>());
         }
-        [Test]
-        public void SeveralFilesAreEachReplacedWithoutLeavingTemporaryFiles()
+
+        [TestCase(true)]
+        [TestCase(false)]
+        public void SeveralFilesAreEachReplacedWithoutLeavingTemporaryFiles(bool flush)
         {
             string first = Path.Combine(folder, "First.shadergraph"), second = Path.Combine(folder, "Second.shadergraph");
             File.WriteAllText(first, "old");
-            AtomicFile.WriteAllBytes(new[] { (first, new byte[] { 1, 2 }), (second, new byte[] { 3 }) });
+            AtomicFile.WriteAllBytes(new[] { (first, new byte[] { 1, 2 }), (second, new byte[] { 3 }) }, flush);
             Assert.That(File.ReadAllBytes(first), Is.EqualTo(new byte[] { 1, 2 }));
             Assert.That(File.ReadAllBytes(second), Is.EqualTo(new byte[] { 3 }));
             Assert.That(Directory.GetFiles(folder).Select(Path.GetFileName).OrderBy(n => n), Is.EqualTo(new[] { "First.shadergraph", "Second.shadergraph" }));
         }
 
-        [Test]
-        public void SeveralFilesOneOfWhichCannotBeWrittenLeaveEveryOldFile()
+        [TestCase(true)]
+        [TestCase(false)]
+        public void SeveralFilesOneOfWhichCannotBeWrittenLeaveEveryOldFile(bool flush)
         {
             string first = Path.Combine(folder, "First.shadergraph");
             File.WriteAllText(first, "old");
-            Assert.That(() => AtomicFile.WriteAllBytes(new[] { (first, new byte[] { 1 }), (Path.Combine(folder, "missing", "x.shadergraph"), new byte[] { 2 }) }),
+            Assert.That(() => AtomicFile.WriteAllBytes(new[] { (first, new byte[] { 1 }), (Path.Combine(folder, "missing", "x.shadergraph"), new byte[] { 2 }) }, flush),
                 Throws.InstanceOf<DirectoryNotFoundException>());
-            Assert.That(File.ReadAllText(first), Is.EqualTo("old"), "nothing is renamed before every file is written and flushed");
+            Assert.That(File.ReadAllText(first), Is.EqualTo("old"), "nothing is renamed before every file is written");
             Assert.That(Directory.GetFiles(folder).Select(Path.GetFileName), Is.EqualTo(new[] { "First.shadergraph" }), "no temporary file is left behind");
         }
     }
