@@ -42,14 +42,11 @@ namespace Polimi.ShaderEvo.Core.Graph
             var buffer = ArrayPool<char>.Shared.Rent(Piece);
             try
             {
-                // A character pair may be split between two pieces: the encoder carries its first half over.
-                var encoder = StrictUtf8.GetEncoder();
                 int length = 0;
-                for (int i = 0; i < text.Length; i += Piece)
+                for (int at = 0, count; at < text.Length; at += count)
                 {
-                    int count = Math.Min(Piece, text.Length - i);
-                    text.CopyTo(i, buffer.AsSpan(0, count), count);
-                    length += encoder.GetByteCount(buffer.AsSpan(0, count), i + count == text.Length);
+                    count = NextPiece(text, at, buffer, Piece);
+                    length += StrictUtf8.GetByteCount(buffer.AsSpan(0, count));
                 }
                 int start = byteOrderMark ? 3 : 0;
                 var bytes = new byte[start + length];
@@ -59,13 +56,11 @@ namespace Polimi.ShaderEvo.Core.Graph
                     bytes[1] = 0xBB;
                     bytes[2] = 0xBF;
                 }
-                encoder.Reset();
-                int at = start;
-                for (int i = 0; i < text.Length; i += Piece)
+                int written = start;
+                for (int at = 0, count; at < text.Length; at += count)
                 {
-                    int count = Math.Min(Piece, text.Length - i);
-                    text.CopyTo(i, buffer.AsSpan(0, count), count);
-                    at += encoder.GetBytes(buffer.AsSpan(0, count), bytes.AsSpan(at), i + count == text.Length);
+                    count = NextPiece(text, at, buffer, Piece);
+                    written += StrictUtf8.GetBytes(buffer.AsSpan(0, count), bytes.AsSpan(written));
                 }
                 return bytes;
             }
@@ -73,6 +68,15 @@ namespace Polimi.ShaderEvo.Core.Graph
             {
                 ArrayPool<char>.Shared.Return(buffer);
             }
+        }
+
+        /// <summary>Copies the piece of <paramref name="text"/> from <paramref name="at"/> into <paramref name="buffer"/>, never splitting a character pair; returns its length.</summary>
+        private static int NextPiece(StringBuilder text, int at, char[] buffer, int piece)
+        {
+            int count = Math.Min(piece, text.Length - at);
+            if (at + count < text.Length && char.IsHighSurrogate(text[at + count - 1])) count--;
+            text.CopyTo(at, buffer.AsSpan(0, count), count);
+            return count;
         }
     }
 }
