@@ -1,7 +1,7 @@
 #nullable enable
 using System;
-using System.Text;
 using System.Collections.Generic;
+using System.Text;
 using Polimi.ShaderEvo.Core.Json;
 
 namespace Polimi.ShaderEvo.Core.Graph

@@ -32,9 +32,6 @@ namespace Polimi.ShaderEvo.Core.Graph
             return start;
         }
 
-        /// <summary>Encodes text as UTF-8, with a byte order mark when asked.</summary>
-        public static byte[] Encode(string text, bool byteOrderMark) => Encode(new StringBuilder(text), byteOrderMark);
-
         /// <summary>Encodes <paramref name="text"/> as UTF-8 piece by piece, never as one string, with a byte order mark when asked.</summary>
         public static byte[] Encode(StringBuilder text, bool byteOrderMark)
         {

@@ -87,7 +87,6 @@ namespace Polimi.ShaderEvo.Core.Session
             AtomicFile.WriteAllBytes(files, flush: false);
         }
 
-
         private static byte[] StateBytes(SessionState state) => new UTF8Encoding(false).GetBytes(SessionFile.Write(state));
 
         /// <summary>Moves a removed individual's file (and Unity's .meta beside it) into the history folder.</summary>
