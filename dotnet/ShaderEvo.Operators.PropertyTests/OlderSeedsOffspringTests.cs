@@ -17,18 +17,18 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
     /// <summary>
     /// Offspring of every multi-JSON corpus seed older than Shader Graph 14 have only object shapes stock
     /// Unity 2022.2/2022.3 wrote in the corpus (read from those files' text), HDRP's targets and data
-    /// objects aside: the re-save does not cover them, and their count is reported.
+    /// objects included; objects no list of the graph owns are left as written.
     /// </summary>
     [TestFixture]
     public sealed class OlderSeedsOffspringTests
     {
-        private const string Hdrp = "UnityEditor.Rendering.HighDefinition.";
-
         private static string Keys(JsonObject json) => string.Join(",", json.Members.Select(m => m.Key));
 
         private static string TypeOf(JsonObject json) => (json["m_Type"] as JsonString)?.Value ?? "";
 
-        private static IEnumerable<JsonObject> Objects(GraphDocument document) => new[] { document.Root.Json }.Concat(document.AllObjects.Select(o => o.Json));
+        /// <summary>The graph's objects; those no list of the graph owns are not part of the shader, and stay as written.</summary>
+        private static IEnumerable<JsonObject> Objects(GraphDocument document) =>
+            new[] { document.Root.Json }.Concat(document.AllObjects.Except(document.UnownedObjects).Select(o => o.Json));
 
         [Test]
         public void OffspringOfOlderSeedsHaveOnlyShapesUnity2022Wrote()
@@ -74,13 +74,12 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                     var child = mutator.Mutate(seed, 3, strength, new Random(index++)).Child;
                     offspring++;
                     var off = Objects(child).Where(j => shapes.TryGetValue(TypeOf(j), out var set) && !set.Contains(Keys(j))).ToList();
-                    hdrp += off.Count(j => TypeOf(j).StartsWith(Hdrp, StringComparison.Ordinal));
-                    foreach (var json in off.Where(j => !TypeOf(j).StartsWith(Hdrp, StringComparison.Ordinal)).Take(1))
+                    hdrp += Objects(child).Count(j => TypeOf(j).StartsWith("UnityEditor.Rendering.HighDefinition.", StringComparison.Ordinal) && shapes.ContainsKey(TypeOf(j)));
+                    foreach (var json in off.Take(1))
                         wrong.Add($"{file}, {strength} mutant: {TypeOf(json)} {Keys(json)}");
                 }
             }
-            TestContext.Out.WriteLine($"{seeds} seeds older than Shader Graph 14, {offspring} offspring: {wrong.Count} with a shape Unity 2022 never wrote, "
-                + $"and {hdrp} HDRP target and data objects in such shapes (not covered)");
+            TestContext.Out.WriteLine($"{seeds} seeds older than Shader Graph 14, {offspring} offspring ({hdrp} HDRP objects of checked types): {wrong.Count} with a shape Unity 2022 never wrote");
             Assert.That(seeds, Is.GreaterThan(40));
             Assert.That(wrong, Is.Empty, string.Join("\n", wrong.Take(20)));
         }

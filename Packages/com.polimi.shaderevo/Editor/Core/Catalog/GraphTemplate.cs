@@ -83,8 +83,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
 
         /// <summary>
         /// A new graph object, target or sub-target of <paramref name="typeName"/> as Shader Graph 14 writes
-        /// it (URP and Built-in targets, their lit and unlit sub-targets, HDRP's lit and unlit sub-targets), for its
-        /// members, their order and fresh values; null for other types.
+        /// it (URP, Built-in and HDRP targets, their lit and unlit sub-targets), for its members, their order
+        /// and fresh values; null for other types.
         /// </summary>
         internal static JsonObject? Shape(string typeName)
         {
@@ -93,6 +93,7 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 case GraphDataType: return Root("", new JsonArray(), new JsonArray());
                 case UniversalNamespace + "UniversalTarget": return UniversalTarget("", "");
                 case BuiltInNamespace + "BuiltInTarget": return BuiltInTarget("", "");
+                case HighDefinitionNamespace + "HDTarget": return HighDefinitionTarget("", "", Array.Empty<JsonObject>());
             }
             foreach (var pipeline in new[] { RenderPipeline.Universal, RenderPipeline.BuiltIn, RenderPipeline.HighDefinition })
                 foreach (bool lit in new[] { true, false })
@@ -128,6 +129,20 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 .Set("m_RenderFace", JsonNumber.FromInteger(2))
                 .Set("m_AlphaClip", JsonLiteral.FromBoolean(false))
                 .Set("m_CustomEditorGUI", new JsonString(""));
+
+        /// <summary>
+        /// An HDRP 14 data object of <paramref name="typeName"/> (system, built-in, lighting, lit or unlit data)
+        /// with its members in order and their field initialisers; null for other types.
+        /// </summary>
+        internal static JsonObject? DataShape(string typeName)
+        {
+            var ids = new SeededIdSource(0);
+            // Unlit first: its system data has the field's initial hash (0), not the one lit settings give.
+            foreach (bool lit in new[] { false, true })
+                foreach (var data in HighDefinitionDatas(lit, ids))
+                    if (((JsonString)data["m_Type"]!).Value == typeName) return data;
+            return null;
+        }
 
         /// <summary>HDRP's target. Its data objects are listed in the order HDRP 14 adds them (its type cache's, as in 2022.3 files).</summary>
         private static JsonObject HighDefinitionTarget(string id, string subTargetId, IReadOnlyList<JsonObject> datas)

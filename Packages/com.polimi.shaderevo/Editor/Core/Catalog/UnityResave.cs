@@ -16,9 +16,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
     /// lacks; every slot of a stock class gets the slot base and its class's fields. A stock type the
     /// catalog does not know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>)
     /// keep theirs, only their slots of Unity's classes are rewritten. Properties and keywords get the
-    /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>); URP and Built-in
-    /// targets and the sub-targets a new graph has, and the graph object, the members of new ones
-    /// (<see cref="GraphTemplate"/>).
+    /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>); URP, Built-in and HDRP
+    /// targets and the sub-targets a new graph has, HDRP Lit and Unlit targets' data objects, and the
+    /// graph object, the members of new ones (<see cref="GraphTemplate"/>).
     /// </summary>
     public static class UnityResave
     {
@@ -60,8 +60,12 @@ namespace Polimi.ShaderEvo.Core.Catalog
             foreach (var input in document.Properties.Concat(document.Keywords))
                 if (input.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal)) Rewrite(input.Json, InputMembers(input, catalog));
             foreach (var target in document.Targets)
+            {
                 foreach (var obj in new[] { target, target.SubTarget })
                     if (obj != null && GraphTemplate.Shape(obj.TypeName) is JsonObject shape) Rewrite(obj.Json, TargetMembers(obj.Json, shape));
+                if (target.Pipeline == RenderPipeline.HighDefinition && target.SubTarget != null && GraphTemplate.Shape(target.SubTarget.TypeName) != null)
+                    RewriteHighDefinitionDatas(target);
+            }
             // Every object begins with its version (JsonObject's m_SGVersion), which Shader Graph 10 previews did not write.
             foreach (var obj in document.AllObjects)
                 if (obj.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal) && obj.Json["m_SGVersion"] == null) obj.Json.Insert(0, "m_SGVersion", JsonNumber.FromInteger(0));
@@ -104,6 +108,31 @@ namespace Polimi.ShaderEvo.Core.Catalog
             }
             Rewrite(root, members);
             document.CategorizeInputs();
+        }
+
+        /// <summary>
+        /// The data objects of an HDRP Lit or Unlit target as HDRP 14 writes them: its classes' members, in
+        /// order, with the values the file has and the field initialisers for those it lacks; members HDRP
+        /// 14 no longer has (<c>m_FirstTimeMigrationExecuted</c>, built-in data's <c>m_AlphaToMask</c>, early
+        /// 12.0 lit data's emission flags) dropped, as JsonUtility drops them. HDRP's one data migration runs
+        /// as it does on load: system data never migrated (<c>m_Version</c> 0 or absent: HDRP 10 and 11
+        /// files) hands its copies of the transparent depth pre- and post-pass and LOD cross-fade settings
+        /// to the built-in data (the first-time migration of HDRP's surface sub-targets) and becomes
+        /// version 1. Targets of other HDRP sub-targets (StackLit, Fabric, Hair, Eye, Decal) keep their data.
+        /// </summary>
+        private static void RewriteHighDefinitionDatas(GraphTarget target)
+        {
+            var system = target.Datas.FirstOrDefault(d => d.ShortTypeName == "SystemData");
+            var builtin = target.Datas.FirstOrDefault(d => d.ShortTypeName == "BuiltinData");
+            if (system != null && (JsonRead.Int32(system.Json, "m_Version", system.Id) ?? 0) < 1)
+            {
+                if (builtin != null)
+                    foreach (string key in new[] { "m_TransparentDepthPrepass", "m_TransparentDepthPostpass", "m_SupportLodCrossFade" })
+                        if (system.Json[key] is JsonNode value && builtin.Json[key] != null) builtin.Json.Set(key, value.Clone());
+                system.Json.Set("m_Version", JsonNumber.FromInteger(1));
+            }
+            foreach (var data in target.Datas)
+                if (GraphTemplate.DataShape(data.TypeName) is JsonObject shape) Rewrite(data.Json, TargetMembers(data.Json, shape));
         }
 
         /// <summary>A target's or sub-target's members as a new one of its type has them, with the values it has.</summary>

@@ -258,5 +258,36 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             Assert.That(individual.Fingerprint, Is.EqualTo(copy));
             Assert.That(individual.Document, Is.SameAs(seed), "the seed itself is kept as it is");
         }
+
+        [Test]
+        public void OlderHdrpSeedsGetHdrp14sDataObjectsAndItsFirstTimeMigration()
+        {
+            foreach (string file in new[] { "github-Unity-Technologies-VisualEffectGraph-Samples/Burnt_Shader.shadergraph", "github-alelievr-HDRP-Custom-Passes/Glitch_SG.shadergraph" })
+            {
+                var seed = GraphDocument.Load(Corpus.PathOf(file));
+                var oldTarget = seed.Targets.Single();
+                // HDRP 10 files can list a data class twice (Glitch_SG does); HDRP reads the first of each.
+                var oldSystem = oldTarget.Datas.First(d => d.ShortTypeName == "SystemData");
+                Assert.That(oldSystem.Json["m_FirstTimeMigrationExecuted"], Is.Not.Null, $"{file} is an HDRP 10 file");
+                Assert.That(oldSystem.Json["m_Version"]?.ToString(), Is.EqualTo("0"), file);
+                // HDRP 10 kept these three in both objects; the system data's copy moves to the built-in data on the first migration.
+                oldSystem.Json.Set("m_TransparentDepthPrepass", JsonLiteral.FromBoolean(true));
+                string surface = oldSystem.Json["m_SurfaceType"]!.ToString(), hash = oldSystem.Json["m_MaterialNeedsUpdateHash"]!.ToString();
+
+                var resaved = GraphEdits.AsUnityWrites(seed);
+                var target = resaved.Targets.Single();
+                var system = target.Datas.First(d => d.ShortTypeName == "SystemData").Json;
+                var builtin = target.Datas.First(d => d.ShortTypeName == "BuiltinData").Json;
+                Assert.That(system["m_FirstTimeMigrationExecuted"], Is.Null, file);
+                Assert.That(system["m_Version"]?.ToString(), Is.EqualTo("1"), file);
+                Assert.That(builtin["m_TransparentDepthPrepass"]?.ToString(), Is.EqualTo("true"), file);
+                Assert.That(builtin["m_AlphaToMask"], Is.Null, $"{file}: HDRP 14's built-in data has no alpha to mask");
+                Assert.That(builtin["m_ConservativeDepthOffset"]?.ToString(), Is.EqualTo("false"), $"{file}: a field the file lacked has its initial value");
+                Assert.That(system["m_SurfaceType"]!.ToString(), Is.EqualTo(surface), file);
+                Assert.That(system["m_MaterialNeedsUpdateHash"]!.ToString(), Is.EqualTo(hash), $"{file}: HDRP recomputes the hash only when the graph is saved in Shader Graph");
+                Assert.That(string.Join(",", target.Json.Members.Select(m => m.Key)),
+                    Is.EqualTo("m_SGVersion,m_Type,m_ObjectId,m_ActiveSubTarget,m_Datas,m_CustomEditorGUI,m_SupportVFX,m_SupportComputeForVertexSetup"), file);
+            }
+        }
     }
 }
