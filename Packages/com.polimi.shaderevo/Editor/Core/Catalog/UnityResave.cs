@@ -16,9 +16,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
     /// lacks; every slot of a stock class gets the slot base and its class's fields. A stock type the
     /// catalog does not know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>)
     /// keep theirs, only their slots of Unity's classes are rewritten. Properties and keywords get the
-    /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>); URP, Built-in and HDRP
-    /// targets and the sub-targets a new graph has, HDRP Lit and Unlit targets' data objects, and the
-    /// graph object, the members of new ones (<see cref="GraphTemplate"/>).
+    /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>); URP and Built-in
+    /// targets and the sub-targets a new graph has, HDRP 13 Lit and Unlit targets with their data
+    /// objects, and the graph object, the members of new ones (<see cref="GraphTemplate"/>).
     /// </summary>
     public static class UnityResave
     {
@@ -61,10 +61,10 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 if (input.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal)) Rewrite(input.Json, InputMembers(input, catalog));
             foreach (var target in document.Targets)
             {
-                foreach (var obj in new[] { target, target.SubTarget })
-                    if (obj != null && GraphTemplate.Shape(obj.TypeName) is JsonObject shape) Rewrite(obj.Json, TargetMembers(obj.Json, shape));
-                if (target.Pipeline == RenderPipeline.HighDefinition && target.SubTarget != null && GraphTemplate.Shape(target.SubTarget.TypeName) != null)
-                    RewriteHighDefinitionDatas(target);
+                if (target.Pipeline == RenderPipeline.HighDefinition) RewriteHighDefinition(target);
+                else
+                    foreach (var obj in new[] { target, target.SubTarget })
+                        if (obj != null && GraphTemplate.Shape(obj.TypeName) is JsonObject shape) Rewrite(obj.Json, TargetMembers(obj.Json, shape));
             }
             // Every object begins with its version (JsonObject's m_SGVersion), which Shader Graph 10 previews did not write.
             foreach (var obj in document.AllObjects)
@@ -111,17 +111,24 @@ namespace Polimi.ShaderEvo.Core.Catalog
         }
 
         /// <summary>
-        /// The data objects of an HDRP Lit or Unlit target as HDRP 14 writes them: its classes' members, in
-        /// order, with the values the file has and the field initialisers for those it lacks; members HDRP
-        /// 14 no longer has (<c>m_FirstTimeMigrationExecuted</c>, built-in data's <c>m_AlphaToMask</c>, early
-        /// 12.0 lit data's emission flags) dropped, as JsonUtility drops them. HDRP's one data migration runs
-        /// as it does on load: system data never migrated (<c>m_Version</c> 0 or absent: HDRP 10 and 11
-        /// files) hands its copies of the transparent depth pre- and post-pass and LOD cross-fade settings
-        /// to the built-in data (the first-time migration of HDRP's surface sub-targets) and becomes
-        /// version 1. Targets of other HDRP sub-targets (StackLit, Fabric, Hair, Eye, Decal) keep their data.
+        /// An HDRP target written by HDRP 13 or older (it lacks <c>m_SupportComputeForVertexSetup</c>, added
+        /// in 14) as HDRP 14 writes it: the target and, with a Lit or Unlit sub-target, the sub-target and
+        /// the data objects get their classes' members, in order, with the values the file has and the field
+        /// initialisers for those it lacks; members HDRP 14 no longer has (<c>m_FirstTimeMigrationExecuted</c>,
+        /// built-in data's <c>m_AlphaToMask</c>, early 12.0 lit data's emission flags) are dropped, as
+        /// JsonUtility drops them. HDRP's one data migration runs as it does on load: system data never
+        /// migrated (<c>m_Version</c> 0 or absent: HDRP 10 and 11 files) hands its copies of the transparent
+        /// depth pre- and post-pass and LOD cross-fade settings to the built-in data (the first-time
+        /// migration of HDRP's surface sub-targets) and becomes version 1. Targets written by HDRP 14 keep the
+        /// shapes of their patch release; the sub-targets and data of others (StackLit, Fabric, Hair, Eye, Decal) keep theirs.
         /// </summary>
-        private static void RewriteHighDefinitionDatas(GraphTarget target)
+        private static void RewriteHighDefinition(GraphTarget target)
         {
+            if (target.Json["m_SupportComputeForVertexSetup"] != null) return;
+            Rewrite(target.Json, TargetMembers(target.Json, GraphTemplate.Shape(target.TypeName)!));
+            if (target.SubTarget == null || !(GraphTemplate.Shape(target.SubTarget.TypeName) is JsonObject subTarget)) return;
+            Rewrite(target.SubTarget.Json, TargetMembers(target.SubTarget.Json, subTarget));
+            // HDRP reads the first data object of each class (HDRP 10 files can list one twice).
             var system = target.Datas.FirstOrDefault(d => d.ShortTypeName == "SystemData");
             var builtin = target.Datas.FirstOrDefault(d => d.ShortTypeName == "BuiltinData");
             if (system != null && (JsonRead.Int32(system.Json, "m_Version", system.Id) ?? 0) < 1)
