@@ -17,18 +17,39 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
     /// <summary>
     /// Offspring of every multi-JSON corpus seed older than Shader Graph 14 have only object shapes stock
     /// Unity 2022.2/2022.3 wrote in the corpus (read from those files' text), HDRP's targets and data
-    /// objects included; objects no list of the graph owns are left as written.
+    /// objects included, and blackboard inputs at versions those files have; objects no list of the
+    /// graph owns are left as written.
     /// </summary>
     [TestFixture]
     public sealed class OlderSeedsOffspringTests
     {
-        private static string Keys(JsonObject json) => string.Join(",", json.Members.Select(m => m.Key));
+        /// <summary>An object's members in order; for a blackboard input also its version, which Unity raises on load.</summary>
+        private static string Keys(JsonObject json)
+        {
+            string keys = string.Join(",", json.Members.Select(m => m.Key));
+            string type = TypeOf(json);
+            bool input = type.EndsWith("ShaderProperty", StringComparison.Ordinal) || type.EndsWith("ShaderKeyword", StringComparison.Ordinal);
+            return input ? keys + " version " + ((json["m_SGVersion"] as JsonNumber)?.Lexeme ?? "none") : keys;
+        }
 
         private static string TypeOf(JsonObject json) => (json["m_Type"] as JsonString)?.Value ?? "";
 
         /// <summary>The graph's objects; those no list of the graph owns are not part of the shader, and stay as written.</summary>
         private static IEnumerable<JsonObject> Objects(GraphDocument document) =>
             new[] { document.Root.Json }.Concat(document.AllObjects.Except(document.UnownedObjects).Select(o => o.Json));
+
+        /// <summary>
+        /// An input at a version above every one Unity 2022 wrote (a file from a newer Unity): Unity keeps a
+        /// version it does not know, so only its members are compared.
+        /// </summary>
+        private static bool Newer(JsonObject json, HashSet<string> shapes)
+        {
+            string keys = Keys(json);
+            int at = keys.LastIndexOf(" version ", StringComparison.Ordinal);
+            if (at < 0 || !int.TryParse(keys.Substring(at + 9), out int version)) return false;
+            var known = shapes.Where(k => k.StartsWith(keys.Substring(0, at) + " version ", StringComparison.Ordinal)).ToList();
+            return known.Count > 0 && known.All(k => int.TryParse(k.Substring(at + 9), out int v) && v < version);
+        }
 
         [Test]
         public void OffspringOfOlderSeedsHaveOnlyShapesUnity2022Wrote()
@@ -73,7 +94,7 @@ namespace Polimi.ShaderEvo.Operators.PropertyTests
                 {
                     var child = mutator.Mutate(seed, 3, strength, new Random(index++)).Child;
                     offspring++;
-                    var off = Objects(child).Where(j => shapes.TryGetValue(TypeOf(j), out var set) && !set.Contains(Keys(j))).ToList();
+                    var off = Objects(child).Where(j => shapes.TryGetValue(TypeOf(j), out var set) && !set.Contains(Keys(j)) && !Newer(j, set)).ToList();
                     hdrp += Objects(child).Count(j => TypeOf(j).StartsWith("UnityEditor.Rendering.HighDefinition.", StringComparison.Ordinal) && shapes.ContainsKey(TypeOf(j)));
                     foreach (var json in off.Take(1))
                         wrong.Add($"{file}, {strength} mutant: {TypeOf(json)} {Keys(json)}");

@@ -16,7 +16,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
     /// lacks; every slot of a stock class gets the slot base and its class's fields. A stock type the
     /// catalog does not know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>)
     /// keep theirs, only their slots of Unity's classes are rewritten. Properties and keywords get the
-    /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>); URP and Built-in
+    /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>), after their upgrade on
+    /// load (<see cref="InputMigrations"/>); URP and Built-in
     /// targets and the sub-targets a new graph has, HDRP 13 Lit and Unlit targets with their data
     /// objects, and the graph object, the members of new ones (<see cref="GraphTemplate"/>).
     /// </summary>
@@ -58,7 +59,11 @@ namespace Polimi.ShaderEvo.Core.Catalog
             RewriteGraph(document);
             foreach (var node in document.Nodes) Reshape(node, catalog);
             foreach (var input in document.Properties.Concat(document.Keywords))
-                if (input.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal)) Rewrite(input.Json, InputMembers(input, catalog));
+                if (input.TypeName.StartsWith(StockPrefix, StringComparison.Ordinal))
+                {
+                    InputMigrations.Apply(input);
+                    Rewrite(input.Json, InputMembers(input, catalog));
+                }
             foreach (var target in document.Targets)
             {
                 if (target.Pipeline == RenderPipeline.HighDefinition) RewriteHighDefinition(target);

@@ -289,5 +289,37 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
                     Is.EqualTo("m_SGVersion,m_Type,m_ObjectId,m_ActiveSubTarget,m_Datas,m_CustomEditorGUI,m_SupportVFX,m_SupportComputeForVertexSetup"), file);
             }
         }
+
+        [Test]
+        public void OlderInputsTakeTheirUpgradeOnLoad()
+        {
+            // A Shader Graph 10 preview file: its inputs have no version (so 0), and some still say whether they were GPU instanced.
+            var seed = GraphDocument.Load(Corpus.PathOf("github-Unity-Technologies-EntityComponentSystemSamples/Basic_Lit_ColorMask_Graph.shadergraph"));
+            var floats = seed.Properties.Where(p => p.ShortTypeName == "Vector1ShaderProperty").ToList();
+            Assert.That(floats.Count, Is.GreaterThan(1));
+            Assert.That(floats.Concat(seed.Properties.Where(p => p.ShortTypeName == "ColorShaderProperty")).Select(p => p.Json["m_SGVersion"]), Is.All.Null);
+            Assert.That(floats[0].Json["m_GPUInstanced"]?.ToString(), Is.EqualTo("false"));
+            floats[0].Json.Set("m_GPUInstanced", JsonLiteral.FromBoolean(true)); // as an instanced property of Shader Graph 10.1 was
+            var resaved = GraphEdits.AsUnityWrites(seed);
+            foreach (var property in resaved.Properties)
+            {
+                string type = property.ShortTypeName;
+                string expected = type.StartsWith("Vector", StringComparison.Ordinal) ? "1" : type == "ColorShaderProperty" ? "2" : "0";
+                Assert.That(property.Json["m_SGVersion"]?.ToString(), Is.EqualTo(expected), property.ToString());
+                Assert.That(property.Json["m_GPUInstanced"], Is.Null, property.ToString());
+            }
+            var instanced = resaved.FindInput(floats[0].Id)!.Json;
+            Assert.That(instanced["overrideHLSLDeclaration"]?.ToString(), Is.EqualTo("true"));
+            Assert.That(instanced["hlslDeclarationOverride"]?.ToString(), Is.EqualTo(floats[0].Json["m_GeneratePropertyBlock"]?.ToString() == "false" ? "1" : "3"), "per instance when exposed, else global");
+            Assert.That(resaved.FindInput(floats[1].Id)!.Json["overrideHLSLDeclaration"]?.ToString(), Is.EqualTo("false"));
+
+            // A version-0 enum keyword the material sets is exposed; a predefined one is not touched.
+            var environment = GraphDocument.Load(Corpus.PathOf("github-Unity-Technologies-com.unity.multiplayer.samples.coop/SG_Environment.shadergraph"));
+            var hidden = environment.Keywords.Single(k => k.Json["m_KeywordType"]?.ToString() == "1" && k.Json["m_GeneratePropertyBlock"]?.ToString() == "false");
+            Assert.That(hidden.Json["m_SGVersion"]?.ToString(), Is.EqualTo("0"));
+            var keyword = GraphEdits.AsUnityWrites(environment).FindInput(hidden.Id)!.Json;
+            Assert.That(keyword["m_SGVersion"]?.ToString(), Is.EqualTo("1"));
+            Assert.That(keyword["m_GeneratePropertyBlock"]?.ToString(), Is.EqualTo("true"));
+        }
     }
 }
