@@ -129,8 +129,8 @@ namespace Polimi.ShaderEvo.Core.Catalog
         /// </summary>
         private static void RewriteHighDefinition(GraphTarget target)
         {
-            if (target.Json["m_SupportComputeForVertexSetup"] != null) return;
-            Rewrite(target.Json, TargetMembers(target.Json, GraphTemplate.Shape(target.TypeName)!));
+            if (target.Json["m_SupportComputeForVertexSetup"] != null || !(GraphTemplate.Shape(target.TypeName) is JsonObject targetShape)) return;
+            Rewrite(target.Json, TargetMembers(target.Json, targetShape));
             if (target.SubTarget == null || !(GraphTemplate.Shape(target.SubTarget.TypeName) is JsonObject subTarget)) return;
             Rewrite(target.SubTarget.Json, TargetMembers(target.SubTarget.Json, subTarget));
             // HDRP reads the first data object of each class (HDRP 10 files can list one twice).
