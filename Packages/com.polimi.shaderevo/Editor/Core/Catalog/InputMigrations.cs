@@ -38,6 +38,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
                 [Namespace + "ShaderKeyword"] = (1, _ => 1, ExposeKeyword),
             };
 
+        /// <summary>Whether inputs of <paramref name="typeName"/> have an upgrade on load.</summary>
+        public static bool Upgrades(string typeName) => Table.ContainsKey(typeName);
+
         /// <summary>Applies Shader Graph 14's upgrade on load to <paramref name="input"/>'s JSON, when its version is below its type's.</summary>
         public static void Apply(ShaderInput input)
         {
@@ -68,12 +71,12 @@ namespace Polimi.ShaderEvo.Core.Catalog
         }
 
         /// <summary>
-        /// A keyword the material can set (not predefined) is exposed: an enum always, a boolean when its
-        /// reference name ends in <c>_ON</c>, as the material inspector's toggle expects.
+        /// A keyword the material can set (editable, not predefined) is exposed: an enum always, a boolean
+        /// when its reference name ends in <c>_ON</c>, as the material inspector's toggle expects.
         /// </summary>
         private static void ExposeKeyword(JsonObject json)
         {
-            if ((JsonRead.Int32(json, "m_KeywordDefinition", null) ?? 0) == 2) return; // Predefined
+            if (json["m_IsEditable"]?.Kind == JsonKind.False || (JsonRead.Int32(json, "m_KeywordDefinition", null) ?? 0) == 2) return; // built-in or predefined
             bool exposed = (JsonRead.Int32(json, "m_KeywordType", null) ?? 0) == 1 || ReferenceName(json).EndsWith("_ON", StringComparison.Ordinal);
             json.Set("m_GeneratePropertyBlock", JsonLiteral.FromBoolean(exposed));
         }

@@ -17,9 +17,9 @@ namespace Polimi.ShaderEvo.Core.Catalog
     /// catalog does not know gets the base and keeps its own members; vendor nodes (not <c>UnityEditor.</c>)
     /// keep theirs, only their slots of Unity's classes are rewritten. Properties and keywords get the
     /// input base and their type's members (<see cref="NodeCatalog.InputFields"/>), after their upgrade on
-    /// load (<see cref="InputMigrations"/>); URP and Built-in
-    /// targets and the sub-targets a new graph has, HDRP 13 Lit and Unlit targets with their data
-    /// objects, and the graph object, the members of new ones (<see cref="GraphTemplate"/>).
+    /// load (<see cref="InputMigrations"/>); URP and Built-in targets and the sub-targets a new graph has,
+    /// HDRP 13 targets with their Lit and Unlit sub-targets and data objects, and the graph object, the
+    /// members of new ones (<see cref="GraphTemplate"/>).
     /// </summary>
     public static class UnityResave
     {

@@ -32,10 +32,11 @@ namespace Polimi.ShaderEvo.Core.Upgrade
     /// target and its <c>m_OutputNode</c> is the sub-graph output node; an <c>HDLitMasterNode</c> or
     /// <c>HDUnlitMasterNode</c> becomes an HDTarget with its data objects as HDRP's upgrade makes it
     /// (<see cref="HdrpMasterUpgrade"/>);</item>
-    /// <item>properties get the current header and their automatic version upgrades
-    /// (<c>m_GPUInstanced</c> becomes the HLSL declaration override, Matrix properties are declared
-    /// global, sampler states lose their forced reference name, colors go from version 0 to 2 as in
-    /// Unity), keywords go to version 1, and <c>m_ConcretePrecision</c> becomes <c>m_GraphPrecision</c>.</item>
+    /// <item>properties and keywords get the current header at version 0, and the resave gives them
+    /// Unity's upgrade on load (<see cref="InputMigrations"/>: <c>m_GPUInstanced</c> becomes the HLSL
+    /// declaration override, matrices are declared global, sampler states lose their forced reference
+    /// name, colors go from version 0 to 2, keywords are exposed by their reference name); and
+    /// <c>m_ConcretePrecision</c> becomes <c>m_GraphPrecision</c>.</item>
     /// </list>
     /// Nodes keep their own settings as the legacy JSON has them and are written as version 0, which
     /// is what Unity has in memory before each node type's own upgrade runs; Unity finishes those
@@ -543,38 +544,11 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     var json = property.Json;
                     string guid = property.Guid ?? "";
 
-                    int version = SgVersions.Latest(type);
-                    bool overrideDeclaration = false;
-                    long declaration = 0;
-                    bool gpuInstanced = BooleanOf(json, "m_GPUInstanced", false);
+                    // A legacy input is at version 0: its upgrade on load is the resave's (InputMigrations).
+                    bool upgrades = InputMigrations.Upgrades(type);
+                    int version = upgrades ? 0 : SgVersions.Latest(type);
                     bool exposed = BooleanOf(json, "m_GeneratePropertyBlock", true);
-                    switch (shortType)
-                    {
-                        case "Vector1ShaderProperty":
-                        case "Vector2ShaderProperty":
-                        case "Vector3ShaderProperty":
-                        case "Vector4ShaderProperty":
-                        case "ColorShaderProperty":
-                            // LegacyShaderPropertyData.UpgradeToHLSLDeclarationOverride
-                            if (gpuInstanced)
-                            {
-                                overrideDeclaration = true;
-                                declaration = exposed ? 3 : 1;
-                            }
-                            // A version-0 color keeps its (old) color-space behaviour: Unity upgrades it to 2, not 3.
-                            if (shortType == "ColorShaderProperty") version = 2;
-                            break;
-                        case "Matrix2ShaderProperty":
-                        case "Matrix3ShaderProperty":
-                        case "Matrix4ShaderProperty":
-                            // All old matrices were declared global.
-                            overrideDeclaration = true;
-                            declaration = 1;
-                            break;
-                    }
-
                     string overrideName = StringOf(json, "m_OverrideReferenceName");
-                    if (shortType == "SamplerStateShaderProperty") overrideName = ""; // version 0 to 1 clears the forced name
                     string defaultName;
                     if (json["m_DefaultReferenceName"] is JsonString given) defaultName = given.Value;
                     else if (Guid.TryParse(guid, out var parsedGuid))
@@ -585,11 +559,13 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     var result = MultiJsonObjects.Header(type, id, version);
                     AppendInputHeader(result, json, guid, defaultName, overrideName, exposed);
                     result.Set("m_Precision", CopyNumber(json, "m_Precision", 0));
-                    result.Set("overrideHLSLDeclaration", JsonLiteral.FromBoolean(overrideDeclaration));
-                    result.Set("hlslDeclarationOverride", JsonNumber.FromInteger(declaration));
+                    result.Set("overrideHLSLDeclaration", JsonLiteral.FromBoolean(false));
+                    result.Set("hlslDeclarationOverride", JsonNumber.FromInteger(0));
                     result.Set("m_Hidden", CopyBoolean(json, "m_Hidden", false));
                     var value = json["m_Value"]?.Clone();
                     if (value != null) result.Set("m_Value", NormalizePropertyValue(shortType, value));
+                    // Read by the upgrade on load, which turns it into the declaration override.
+                    if (upgrades && BooleanOf(json, "m_GPUInstanced", false)) result.Set("m_GPUInstanced", JsonLiteral.FromBoolean(true));
                     // The type's other members, in order and with Unity's values for those the legacy property lacks, are the resave's.
                     AppendFields(result, json, LegacyInputMembers);
 
@@ -665,12 +641,10 @@ namespace Polimi.ShaderEvo.Core.Upgrade
                     string defaultName = StringOf(json, "m_DefaultReferenceName");
                     if (defaultName.Length == 0)
                         defaultName = ((keywordType == 1 ? "Enum" : "Boolean") + "_" + id + (keywordType == 1 ? "" : "_ON")).ToUpperInvariant();
-                    string referenceName = overrideName.Length > 0 ? overrideName : defaultName;
-                    // Version 0 to 1: exposable keywords keep their old exposure (booleans only when they end in _ON).
                     bool exposed = BooleanOf(json, "m_GeneratePropertyBlock", true);
-                    if (editable && definition != 2) exposed = keywordType == 1 || referenceName.EndsWith("_ON", StringComparison.Ordinal);
 
-                    var result = MultiJsonObjects.Header(KeywordType, id, SgVersions.Latest(KeywordType));
+                    // Version 0: its upgrade on load (which exposes it by its reference name) is the resave's.
+                    var result = MultiJsonObjects.Header(KeywordType, id, 0);
                     AppendInputHeader(result, json, guid, defaultName, overrideName, exposed);
                     result.Set("m_KeywordType", JsonNumber.FromInteger(keywordType));
                     result.Set("m_KeywordDefinition", JsonNumber.FromInteger(definition));

@@ -313,13 +313,21 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
             Assert.That(instanced["hlslDeclarationOverride"]?.ToString(), Is.EqualTo(floats[0].Json["m_GeneratePropertyBlock"]?.ToString() == "false" ? "1" : "3"), "per instance when exposed, else global");
             Assert.That(resaved.FindInput(floats[1].Id)!.Json["overrideHLSLDeclaration"]?.ToString(), Is.EqualTo("false"));
 
-            // A version-0 enum keyword the material sets is exposed; a predefined one is not touched.
+            // Version-0 keywords: one the material sets is exposed when its name ends in _ON; a built-in one is left hidden.
+            var clouds = GraphDocument.Load(Corpus.PathOf("github-Unity-Technologies-BoatAttack/Clouds.shadergraph"));
+            var toggle = clouds.Keywords.First(k => k.Json["m_KeywordType"]?.ToString() == "0" && k.ReferenceName.EndsWith("_ON", StringComparison.Ordinal));
+            Assert.That(toggle.Json["m_SGVersion"]?.ToString(), Is.EqualTo("0"));
+            toggle.Json.Set("m_GeneratePropertyBlock", JsonLiteral.FromBoolean(false));
+            var exposed = GraphEdits.AsUnityWrites(clouds).FindInput(toggle.Id)!.Json;
+            Assert.That(exposed["m_SGVersion"]?.ToString(), Is.EqualTo("1"));
+            Assert.That(exposed["m_GeneratePropertyBlock"]?.ToString(), Is.EqualTo("true"));
             var environment = GraphDocument.Load(Corpus.PathOf("github-Unity-Technologies-com.unity.multiplayer.samples.coop/SG_Environment.shadergraph"));
-            var hidden = environment.Keywords.Single(k => k.Json["m_KeywordType"]?.ToString() == "1" && k.Json["m_GeneratePropertyBlock"]?.ToString() == "false");
-            Assert.That(hidden.Json["m_SGVersion"]?.ToString(), Is.EqualTo("0"));
-            var keyword = GraphEdits.AsUnityWrites(environment).FindInput(hidden.Id)!.Json;
-            Assert.That(keyword["m_SGVersion"]?.ToString(), Is.EqualTo("1"));
-            Assert.That(keyword["m_GeneratePropertyBlock"]?.ToString(), Is.EqualTo("true"));
+            var quality = environment.Keywords.Single(k => k.ReferenceName == "MATERIAL_QUALITY");
+            Assert.That(quality.Json["m_SGVersion"]?.ToString(), Is.EqualTo("0"));
+            Assert.That(quality.Json["m_IsEditable"]?.ToString(), Is.EqualTo("false"), "Unity's built-in keyword");
+            var builtin = GraphEdits.AsUnityWrites(environment).FindInput(quality.Id)!.Json;
+            Assert.That(builtin["m_SGVersion"]?.ToString(), Is.EqualTo("1"));
+            Assert.That(builtin["m_GeneratePropertyBlock"]?.ToString(), Is.EqualTo("false"));
         }
     }
 }
