@@ -36,46 +36,14 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
                 if (!Refused.Contains(row.Value["subtargets_or_master"])) yield return (row.Key, GraphDocument.Load(Corpus.PathOf(row.Key)));
         }
 
-        private static string Keys(JsonObject json) => string.Join(",", json.Members.Select(m => m.Key));
-
-        private static string TypeOf(JsonObject json) => (json["m_Type"] as JsonString)?.Value ?? "";
-
-        /// <summary>
-        /// Per object type, the member sequences stock Unity 2022.2/2022.3 wrote in the corpus (files whose
-        /// nodes have m_DismissedVersion, without a vendor's m_NodeLOD).
-        /// </summary>
-        private static readonly Lazy<Dictionary<string, HashSet<string>>> UnityShapes = new Lazy<Dictionary<string, HashSet<string>>>(() =>
-        {
-            var shapes = new Dictionary<string, HashSet<string>>(StringComparer.Ordinal);
-            foreach (var row in Corpus.Manifest())
-            {
-                if (row.Value["format"] != "multijson" || !row.Value["project_unity_version"].StartsWith("2022.", StringComparison.Ordinal)) continue;
-                var document = GraphDocument.Load(Corpus.PathOf(row.Key));
-                var stock = document.Nodes.Where(n => n.TypeName.StartsWith("UnityEditor.", StringComparison.Ordinal)).ToList();
-                if (stock.Count == 0 || stock.Any(n => n.Json["m_DismissedVersion"] == null || n.Json["m_NodeLOD"] != null)) continue;
-                foreach (var json in new[] { document.Root.Json }.Concat(document.AllObjects.Select(o => o.Json)))
-                {
-                    if (!shapes.TryGetValue(TypeOf(json), out var set)) shapes[TypeOf(json)] = set = new HashSet<string>(StringComparer.Ordinal);
-                    set.Add(Keys(json));
-                }
-            }
-            return shapes;
-        });
-
         /// <summary>The objects of <paramref name="document"/> whose type Unity 2022.x wrote in the corpus, in a shape it never wrote.</summary>
-        private static List<string> ShapesUnityNeverWrote(GraphDocument document)
-        {
-            var problems = new List<string>();
-            foreach (var json in new[] { document.Root.Json }.Concat(document.AllObjects.Select(o => o.Json)))
-                if (UnityShapes.Value.TryGetValue(TypeOf(json), out var known) && !known.Contains(Keys(json)))
-                    problems.Add($"{TypeOf(json).Substring(TypeOf(json).LastIndexOf('.') + 1)}: {Keys(json)}");
-            return problems;
-        }
+        private static List<string> ShapesUnityNeverWrote(GraphDocument document) =>
+            Unity2022Shapes.NeverWrote(document).Select(json => $"{Unity2022Shapes.TypeOf(json).Substring(Unity2022Shapes.TypeOf(json).LastIndexOf('.') + 1)}: {Unity2022Shapes.Shape(json)}").ToList();
 
         [Test]
         public void UpgradedLegacyGraphsHaveOnlyShapesUnityWrote()
         {
-            Assert.That(UnityShapes.Value.Count, Is.GreaterThan(100), "object types of the corpus's Unity 2022 files");
+            Assert.That(Unity2022Shapes.TypeCount, Is.GreaterThan(100), "object types of the corpus's Unity 2022 files");
             int files = 0, objects = 0, unknown = 0;
             var failing = new List<string>();
             var unknownTypes = new SortedSet<string>(StringComparer.Ordinal);
@@ -86,7 +54,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Catalog
                 foreach (var obj in upgraded.AllObjects)
                 {
                     objects++;
-                    if (!UnityShapes.Value.ContainsKey(obj.TypeName)) { unknown++; unknownTypes.Add(obj.ShortTypeName); }
+                    if (!Unity2022Shapes.Knows(obj.TypeName)) { unknown++; unknownTypes.Add(obj.ShortTypeName); }
                 }
                 var problems = ShapesUnityNeverWrote(upgraded);
                 if (problems.Count > 0) failing.Add($"{file}: {problems.Count} objects, e.g. {problems[0]}");
