@@ -5,6 +5,8 @@ using System.IO;
 using System.Linq;
 using Newtonsoft.Json.Linq;
 using Polimi.ShaderEvo.Core;
+using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Session;
 using Polimi.ShaderEvo.Core.Simulation;
 
 namespace Polimi.ShaderEvo.Cli
@@ -40,7 +42,7 @@ namespace Polimi.ShaderEvo.Cli
                 var rule = new UserRule { Budget = result.GetValue(budget), Threshold = result.GetValue(threshold) };
                 rule.MaxSteps = result.GetValue(steps) ?? rule.Budget;
                 rule.SaveDistance = Math.Max(rule.SaveDistance, rule.Threshold);
-                var chosen = Simulations.Mode(result.GetValue(mode)!);
+                var chosen = SessionFile.ModeFromName(result.GetValue(mode)!) ?? SessionMode.Steady;
                 var strengthValue = result.GetValue(strength) is string s ? EvolveOptions.Strength(s) : (Core.Operators.MutationStrength?)null;
                 var libraryPaths = result.GetValue(library) is string[] given && given.Length > 0 ? given : Simulations.SampleLibrary().ToArray();
                 var run = Simulations.Run(result.GetValue(target)!, result.GetValue(seeds)!, libraryPaths, chosen, strengthValue, result.GetValue(population), result.GetValue(rng), rule);

@@ -16,9 +16,6 @@ namespace Polimi.ShaderEvo.Cli
         public static IReadOnlyList<string> SampleLibrary() =>
             Directory.EnumerateFiles(Path.Combine(AppContext.BaseDirectory, "samples"), "*.shadergraph").OrderBy(f => f, StringComparer.Ordinal).ToList();
 
-        /// <summary>A mode as options spell it (steady or baseline).</summary>
-        public static SessionMode Mode(string name) => name == "baseline" ? SessionMode.Baseline : SessionMode.Steady;
-
         /// <summary>Runs a simulated user aiming at <paramref name="targetPath"/> through a session of <paramref name="mode"/> from <paramref name="seedPaths"/>.</summary>
         public static SimulationResult Run(string targetPath, IReadOnlyList<string> seedPaths, IReadOnlyList<string> libraryPaths, SessionMode mode,
             MutationStrength? strength, int population, int rng, UserRule rule, int offspring = 2)
