@@ -34,7 +34,7 @@ namespace Polimi.ShaderEvo.Cli
             var library = new Option<string[]>("--library") { Description = "Graphs the baseline grafts from, besides the seeds (default: the package's sample seeds)", AllowMultipleArgumentsPerToken = true };
             var output = new Option<string>("--out") { Description = "Folder to write the best individual's graph into (created if missing; nothing is overwritten)", DefaultValueFactory = _ => "." };
             var json = new Option<bool>("--json") { Description = "Print the run as JSON" };
-            var user = new SimulateUserOptions();
+            var user = new SimulateUserOptions(severalNoises: false);
             var command = new Command("simulate", "Run a simulated user through a session towards a target: it votes on the tiles closest to and farthest from the target's preview, sometimes picks the two closest as parents, saves close ones, and stops at the threshold or when its budget is spent.")
             {
                 target, seeds, mode, budget, steps, population, rng, threshold, strength, library, output, json,
@@ -49,7 +49,7 @@ namespace Polimi.ShaderEvo.Cli
                 var chosen = BreedingSchemes.FromName(result.GetValue(mode)!) ?? SessionMode.Steady;
                 var strengthValue = result.GetValue(strength) is string s ? EvolveOptions.Strength(s) : (Core.Operators.MutationStrength?)null;
                 var libraryPaths = result.GetValue(library) is string[] given && given.Length > 0 ? given : Simulations.SampleLibrary().ToArray();
-                var run = Simulations.Run(result.GetValue(target)!, result.GetValue(seeds)!, libraryPaths, chosen, strengthValue, result.GetValue(population), result.GetValue(rng), rule);
+                var run = Simulations.Run(EvolveOptions.LoadSeed(result.GetValue(target)!), result.GetValue(seeds)!, libraryPaths, chosen, strengthValue, result.GetValue(population), result.GetValue(rng), rule);
                 string file = Simulations.WriteNew(run.Best, result.GetValue(output)!, $"Simulated {chosen.ToString().ToLowerInvariant()} {run.BestId:D4}");
                 if (result.GetValue(json))
                 {

@@ -15,195 +15,159 @@ using Polimi.ShaderEvo.Core.Simulation;
 namespace Polimi.ShaderEvo.Cli
 {
     /// <summary>
-    /// <c>shaderevo simulate-suite --corpus DIR --out DIR</c>: the benchmark of thumbs to target. The
-    /// corpus pairs (<see cref="SuitePairs"/>), each run with several random-generator seeds per mode;
-    /// per mode the success within 120 and 300 user-seconds (<see cref="UserTime"/>), the median user-seconds
-    /// to the threshold (failures at the seconds budget), actions and tiles seen, a table (summary.md),
-    /// every run (runs.tsv), a plot of success against user-seconds (success.svg) and one of the best
-    /// distance against the actions (distance.svg). <c>--quick</c> is a subset for a check in minutes.
+    /// <c>shaderevo simulate-suite --corpus DIR --out DIR</c>: the benchmark of thumbs to target. Its targets
+    /// (<see cref="SuiteTargets"/>: same-project pairs and seeds' edited targets), each run with several
+    /// random-generator seeds per mode and at each noise level; every run goes to runs.tsv, the targets to
+    /// targets.tsv (the edited ones' graphs to targets/), and the tables, paired statistics and plots to
+    /// summary.md, success-noise-T.svg and distance-noise-T.svg (<see cref="SuiteReport"/>). <c>--quick</c> is a
+    /// subset for a check in minutes.
     /// </summary>
     internal static class SimulateSuiteCommand
     {
         /// <summary>
-        /// The suite's success threshold, per pair: this fraction of the distance between the seed's preview and
-        /// the target's. The corpus pairs lie 0.2 to 0.7 apart, so one absolute threshold would make some trivial
+        /// The suite's success threshold, per target: this fraction of the distance between the seed's preview and
+        /// the target's. Targets lie 0.04 to 0.7 from their seeds, so one absolute threshold would make some trivial
         /// and others impossible; the fraction was chosen from calibration runs (docs/thumbs-to-target.md).
         /// </summary>
         public const double RelativeThreshold = 0.5;
 
-        /// <summary>The user-seconds the table reports success within; the last is the seconds budget.</summary>
-        public static readonly IReadOnlyList<double> SecondMarks = new[] { 120.0, 300.0 };
-
-        /// <summary>What <c>--quick</c> runs: this many pairs, this many seeds per pair and mode.</summary>
-        public const int QuickPairs = 3, QuickRuns = 2;
+        /// <summary>What <c>--quick</c> runs: this many same-project pairs and edited targets, this many seeds per target and mode.</summary>
+        public const int QuickPairs = 3, QuickEdited = 3, QuickRuns = 2;
 
         public static Command Create()
         {
             var corpus = new Option<string>("--corpus") { Description = "The corpus folder (MANIFEST.tsv and files/)", DefaultValueFactory = _ => "../shared/corpus" };
-            var output = new Option<string>("--out") { Description = "Folder for the results (created if missing; its summary.md, runs.tsv, pairs.tsv and distance.svg are replaced)", Required = true };
-            var pairs = new Option<int>("--pairs") { Description = "Target and seed pairs", DefaultValueFactory = _ => 20 };
-            var runs = new Option<int>("--runs") { Description = "Random-generator seeds per pair and mode (1..N)", DefaultValueFactory = _ => 5 };
+            var output = new Option<string>("--out") { Description = "Folder for the results (created if missing; its summary.md, runs.tsv, targets.tsv, targets/ and plots are replaced)", Required = true };
+            var pairs = new Option<int>("--pairs") { Description = "Same-project target and seed pairs (0 or more)", DefaultValueFactory = _ => 20 };
+            var edited = new Option<int?>("--edited") { Description = "Edited targets (default: all, three per project with a usable seed)" };
+            var runs = new Option<int>("--runs") { Description = "Random-generator seeds per target and mode (1..N)", DefaultValueFactory = _ => 3 };
             var budget = new Option<int>("--budget") { Description = "Actions per session (also its step limit)", DefaultValueFactory = _ => 40 };
             var population = new Option<int>("--population") { Description = "Population size", DefaultValueFactory = _ => 10 };
             var threshold = new Option<double>("--threshold") { Description = "Success: a preview within this fraction of the seed's own distance to the target", DefaultValueFactory = _ => RelativeThreshold };
             var jobs = new Option<int>("--jobs") { Description = "Sessions run at once", DefaultValueFactory = _ => 1 };
-            var pairsOnly = new Option<bool>("--pairs-only") { Description = "Only choose and print the pairs" };
+            var targetsOnly = new Option<bool>("--targets-only") { Description = "Only choose, write and print the targets" };
             var modes = new Option<string>("--modes") { Description = "The modes to run, comma-separated", DefaultValueFactory = _ => "steady,baseline" };
             var offspring = new Option<int>("--offspring") { Description = "Offspring per steady-state step (ShaderEvo's default: 2)", DefaultValueFactory = _ => 2 };
-            var quick = new Option<bool>("--quick") { Description = $"A quick subset: the first {QuickPairs} pairs, {QuickRuns} seeds each (overrides --pairs and --runs)" };
-            var user = new SimulateUserOptions();
-            var command = new Command("simulate-suite", "Benchmark: simulated users reach corpus targets from seeds of the same project, in steady and baseline mode; writes a table and plots of success against user-seconds and of distance against actions.")
+            var quick = new Option<bool>("--quick") { Description = $"A quick subset: the first {QuickPairs} pairs and {QuickEdited} edited targets, {QuickRuns} seeds each (overrides --pairs, --edited and --runs)" };
+            var user = new SimulateUserOptions(severalNoises: true);
+            var command = new Command("simulate-suite", "Benchmark: simulated users reach targets (other graphs of the seed's project, and the seed after random edits) in steady and baseline mode; writes tables, paired statistics, and plots of success against user-seconds and of distance against actions.")
             {
-                corpus, output, pairs, runs, budget, population, threshold, jobs, pairsOnly, modes, offspring, quick,
+                corpus, output, pairs, edited, runs, budget, population, threshold, jobs, targetsOnly, modes, offspring, quick,
             };
             foreach (var option in user.All) command.Options.Add(option);
             command.SetAction(result => SessionOptions.Guard(() =>
             {
                 bool isQuick = result.GetValue(quick);
-                return Run(result.GetValue(corpus)!, result.GetValue(output)!, isQuick ? QuickPairs : result.GetValue(pairs), isQuick ? QuickRuns : result.GetValue(runs),
-                    result.GetValue(budget), result.GetValue(population), result.GetValue(threshold), result.GetValue(jobs), result.GetValue(pairsOnly), result.GetValue(modes)!, result.GetValue(offspring),
-                    rng =>
-                    {
-                        var rule = new UserRule();
-                        user.Apply(result, rule, rng);
-                        return rule;
-                    });
+                var plan = new SuitePlan
+                {
+                    Corpus = result.GetValue(corpus)!,
+                    Output = result.GetValue(output)!,
+                    Pairs = isQuick ? QuickPairs : result.GetValue(pairs),
+                    Edited = isQuick ? QuickEdited : result.GetValue(edited),
+                    Runs = isQuick ? QuickRuns : result.GetValue(runs),
+                    Budget = result.GetValue(budget),
+                    Population = result.GetValue(population),
+                    Threshold = result.GetValue(threshold),
+                    Jobs = result.GetValue(jobs),
+                    Offspring = result.GetValue(offspring),
+                    Noises = user.Noises(result),
+                    Modes = Modes(result.GetValue(modes)!),
+                };
+                return Run(plan, result.GetValue(targetsOnly), (rng, noise) =>
+                {
+                    var rule = new UserRule();
+                    user.Apply(result, rule, rng, noise);
+                    return rule;
+                });
             }));
             return command;
         }
 
-        private sealed class Row
-        {
-            public Row(int pair, SessionMode mode, int rng, SimulationResult result, double seconds)
-            {
-                Pair = pair;
-                Mode = mode;
-                Rng = rng;
-                Result = result;
-                Seconds = seconds;
-            }
+        private static List<SessionMode> Modes(string list) =>
+            list.Split(',').Select(m => m.Trim()).Select(m => BreedingSchemes.FromName(m)
+                ?? throw new ArgumentException($"--modes {list}: expected steady, baseline or both, comma-separated")).Distinct().ToList();
 
-            public int Pair { get; }
-            public SessionMode Mode { get; }
-            public int Rng { get; }
-            public SimulationResult Result { get; }
-            public double Seconds { get; }
-        }
-
-        /// <summary>Runs the suite; <paramref name="userFor"/> gives a run's user (its noise and time) for its random-generator seed.</summary>
-        private static int Run(string corpus, string output, int pairCount, int runs, int budget, int population, double threshold, int jobs, bool pairsOnly, string modeList, int offspring,
-            Func<int, UserRule> userFor)
+        /// <summary>Runs the suite; <paramref name="userFor"/> gives a run's user for its random-generator seed and noise level.</summary>
+        private static int Run(SuitePlan plan, bool targetsOnly, Func<int, double, UserRule> userFor)
         {
-            if (pairCount < 1 || runs < 1 || budget < 1 || jobs < 1) throw new ArgumentException("--pairs, --runs, --budget and --jobs must be at least 1");
-            var modes = modeList.Split(',').Select(m => m.Trim()).Select(m => BreedingSchemes.FromName(m)
-                ?? throw new ArgumentException($"--modes {modeList}: expected steady, baseline or both, comma-separated")).Distinct().ToList();
+            if (plan.Pairs < 0 || plan.Edited < 0) throw new ArgumentException("--pairs and --edited must be 0 or more");
+            if (plan.Runs < 1 || plan.Budget < 1 || plan.Jobs < 1) throw new ArgumentException("--runs, --budget and --jobs must be at least 1");
+            if (!(plan.Threshold > 0 && plan.Threshold < 1)) throw new ArgumentException($"--threshold {plan.Threshold}: expected a fraction between 0 and 1");
+            foreach (double noise in plan.Noises)
+                if (userFor(1, noise).Problems() is var problems && problems.Count > 0) throw new ArgumentException("bad simulated user: " + string.Join("; ", problems));
             var clock = Stopwatch.StartNew();
-            var pairs = SuitePairs.Choose(corpus, pairCount);
-            Directory.CreateDirectory(output);
-            var pairText = new StringBuilder("pair\tproject\tseed\ttarget\tdistance\n");
-            for (int i = 0; i < pairs.Count; i++)
-                pairText.Append($"{i + 1}\t{pairs[i].Project}\t{pairs[i].Seed}\t{pairs[i].Target}\t{F(pairs[i].Distance)}\n");
-            AtomicFile.WriteAllBytes(Path.Combine(output, "pairs.tsv"), Encoding.UTF8.GetBytes(pairText.ToString()));
-            Console.WriteLine($"{pairs.Count} pairs chosen in {clock.Elapsed.TotalSeconds:0} s ({Path.Combine(output, "pairs.tsv")})");
-            if (pairsOnly)
+            var choice = SuiteTargets.Choose(plan.Corpus, plan.Pairs, plan.Edited);
+            if (choice.Targets.Count == 0) throw new ArgumentException($"{plan.Corpus}: no target could be chosen");
+            Directory.CreateDirectory(plan.Output);
+            string targetText = WriteTargets(plan.Output, choice);
+            Console.WriteLine($"{choice.Targets.Count} targets chosen and {choice.Dropped.Count} dropped in {clock.Elapsed.TotalSeconds:0} s ({Path.Combine(plan.Output, "targets.tsv")})");
+            if (targetsOnly)
             {
-                Console.Write(pairText);
+                Console.Write(targetText);
                 return 0;
             }
-            if (!(threshold > 0 && threshold < 1)) throw new ArgumentException($"--threshold {threshold}: expected a fraction between 0 and 1");
-            var sample = userFor(1);
-            if (sample.Problems() is var problems && problems.Count > 0) throw new ArgumentException("bad simulated user: " + string.Join("; ", problems));
             var library = Simulations.SampleLibrary();
-            string files = Path.Combine(corpus, "files");
-            var work = (from i in Enumerable.Range(0, pairs.Count) from mode in modes from rng in Enumerable.Range(1, runs) select (i, mode, rng)).ToList();
-            var rows = new Row?[work.Count];
+            string files = Path.Combine(plan.Corpus, "files");
+            var targets = choice.Targets;
+            var work = (from noise in plan.Noises from i in Enumerable.Range(0, targets.Count) from mode in plan.Modes from rng in Enumerable.Range(1, plan.Runs) select (noise, i, mode, rng)).ToList();
+            var rows = new SuiteRun?[work.Count];
             int done = 0;
-            Parallel.For(0, work.Count, new ParallelOptions { MaxDegreeOfParallelism = jobs }, k =>
+            Parallel.For(0, work.Count, new ParallelOptions { MaxDegreeOfParallelism = plan.Jobs }, k =>
             {
-                var (i, mode, rng) = work[k];
+                var (noise, i, mode, rng) = work[k];
+                var target = targets[i];
                 var watch = Stopwatch.StartNew();
                 // The user saves what has come halfway from the threshold to the seed's distance, and stops at the threshold.
-                var rule = userFor(rng);
-                rule.Budget = rule.MaxSteps = budget;
-                rule.Threshold = threshold * pairs[i].Distance;
-                rule.SaveDistance = (1 + threshold) / 2 * pairs[i].Distance;
-                var run = Simulations.Run(Path.Combine(files, pairs[i].Target), new[] { Path.Combine(files, pairs[i].Seed) }, library, mode, null, population, rng, rule, offspring);
-                rows[k] = new Row(i + 1, mode, rng, run, watch.Elapsed.TotalSeconds);
+                var rule = userFor(rng, noise);
+                rule.Budget = rule.MaxSteps = plan.Budget;
+                rule.Threshold = plan.Threshold * target.Distance;
+                rule.SaveDistance = (1 + plan.Threshold) / 2 * target.Distance;
+                var run = Simulations.Run(target.Copy(), new[] { Path.Combine(files, target.Seed) }, library, mode, null, plan.Population, rng, rule, plan.Offspring);
+                rows[k] = new SuiteRun(noise, i + 1, target, mode, rng, run, watch.Elapsed.TotalSeconds);
                 int finished = System.Threading.Interlocked.Increment(ref done);
                 lock (rows)
-                    Console.WriteLine($"[{finished}/{work.Count}] pair {i + 1} {Name(mode)} rng {rng}: {(run.Reached ? "reached" : "not reached")} in {run.Actions} actions, {run.TilesSeen} tiles seen, {S(run.UserSeconds)} user-seconds, {run.Steps} steps, best {F(run.BestDistance)} ({watch.Elapsed.TotalSeconds:0.0} s)");
+                    Console.WriteLine($"[{finished}/{work.Count}] noise {N(noise)} target {i + 1} ({target.KindName}) {BreedingSchemes.Name(mode)} rng {rng}: {(run.Reached ? "reached" : "not reached")} in {run.Actions} actions, {run.TilesSeen} tiles seen, {S(run.UserSeconds)} user-seconds, {run.Steps} steps, best {F(run.BestDistance)} ({watch.Elapsed.TotalSeconds:0.0} s)");
             });
             var all = rows.Select(r => r!).ToList();
-            var runText = new StringBuilder("pair\tmode\trng\treached\tactions\tsteps\ttiles\tuserSeconds\tbest\tseconds\tstop\n");
+            var runText = new StringBuilder("noise\ttarget\tkind\tproject\tmode\trng\treached\tactions\tsteps\ttiles\tuserSeconds\tbest\tbestRelative\tseconds\tstop\n");
             foreach (var r in all)
-                runText.Append($"{r.Pair}\t{Name(r.Mode)}\t{r.Rng}\t{(r.Result.Reached ? 1 : 0)}\t{r.Result.Actions}\t{r.Result.Steps}\t{r.Result.TilesSeen}\t{S(r.Result.UserSeconds)}\t{F(r.Result.BestDistance)}\t{r.Seconds.ToString("0.0", CultureInfo.InvariantCulture)}\t{r.Result.Stop}\n");
-            AtomicFile.WriteAllBytes(Path.Combine(output, "runs.tsv"), Encoding.UTF8.GetBytes(runText.ToString()));
-
-            double secondsBudget = SecondMarks[SecondMarks.Count - 1];
-            var summary = new StringBuilder();
-            summary.Append($"{pairs.Count} pairs × {runs} seeds per mode; population {population}, {offspring} offspring per steady-state step, budget {budget} actions (and {budget} steps); reached at {F(threshold)} × the seed's distance to the target.\n");
-            summary.Append($"The user: noise {sample.Noise.ToString(CultureInfo.InvariantCulture)} (Bradley–Terry temperature; its generator seeded with each run's seed); {sample.Time}.\n\n");
-            summary.Append($"| mode | success within {SecondMarks[0]:0} user-s | within {secondsBudget:0} user-s | median user-seconds to the threshold (failures at {secondsBudget:0}) | quartiles | success (action budget) | median actions (failures at the budget) | median new tiles seen | median steps | median best distance (× the seed's) | median seconds per session |\n");
-            summary.Append("|---|---|---|---|---|---|---|---|---|---|---|\n");
-            var series = new List<(string, double[], double[], double[])>();
-            var successes = new List<(string, IReadOnlyList<double>, int)>();
-            foreach (var mode in modes)
-            {
-                var mine = all.Where(r => r.Mode == mode).ToList();
-                var actions = mine.Select(r => (double)(r.Result.Reached ? r.Result.Actions : budget)).ToList();
-                var toThreshold = mine.Select(r => r.Result.Reached ? Math.Min(r.Result.UserSeconds, secondsBudget) : secondsBudget).ToList();
-                string Within(double limit) => Share(mine.Count(r => r.Result.Reached && r.Result.UserSeconds <= limit), mine.Count);
-                summary.Append($"| {Name(mode)} | {Within(SecondMarks[0])} | {Within(secondsBudget)} | {Quantile(toThreshold, 0.5):0.#} | {Quantile(toThreshold, 0.25):0.#}–{Quantile(toThreshold, 0.75):0.#} "
-                    + $"| {Share(mine.Count(r => r.Result.Reached), mine.Count)} | {Quantile(actions, 0.5):0.#} | {Quantile(mine.Select(r => (double)r.Result.TilesSeen).ToList(), 0.5):0.#} "
-                    + $"| {Quantile(mine.Select(r => (double)r.Result.Steps).ToList(), 0.5):0.#} | {F(Quantile(mine.Select(r => r.Result.BestDistance / pairs[r.Pair - 1].Distance).ToList(), 0.5))} | {Quantile(mine.Select(r => r.Seconds).ToList(), 0.5):0.0} |\n");
-                successes.Add((Name(mode), mine.Where(r => r.Result.Reached).Select(r => r.Result.UserSeconds).ToList(), mine.Count));
-                var curves = mine.Select(r => Curve(r.Result, budget, pairs[r.Pair - 1].Distance)).ToList();
-                double[] At(double q) => Enumerable.Range(0, budget + 1).Select(a => Quantile(curves.Select(c => c[a]).ToList(), q)).ToArray();
-                series.Add((Name(mode), At(0.25), At(0.5), At(0.75)));
-            }
-            summary.Append($"\nWhole suite: {clock.Elapsed.TotalMinutes:0.0} minutes with {jobs} job{(jobs == 1 ? "" : "s")}.\n");
-            AtomicFile.WriteAllBytes(Path.Combine(output, "summary.md"), Encoding.UTF8.GetBytes(summary.ToString()));
-            AtomicFile.WriteAllBytes(Path.Combine(output, "distance.svg"), Encoding.UTF8.GetBytes(
-                DistancePlot.Svg($"Best distance to the target (× the seed's) against actions, {pairs.Count} pairs × {runs} seeds", series, budget, threshold)));
-            AtomicFile.WriteAllBytes(Path.Combine(output, "success.svg"), Encoding.UTF8.GetBytes(
-                SimulateSuccessPlot.Svg($"Sessions reaching the target within t user-seconds, {pairs.Count} pairs × {runs} seeds, noise {sample.Noise.ToString(CultureInfo.InvariantCulture)}", successes, secondsBudget, SecondMarks)));
-            Console.Write(summary);
+                runText.Append($"{N(r.Noise)}\t{r.Number}\t{r.Target.KindName}\t{r.Target.Project}\t{BreedingSchemes.Name(r.Mode)}\t{r.Rng}\t{(r.Result.Reached ? 1 : 0)}\t{r.Result.Actions}\t{r.Result.Steps}\t{r.Result.TilesSeen}\t{S(r.Result.UserSeconds)}\t"
+                    + $"{F(r.Result.BestDistance)}\t{F(r.Result.BestDistance / r.Target.Distance)}\t{r.Seconds.ToString("0.0", CultureInfo.InvariantCulture)}\t{r.Result.Stop}\n");
+            AtomicFile.WriteAllBytes(Path.Combine(plan.Output, "runs.tsv"), Encoding.UTF8.GetBytes(runText.ToString()));
+            var report = new SuiteReport(plan, choice, all, userFor(1, plan.Noises[0]).Time);
+            report.Write(clock.Elapsed);
+            Console.Write(File.ReadAllText(Path.Combine(plan.Output, "summary.md")));
             return 0;
         }
 
-        /// <summary>The best distance seen after spending at most a actions, for a = 0..budget (held after the session ends), as a fraction of the seed's (<paramref name="start"/>).</summary>
-        private static double[] Curve(SimulationResult result, int budget, double start)
+        /// <summary>Writes targets.tsv and the edited targets' graphs (into targets/, to open in Unity); returns the table.</summary>
+        private static string WriteTargets(string output, SuiteTargets.Choice choice)
         {
-            var curve = new double[budget + 1];
-            double best = double.PositiveInfinity;
-            int screen = 0;
-            for (int a = 0; a <= budget; a++)
+            string folder = Path.Combine(output, "targets");
+            Directory.CreateDirectory(folder);
+            var text = new StringBuilder("target\tkind\tproject\tseed\ttarget graph\tdistance\tedits\tmadeBy\teditRng\toperations\n");
+            for (int i = 0; i < choice.Targets.Count; i++)
             {
-                // A screen is seen once the actions before it are spent.
-                while (screen < result.Screens.Count && result.Screens[screen].TotalActions - result.Screens[screen].Actions <= a)
-                    best = Math.Min(best, result.Screens[screen++].Best);
-                curve[a] = best / start;
+                var t = choice.Targets[i];
+                string graph = t.Name;
+                if (t.Kind == TargetKind.Edited)
+                {
+                    graph = $"targets/{i + 1:D3} {t.Project} {t.Name}.shadergraph";
+                    AtomicFile.WriteAllBytes(Path.Combine(output, graph), t.Graph.ToBytes());
+                }
+                string madeBy = t.MadeBy is SessionMode mode ? BreedingSchemes.Name(mode) : "";
+                text.Append($"{i + 1}\t{t.KindName}\t{t.Project}\t{t.Seed}\t{graph}\t{F(t.Distance)}\t{t.Edits}\t{madeBy}\t{(t.Kind == TargetKind.Edited ? t.EditRng.ToString(CultureInfo.InvariantCulture) : "")}\t{string.Join(" | ", t.Operations)}\n");
             }
-            return curve;
+            foreach (var (target, reason) in choice.Dropped)
+                text.Append($"dropped\tedited\t{target.Split('/')[0]}\t\t{target}\t\t\t\t\t{reason}\n");
+            AtomicFile.WriteAllBytes(Path.Combine(output, "targets.tsv"), Encoding.UTF8.GetBytes(text.ToString()));
+            return text.ToString();
         }
 
-        /// <summary>The q-quantile, interpolated between order statistics.</summary>
-        private static double Quantile(List<double> values, double q)
-        {
-            if (values.Count == 0) return double.NaN;
-            var sorted = values.OrderBy(v => v).ToList();
-            double position = q * (sorted.Count - 1);
-            int below = (int)Math.Floor(position);
-            int above = Math.Min(sorted.Count - 1, below + 1);
-            return sorted[below] + (position - below) * (sorted[above] - sorted[below]);
-        }
+        internal static string S(double seconds) => seconds.ToString("0.0", CultureInfo.InvariantCulture);
 
-        private static string Share(int count, int of) => $"{count}/{of} ({100.0 * count / of:0}%)";
+        internal static string N(double noise) => noise.ToString(CultureInfo.InvariantCulture);
 
-        private static string S(double seconds) => seconds.ToString("0.0", CultureInfo.InvariantCulture);
-
-        private static string Name(SessionMode mode) => mode.ToString().ToLowerInvariant();
-
-        private static string F(double value) => value.ToString("0.000", CultureInfo.InvariantCulture);
+        internal static string F(double value) => value.ToString("0.000", CultureInfo.InvariantCulture);
     }
 }

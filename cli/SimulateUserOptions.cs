@@ -6,12 +6,21 @@ using Polimi.ShaderEvo.Core.Simulation;
 
 namespace Polimi.ShaderEvo.Cli
 {
-    /// <summary>The simulated user's options <c>simulate</c> and <c>simulate-suite</c> share: its noise and the constants of its modelled time.</summary>
+    /// <summary>
+    /// The simulated user's options <c>simulate</c> and <c>simulate-suite</c> share: its noise (one level, or for the
+    /// suite several, run in turn) and the constants of its modelled time.
+    /// </summary>
     internal sealed class SimulateUserOptions
     {
+        private const string NoiseHelp = "Bradley–Terry temperature of the user's ranking, in units of distance (0: exact; 0.03 misranks near ties)";
+
+        /// <summary>The noise levels the suite runs unless told: the exact user and a noisy one.</summary>
+        public static readonly double[] SuiteNoises = { 0, 0.03 };
+
         private static readonly UserTime Defaults = new UserTime();
 
-        private readonly Option<double> noise = new Option<double>("--noise") { Description = "Bradley–Terry temperature of the user's ranking, in units of distance (0: exact; 0.03 misranks near ties)", DefaultValueFactory = _ => 0 };
+        private readonly Option<double>? noise;
+        private readonly Option<double[]>? noises;
         private readonly Option<int?> noiseRng = new Option<int?>("--noise-rng") { Description = "Seed of the noise's own random generator (default: the session's --rng)" };
         private readonly Option<double> pointing = Seconds("--time-pointing", "Seconds to point at a tile or button (keystroke-level model's P)", Defaults.Pointing);
         private readonly Option<double> pressing = Seconds("--time-pressing", "Seconds to press it (B)", Defaults.Pressing);
@@ -19,15 +28,32 @@ namespace Polimi.ShaderEvo.Cli
         private readonly Option<double> newTile = Seconds("--time-new-tile", "Seconds to inspect a tile not seen before", Defaults.NewTile);
         private readonly Option<double> seenTile = Seconds("--time-seen-tile", "Seconds to glance at a tile seen before", Defaults.SeenTile);
 
+        /// <summary>The options; with <paramref name="severalNoises"/>, <c>--noise</c> takes several levels (default 0 and 0.03).</summary>
+        public SimulateUserOptions(bool severalNoises)
+        {
+            if (severalNoises)
+                noises = new Option<double[]>("--noise")
+                {
+                    Description = NoiseHelp + "; several levels are run in turn (default: 0 0.03)", AllowMultipleArgumentsPerToken = true, DefaultValueFactory = _ => SuiteNoises,
+                };
+            else noise = new Option<double>("--noise") { Description = NoiseHelp, DefaultValueFactory = _ => 0 };
+        }
+
+        /// <summary>The noise levels given.</summary>
+        public IReadOnlyList<double> Noises(ParseResult result) => noises != null ? result.GetValue(noises)! : new[] { result.GetValue(noise!) };
+
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { noise, noiseRng, pointing, pressing, thinking, newTile, seenTile };
+        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, pointing, pressing, thinking, newTile, seenTile };
 
-        /// <summary>Sets <paramref name="rule"/>'s noise (its generator seeded with <paramref name="rng"/> unless --noise-rng is given) and time from <paramref name="result"/>.</summary>
-        public void Apply(ParseResult result, UserRule rule, int rng)
+        /// <summary>
+        /// Sets <paramref name="rule"/>'s noise to <paramref name="level"/> (the first level given when null), its
+        /// generator seeded with <paramref name="rng"/> unless --noise-rng is given, and its time from <paramref name="result"/>.
+        /// </summary>
+        public void Apply(ParseResult result, UserRule rule, int rng, double? level = null)
         {
-            rule.Noise = result.GetValue(noise);
+            rule.Noise = level ?? Noises(result)[0];
             rule.NoiseSeed = result.GetValue(noiseRng) ?? rng;
             rule.Time = new UserTime
             {

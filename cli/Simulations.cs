@@ -18,12 +18,11 @@ namespace Polimi.ShaderEvo.Cli
         public static IReadOnlyList<string> SampleLibrary() =>
             Directory.EnumerateFiles(Path.Combine(AppContext.BaseDirectory, "samples"), "*.shadergraph").OrderBy(f => f, StringComparer.Ordinal).ToList();
 
-        /// <summary>Runs a simulated user aiming at <paramref name="targetPath"/> through a session of <paramref name="mode"/> from <paramref name="seedPaths"/>.</summary>
-        public static SimulationResult Run(string targetPath, IReadOnlyList<string> seedPaths, IReadOnlyList<string> libraryPaths, SessionMode mode,
+        /// <summary>Runs a simulated user aiming at <paramref name="target"/> through a session of <paramref name="mode"/> from <paramref name="seedPaths"/>.</summary>
+        public static SimulationResult Run(GraphDocument target, IReadOnlyList<string> seedPaths, IReadOnlyList<string> libraryPaths, SessionMode mode,
             MutationStrength? strength, int population, int rng, UserRule rule, int offspring = 2)
         {
             if (seedPaths.Count == 0) throw new EvolutionException("give at least one --seed graph");
-            var target = EvolveOptions.LoadSeed(targetPath);
             var seeds = seedPaths.Select(p => (EvolveOptions.LoadSeed(p), Path.GetFileName(p))).ToList();
             var settings = new EvolutionSettings
             {

@@ -107,18 +107,46 @@ namespace Polimi.ShaderEvo.Cli.Tests
         public void TheSuiteWritesUserSecondsTheirConstantsAndTheSuccessPlot()
         {
             var (exit, text, error) = CliRunner.Run("simulate-suite", "--corpus", Path.Combine(Corpus.Require(), "corpus"), "--out", folder,
-                "--pairs", "1", "--runs", "1", "--budget", "3", "--modes", "steady", "--noise", "0.03");
+                "--pairs", "1", "--edited", "0", "--runs", "1", "--budget", "3", "--modes", "steady", "--noise", "0.03");
             Assert.That(exit, Is.EqualTo(0), error);
             var runs = File.ReadAllLines(Path.Combine(folder, "runs.tsv"));
             var header = runs[0].Split('\t').ToList();
-            Assert.That(header, Does.Contain("userSeconds"));
+            Assert.That(header, Does.Contain("userSeconds").And.Contain("noise").And.Contain("kind").And.Contain("project"));
             Assert.That(runs.Length, Is.EqualTo(2), "one session");
             double seconds = double.Parse(runs[1].Split('\t')[header.IndexOf("userSeconds")], System.Globalization.CultureInfo.InvariantCulture);
             Assert.That(seconds, Is.GreaterThan(1.35 + 10 * 0.25), "at least a screen of ten tiles thought about");
             string summary = File.ReadAllText(Path.Combine(folder, "summary.md"));
             Assert.That(summary, Does.Contain("within 120 user-s").And.Contain("within 300 user-s").And.Contain("noise 0.03").And.Contain("1.1 s pointing"));
             Assert.That(text, Does.Contain("median user-seconds to the threshold"));
-            Assert.That(File.ReadAllText(Path.Combine(folder, "success.svg")), Does.StartWith("<svg").And.Contain("steady: "));
+            Assert.That(File.ReadAllText(Path.Combine(folder, "success-noise-0.03.svg")), Does.StartWith("<svg").And.Contain("steady: "));
+        }
+
+        [Test]
+        public void TheSuitePairsTheModesOnEditedAndSameProjectTargetsAtEachNoiseLevel()
+        {
+            var (exit, _, error) = CliRunner.Run("simulate-suite", "--corpus", Path.Combine(Corpus.Require(), "corpus"), "--out", folder,
+                "--pairs", "1", "--edited", "2", "--runs", "1", "--budget", "2", "--noise", "0", "0.03");
+            Assert.That(exit, Is.EqualTo(0), error);
+            var targets = File.ReadAllLines(Path.Combine(folder, "targets.tsv")).Skip(1).Select(l => l.Split('\t')).ToList();
+            var kept = targets.Where(t => t[0] != "dropped").ToList();
+            Assert.That(kept.Select(t => t[1]), Is.EqualTo(new[] { "same-project", "edited", "edited" }));
+            foreach (var edited in kept.Where(t => t[1] == "edited"))
+            {
+                // The edited target is written where Unity can open it, and its record says how it was made.
+                var graph = GraphDocument.Load(Path.Combine(folder, edited[4]));
+                Assert.That(graph.Nodes.Count, Is.GreaterThan(0));
+                Assert.That(int.Parse(edited[6]), Is.AnyOf(2, 4, 8), "its edits");
+                Assert.That(edited[7], Is.AnyOf("steady", "baseline"), "whose operators made it");
+                Assert.That(double.Parse(edited[5], System.Globalization.CultureInfo.InvariantCulture), Is.GreaterThanOrEqualTo(0.04), "no look-alike of its seed");
+                Assert.That(edited[9], Is.Not.Empty, "what its edits did");
+            }
+            Assert.That(targets.Where(t => t[0] == "dropped").All(t => t[9].Length > 0), Is.True, "each drop says why");
+            var runs = File.ReadAllLines(Path.Combine(folder, "runs.tsv"));
+            Assert.That(runs.Length, Is.EqualTo(1 + 2 * 3 * 2), "two noise levels × three targets × two modes");
+            string summary = File.ReadAllText(Path.Combine(folder, "summary.md"));
+            Assert.That(summary, Does.Contain("## Noise 0\n").And.Contain("## Noise 0.03\n"));
+            Assert.That(summary, Does.Contain("McNemar p").And.Contain("95% interval").And.Contain("| edited | steady |").And.Contain("| same-project | baseline |"));
+            Assert.That(File.Exists(Path.Combine(folder, "success-noise-0.svg")) && File.Exists(Path.Combine(folder, "distance-noise-0.03.svg")), Is.True);
         }
 
         [Test]

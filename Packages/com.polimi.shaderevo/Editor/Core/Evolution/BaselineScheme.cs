@@ -110,6 +110,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
             return outcome;
         }
 
+        /// <inheritdoc />
+        public IMutator Mutator(EvolutionSettings settings) => MutatorFor(settings, library());
+
         private BaselineMutator MutatorFor(EvolutionSettings settings, IReadOnlyList<GraphDocument> grafts) =>
             new BaselineMutator(catalog, grafts, settings.Expansion, settings.ExpansionProbability);
     }

@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Operators;
 
 namespace Polimi.ShaderEvo.Core.Evolution
 {
@@ -44,5 +45,12 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// </summary>
         /// <exception cref="EvolutionException">It cannot be replaced.</exception>
         StepOutcome ReplaceBroken(Population population, EvolutionSettings settings, int id, Random random);
+
+        /// <summary>
+        /// The mutator this scheme's offspring get under <paramref name="settings"/>; an offspring of no parents gets
+        /// as many mutations as it is told (the benchmark edits targets with it). Its offspring carry constant
+        /// ranges when <see cref="KeepsRanges"/>.
+        /// </summary>
+        IMutator Mutator(EvolutionSettings settings);
     }
 }

@@ -120,6 +120,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
             return BreederFor(population, one, new ChosenReplacement(id), id).Step(population, one, 1, parents, new BlockLocks(one.Steady.Locks), random);
         }
 
+        /// <inheritdoc />
+        public IMutator Mutator(EvolutionSettings settings) => MutatorFor(settings);
+
         /// <summary>The steady state's breeder; its tournaments never pick member <paramref name="replaced"/> when one is given (a broken member is no parent of its replacement).</summary>
         private Breeder BreederFor(Population population, EvolutionSettings settings, IReplacement replacement, int? replaced = null)
         {
