@@ -27,6 +27,16 @@ namespace Polimi.ShaderEvo.Cli
             Description = "on (default) or off: breed again offspring whose software preview shows nothing, one flat colour, or the same picture as a parent, sibling or member",
         };
         public Option<double?> LookAlike { get; } = new Option<double?>("--look-alike") { Description = "Preview distance below which two tiles look alike (0 to 1; default 0.01)" };
+        public Option<string?> LookAlikeMeasure { get; } = new Option<string?>("--look-alike-measure")
+        {
+            Description = "How the look check calls two tiles the same picture: tile (default: the whole tile's distance under --look-alike) or local (no 8x8 patch differs by --local-look-alike ΔE or more)",
+        };
+        public Option<double?> LocalLookAlike { get; } = new Option<double?>("--local-look-alike") { Description = "With --look-alike-measure local: the largest local change, in mean ΔE over an 8x8 patch, below which two tiles look alike (default 8)" };
+        public Option<string?> Replace { get; } = new Option<string?>("--replace")
+        {
+            Description = "Who leaves to make room for offspring: random (default) unsaved non-parents, or worst: the lowest-scored first, never the best-scored member",
+        };
+        public Option<int?> LikeOffspring { get; } = new Option<int?>("--like-offspring") { Description = "Offspring of a \"more like this\" step (breed --like; default: population size - 2, fewer when fewer members may leave)" };
         public Option<string?> Lock { get; } = new Option<string?>("--lock")
         {
             Description = "Blocks whose inputs must not change, as shaderevo info names them (BaseColor,NormalTS), or none; kept in the session's settings",
@@ -36,13 +46,15 @@ namespace Polimi.ShaderEvo.Cli
         {
             Strength.AcceptOnlyFromAmong("low", "medium", "high");
             LookCheck.AcceptOnlyFromAmong("on", "off");
+            LookAlikeMeasure.AcceptOnlyFromAmong("tile", "local");
+            Replace.AcceptOnlyFromAmong("random", "worst");
         }
 
         /// <summary>The options a step may override (all but the population size and the seed).</summary>
-        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike };
+        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, LikeOffspring };
 
         /// <summary>Every option, for <c>init</c>.</summary>
-        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, Lock };
+        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, Replace, LikeOffspring, Lock };
 
         /// <summary>Applies the options given in <paramref name="result"/> to <paramref name="settings"/>.</summary>
         public void Apply(ParseResult result, EvolutionSettings settings)
@@ -62,6 +74,10 @@ namespace Polimi.ShaderEvo.Cli
             if (result.GetValue(Tournament) is int tournament) settings.Steady.TournamentSize = tournament;
             if (result.GetValue(LookCheck) is string look) settings.Steady.LookCheck = look == "on";
             if (result.GetValue(LookAlike) is double distance) settings.Steady.LookAlikeDistance = distance;
+            if (result.GetValue(LookAlikeMeasure) is string measure) settings.Steady.LookAlike = LookAlikeMeasures.FromName(measure) ?? settings.Steady.LookAlike;
+            if (result.GetValue(LocalLookAlike) is double local) settings.Steady.LocalLookAlike = local;
+            if (result.GetValue(Replace) is string replace) settings.Steady.Replacement = ReplacementRules.FromName(replace) ?? settings.Steady.Replacement;
+            if (result.GetValue(LikeOffspring) is int like) settings.Steady.LikeOffspring = like;
         }
 
         /// <summary>The textures and sub-graphs of the project around <paramref name="path"/> (a graph, or a session's file), images decoded with SkiaSharp.</summary>

@@ -2,11 +2,15 @@ using System.Collections.Generic;
 using System.CommandLine;
 using System.CommandLine.Parsing;
 using Newtonsoft.Json.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Simulation;
 
 namespace Polimi.ShaderEvo.Cli
 {
-    /// <summary>The simulated user's options <c>simulate</c> and <c>simulate-suite</c> share: its noise and the constants of its modelled time.</summary>
+    /// <summary>
+    /// The simulated user's options <c>simulate</c> and <c>simulate-suite</c> share: its noise, the constants of its modelled
+    /// time, its "more like this" margin, and the sessions' replacement rule.
+    /// </summary>
     internal sealed class SimulateUserOptions
     {
         private static readonly UserTime Defaults = new UserTime();
@@ -19,16 +23,31 @@ namespace Polimi.ShaderEvo.Cli
         private readonly Option<double> newTile = Seconds("--time-new-tile", "Seconds to inspect a tile not seen before", Defaults.NewTile);
         private readonly Option<double> seenTile = Seconds("--time-seen-tile", "Seconds to glance at a tile seen before", Defaults.SeenTile);
 
+        private readonly Option<double?> likeMargin = new Option<double?>("--like-margin")
+        {
+            Description = "The user says \"more like this\" of the tile it ranks first when its perceived distance beats the second's by this much (steady mode; default: never)",
+        };
+        private readonly Option<string> replace = new Option<string>("--replace")
+        {
+            Description = "Steady-state replacement: random (default) or worst (the lowest-scored unsaved non-parents leave first)", DefaultValueFactory = _ => "random",
+        };
+
+        public SimulateUserOptions() => replace.AcceptOnlyFromAmong("random", "worst");
+
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { noise, noiseRng, pointing, pressing, thinking, newTile, seenTile };
+        public IEnumerable<Option> All => new Option[] { noise, noiseRng, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace };
+
+        /// <summary>The session's replacement rule <c>--replace</c> gives.</summary>
+        public ReplacementRule Replacement(ParseResult result) => ReplacementRules.FromName(result.GetValue(replace)!) ?? ReplacementRule.Random;
 
         /// <summary>Sets <paramref name="rule"/>'s noise (its generator seeded with <paramref name="rng"/> unless --noise-rng is given) and time from <paramref name="result"/>.</summary>
         public void Apply(ParseResult result, UserRule rule, int rng)
         {
             rule.Noise = result.GetValue(noise);
             rule.NoiseSeed = result.GetValue(noiseRng) ?? rng;
+            rule.LikeMargin = result.GetValue(likeMargin);
             rule.Time = new UserTime
             {
                 Pointing = result.GetValue(pointing), Pressing = result.GetValue(pressing), Thinking = result.GetValue(thinking),

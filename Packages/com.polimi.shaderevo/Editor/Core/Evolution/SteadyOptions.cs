@@ -31,6 +31,24 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>Previews closer than this (the preview's image distance, 0..1) look alike; 0.01 is about a mean ΔE of 0.5 over the tile.</summary>
         public double LookAlikeDistance { get; set; } = 0.01;
 
+        /// <summary>How two previews are judged the same picture (default: <see cref="LookAlikeMeasure.TileDistance"/>, the rule before there was a choice).</summary>
+        public LookAlikeMeasure LookAlike { get; set; } = LookAlikeMeasure.TileDistance;
+
+        /// <summary>
+        /// With <see cref="LookAlikeMeasure.LargestLocalChange"/>: previews whose largest 8x8-window mean ΔE is under this look alike
+        /// (8 separated the pairs a person called the same from those they called different, docs/look-alike.md).
+        /// </summary>
+        public double LocalLookAlike { get; set; } = 8;
+
+        /// <summary>Who leaves to make room for offspring (default: <see cref="ReplacementRule.Random"/>).</summary>
+        public ReplacementRule Replacement { get; set; } = ReplacementRule.Random;
+
+        /// <summary>
+        /// How many offspring a "more like this" step breeds from its one tile (null: the population size − 2); a step
+        /// makes fewer when fewer members may leave.
+        /// </summary>
+        public int? LikeOffspring { get; set; }
+
         /// <summary>A preview whose object is within this many ΔE of one colour (95% of its pixels) is flat.</summary>
         public double FlatSpread { get; set; } = 2.0;
 
@@ -48,6 +66,11 @@ namespace Polimi.ShaderEvo.Core.Evolution
             if (TournamentSize < 1 || TournamentSize > populationSize - 1)
                 problems.Add($"tournament size must be between 1 and population size - 1 = {populationSize - 1} (is {TournamentSize})");
             if (!(LookAlikeDistance >= 0 && LookAlikeDistance <= 1)) problems.Add($"the look-alike distance must be between 0 and 1 (is {LookAlikeDistance})");
+            if (!(LocalLookAlike >= 0 && LocalLookAlike <= 100)) problems.Add($"the local look-alike difference must be between 0 and 100 ΔE (is {LocalLookAlike})");
+            if (LookAlike != LookAlikeMeasure.TileDistance && LookAlike != LookAlikeMeasure.LargestLocalChange) problems.Add($"the look-alike measure must be tile or local (is {LookAlike})");
+            if (Replacement != ReplacementRule.Random && Replacement != ReplacementRule.Worst) problems.Add($"the replacement must be random or worst (is {Replacement})");
+            if (LikeOffspring is int like && (like < 1 || like > populationSize - 2))
+                problems.Add($"offspring per \"more like this\" must be between 1 and population size - 2 = {populationSize - 2} (is {like})");
             if (!(FlatSpread >= 0 && FlatSpread <= 100)) problems.Add($"the flat spread must be between 0 and 100 ΔE (is {FlatSpread})");
             return problems;
         }

@@ -11,11 +11,13 @@ namespace Polimi.ShaderEvo.Core.Evolution
 {
     /// <summary>
     /// ShaderEvo's steady state: each step takes two parents (the user's, or by tournament on the scores),
-    /// makes the offspring by subtree crossover and mutation, and puts them in the places of members drawn
-    /// at random among those neither saved, nor parents of this step. No offspring copies a graph of the
-    /// population, none is invalid, and, with the look check, none shows nothing or looks like another.
+    /// makes the offspring by subtree crossover and mutation, and puts them in the places of members the
+    /// replacement rule chooses (<see cref="SteadyOptions.Replacement"/>: by default drawn at random) among
+    /// those neither saved, nor parents of this step. A "more like this" step (<see cref="BreedLike"/>) breeds
+    /// mutated copies of one member instead. No offspring copies a graph of the population, none is invalid,
+    /// and, with the look check, none shows nothing or looks like another.
     /// </summary>
-    public sealed class SteadyScheme : IBreedingScheme
+    public sealed class SteadyScheme : IBreedingScheme, IMoreLikeThis
     {
         private readonly NodeCatalog catalog;
         private readonly SubtreeCrossover crossover;
@@ -105,7 +107,31 @@ namespace Polimi.ShaderEvo.Core.Evolution
         {
             EvolutionSettings.Require(Problems(settings), "cannot breed");
             if (population.Members.Count < 2) throw new EvolutionException("cannot breed: the population has fewer than two individuals");
-            return BreederFor(population, settings, new RandomReplacement()).Step(population, settings, settings.Steady.OffspringPerStep, chosen, new BlockLocks(settings.Steady.Locks), random);
+            return BreederFor(population, settings, ReplacementRules.For(settings.Steady.Replacement))
+                .Step(population, settings, settings.Steady.OffspringPerStep, chosen, new BlockLocks(settings.Steady.Locks), random);
+        }
+
+        /// <summary>
+        /// "More like this": every new tile of the step is member <paramref name="liked"/> cloned and mutated at the settings'
+        /// strength (at least one mutation, so none is a copy), through the same copy, validity and look checks as any
+        /// step's offspring; as many as <see cref="SteadyOptions.LikeOffspring"/> asks (default: the population size − 2),
+        /// fewer when fewer members may leave. The liked member and saved elites never leave.
+        /// </summary>
+        public StepOutcome BreedLike(Population population, EvolutionSettings settings, int liked, Random random)
+        {
+            EvolutionSettings.Require(Problems(settings), "cannot breed more like this");
+            var parent = population.Chosen(liked);
+            var keep = new HashSet<int> { parent.Id };
+            int room = settings.Steady.Replacement == ReplacementRule.Worst ? WorstReplacement.Removable(population.Members, keep)
+                : population.Members.Count(m => !m.Saved && !keep.Contains(m.Id));
+            int count = Math.Min(settings.Steady.LikeOffspring ?? settings.PopulationSize - 2, room);
+            if (count < 1)
+                throw new EvolutionException($"cannot breed more like {parent}: no other member may leave ({population.Members.Count(m => m.Saved)} are saved elites); save fewer elites");
+            var one = settings.Clone();
+            one.MutationsPerOffspring = Math.Max(1, one.MutationsPerOffspring);
+            var breeder = new Breeder(new OneParentSelection(), crossover, MutatorFor(one), ReplacementRules.For(one.Steady.Replacement), stepFilters);
+            var outcome = breeder.Step(population, one, count, new[] { parent.Id }, new BlockLocks(one.Steady.Locks), random);
+            return new StepOutcome(outcome.Step, outcome.Parents, true, outcome.Added, outcome.Removed, outcome.Discarded, liked: true);
         }
 
         /// <inheritdoc />

@@ -4,15 +4,17 @@ using System.Collections.Generic;
 namespace Polimi.ShaderEvo.Core.Evolution
 {
     /// <summary>
-    /// What one step did: its parents (and how they were chosen), the offspring added, the individuals
+    /// What one step did: its parents (and how they were chosen, "more like this" included), the offspring added, the individuals
     /// removed, and the attempts discarded on the way because they copied a parent, a sibling or a member.
     /// Step 0 is the first population (its variants are bred by the same rule).
     /// </summary>
     public sealed class StepOutcome
     {
         /// <summary>Describes a step.</summary>
-        public StepOutcome(int step, IReadOnlyList<int> parents, bool chosenByUser, IReadOnlyList<int> added, IReadOnlyList<int> removed, IReadOnlyList<DiscardedAttempt>? discarded = null)
+        public StepOutcome(int step, IReadOnlyList<int> parents, bool chosenByUser, IReadOnlyList<int> added, IReadOnlyList<int> removed, IReadOnlyList<DiscardedAttempt>? discarded = null,
+            bool liked = false)
         {
+            Liked = liked;
             Discarded = discarded ?? System.Array.Empty<DiscardedAttempt>();
             Step = step;
             Parents = parents;
@@ -24,7 +26,10 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>The step's number (1 for the first).</summary>
         public int Step { get; }
 
-        /// <summary>The two parents.</summary>
+        /// <summary>Whether this was a "more like this" step: its one parent's mutated copies (<see cref="IMoreLikeThis"/>).</summary>
+        public bool Liked { get; }
+
+        /// <summary>The two parents (one for a "more like this" step).</summary>
         public IReadOnlyList<int> Parents { get; }
 
         /// <summary>True when the user chose the parents, false for tournament selection.</summary>

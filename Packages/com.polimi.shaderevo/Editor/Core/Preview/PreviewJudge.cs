@@ -68,7 +68,7 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>
         /// Why <paramref name="candidate"/> should be bred again (null when it may stay), judged with
         /// <paramref name="settings"/>' thresholds against <paramref name="others"/>; whether its preview is
-        /// wasted (rather than a look-alike); and its distance to the nearest of them.
+        /// wasted (rather than a look-alike); and its difference from the nearest of them, by the settings' look-alike measure.
         /// </summary>
         public (string? Problem, bool Wasted, double Nearest) Judge(GraphDocument candidate, string print, IEnumerable<Individual> others, EvolutionSettings settings)
         {
@@ -79,7 +79,7 @@ namespace Polimi.ShaderEvo.Core.Preview
             foreach (var other in others)
             {
                 if (other.Document == null) continue;
-                double distance = ImageMetrics.Distance(image, Preview(other.Document, other.Fingerprint));
+                double distance = Difference(image, Preview(other.Document, other.Fingerprint), settings.Steady.LookAlike);
                 if (distance < nearest)
                 {
                     nearest = distance;
@@ -87,9 +87,14 @@ namespace Polimi.ShaderEvo.Core.Preview
                 }
             }
             if (ImageMetrics.Degenerate(image, settings.Steady.FlatSpread) is string wasted) return ($"its preview is wasted: {wasted}", true, nearest);
-            if (closest != null && nearest < settings.Steady.LookAlikeDistance)
-                return ($"its preview looks like {closest}'s (distance {nearest.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)})", false, nearest);
+            bool local = settings.Steady.LookAlike == LookAlikeMeasure.LargestLocalChange;
+            if (closest != null && nearest < (local ? settings.Steady.LocalLookAlike : settings.Steady.LookAlikeDistance))
+                return ($"its preview looks like {closest}'s ({(local ? "largest local change" : "distance")} {nearest.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)}{(local ? " ΔE" : "")})", false, nearest);
             return (null, false, nearest);
         }
+
+        /// <summary>How different two previews are by <paramref name="measure"/>: the tile's image distance, or the largest local change in ΔE.</summary>
+        public static double Difference(PreviewImage a, PreviewImage b, LookAlikeMeasure measure) =>
+            measure == LookAlikeMeasure.LargestLocalChange ? ImageMetrics.LargestLocalChange(a, b) : ImageMetrics.Distance(a, b);
     }
 }

@@ -253,6 +253,26 @@ namespace Polimi.ShaderEvo.Core.Session
         }
 
         /// <summary>
+        /// "More like this" on member <paramref name="id"/> (<see cref="IMoreLikeThis.BreedLike"/>): every new tile of the step
+        /// is a mutated copy of it, replacing as many members as the settings allow, never it nor a saved elite. An ordinary
+        /// step (logged, undoable); <paramref name="overrides"/> and <paramref name="lasting"/> as for <see cref="Breed"/>.
+        /// </summary>
+        /// <exception cref="EvolutionException">The session's mode has no such step (the baseline), or the step cannot be bred.</exception>
+        public StepOutcome BreedLike(int id, Action<EvolutionSettings>? overrides = null, Action<EvolutionSettings>? lasting = null)
+        {
+            RequireUsable();
+            var like = scheme as IMoreLikeThis ?? throw new EvolutionException(
+                $"\"more like this\" is a steady-state step; this session runs the {BreedingSchemes.Name(scheme.Mode)} mode, whose generations replace every member (mark one member and breed instead)");
+            using var writing = Writing();
+            Member(id);
+            var kept = lasting == null ? state.Settings : Changed(state.Settings, lasting);
+            var settings = kept.Clone();
+            overrides?.Invoke(settings);
+            if (settings.Mode != state.Settings.Mode) throw ModeIsFixed();
+            return TakeStep(kept, () => like.BreedLike(state.Population, settings, id, state.Random));
+        }
+
+        /// <summary>
         /// Replaces member <paramref name="id"/>, whose shader Unity could not compile, by one new
         /// offspring in its place (<see cref="IBreedingScheme.ReplaceBroken"/>): of its own two parents when
         /// both are still members, else of a tournament's. It is an ordinary step (recorded, undoable); a

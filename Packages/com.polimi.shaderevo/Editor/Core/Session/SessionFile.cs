@@ -70,7 +70,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 {
                     ["step"] = step.Step,
                     ["parents"] = new JArray(step.Parents),
-                    ["selection"] = step.Step == 0 ? "start" : step.ChosenByUser ? "user" : "tournament",
+                    ["selection"] = step.Step == 0 ? "start" : step.Liked ? "like" : step.ChosenByUser ? "user" : "tournament",
                     ["added"] = new JArray(step.Added),
                     ["removed"] = new JArray(step.Removed),
                     ["discarded"] = new JArray(step.Discarded.Select(d => d.ToString())),
@@ -89,25 +89,35 @@ namespace Polimi.ShaderEvo.Core.Session
         }
 
         /// <summary>The settings as JSON (also printed by <c>shaderevo list --json</c>).</summary>
-        public static JObject WriteSettings(EvolutionSettings settings) => new JObject
+        public static JObject WriteSettings(EvolutionSettings settings)
         {
-            ["mode"] = ModeName(settings.Mode),
-            ["populationSize"] = settings.PopulationSize,
-            ["offspringPerStep"] = settings.Steady.OffspringPerStep,
-            ["mutationsPerOffspring"] = settings.MutationsPerOffspring,
-            ["strength"] = StrengthPolicy.Name(settings.Strength),
-            ["expansion"] = settings.Expansion,
-            ["expansionProbability"] = PlainJson.Number(settings.ExpansionProbability),
-            ["tournamentSize"] = settings.Steady.TournamentSize,
-            ["locks"] = new JArray(settings.Steady.Locks),
-            ["lookCheck"] = settings.Steady.LookCheck,
-            ["lookAlikeDistance"] = PlainJson.Number(settings.Steady.LookAlikeDistance),
-            ["flatSpread"] = PlainJson.Number(settings.Steady.FlatSpread),
-            ["start"] = settings.Start == StartMode.Random ? "random" : "seeded",
-            ["lit"] = settings.Shading == ShadingModel.Lit,
-            ["pipeline"] = RenderPipelineNames.Key(settings.Pipeline),
-            ["rngSeed"] = settings.RngSeed,
-        };
+            var json = new JObject
+            {
+                ["mode"] = ModeName(settings.Mode),
+                ["populationSize"] = settings.PopulationSize,
+                ["offspringPerStep"] = settings.Steady.OffspringPerStep,
+                ["mutationsPerOffspring"] = settings.MutationsPerOffspring,
+                ["strength"] = StrengthPolicy.Name(settings.Strength),
+                ["expansion"] = settings.Expansion,
+                ["expansionProbability"] = PlainJson.Number(settings.ExpansionProbability),
+                ["tournamentSize"] = settings.Steady.TournamentSize,
+                ["locks"] = new JArray(settings.Steady.Locks),
+                ["lookCheck"] = settings.Steady.LookCheck,
+                ["lookAlikeDistance"] = PlainJson.Number(settings.Steady.LookAlikeDistance),
+                ["flatSpread"] = PlainJson.Number(settings.Steady.FlatSpread),
+                ["start"] = settings.Start == StartMode.Random ? "random" : "seeded",
+                ["lit"] = settings.Shading == ShadingModel.Lit,
+                ["pipeline"] = RenderPipelineNames.Key(settings.Pipeline),
+                ["rngSeed"] = settings.RngSeed,
+            };
+            // Written only when set: a session that uses none of them keeps the bytes it had before they existed.
+            var steady = settings.Steady;
+            if (steady.Replacement != ReplacementRule.Random) json["replacement"] = ReplacementRules.Name(steady.Replacement);
+            if (steady.LikeOffspring is int like) json["likeOffspring"] = like;
+            if (steady.LookAlike != LookAlikeMeasure.TileDistance) json["lookAlikeMeasure"] = LookAlikeMeasures.Name(steady.LookAlike);
+            if (steady.LocalLookAlike != new SteadyOptions().LocalLookAlike) json["localLookAlike"] = PlainJson.Number(steady.LocalLookAlike);
+            return json;
+        }
 
         /// <summary>The state in <paramref name="text"/>; a located <see cref="EvolutionException"/> when it is not a session file of this version.</summary>
         public static SessionState Read(string text, string path)
@@ -167,12 +177,13 @@ namespace Polimi.ShaderEvo.Core.Session
                     string where = $"steps[{i}]";
                     var json = reader.Object(list[i], where);
                     string selection = reader.String(json, "selection", where);
-                    if (selection != "start" && selection != "user" && selection != "tournament")
-                        throw reader.Fail(where + ".selection", $"expected start, user or tournament, found {selection}");
-                    steps.Add(new StepOutcome((int)reader.Integer(json, "step", where), Integers(reader, json, "parents", where), selection == "user",
+                    if (selection != "start" && selection != "user" && selection != "tournament" && selection != "like")
+                        throw reader.Fail(where + ".selection", $"expected start, user, tournament or like, found {selection}");
+                    steps.Add(new StepOutcome((int)reader.Integer(json, "step", where), Integers(reader, json, "parents", where), selection == "user" || selection == "like",
                         Integers(reader, json, "added", where), Integers(reader, json, "removed", where),
                         reader.Array(json, "discarded", where).Select((d, j) => DiscardedAttempt.Parse(reader.StringValue(d, $"{where}.discarded[{j}]"))
-                            ?? throw reader.Fail($"{where}.discarded[{j}]", "expected an attempt and why it was discarded (\"offspring 1 of #3: a copy of parent #3\")")).ToList()));
+                            ?? throw reader.Fail($"{where}.discarded[{j}]", "expected an attempt and why it was discarded (\"offspring 1 of #3: a copy of parent #3\")")).ToList(),
+                        selection == "like"));
                 }
             }
             if (version >= 4) ReadRanges(reader, root, population);
@@ -304,6 +315,15 @@ namespace Polimi.ShaderEvo.Core.Session
                 LookCheck = version >= 3 && reader.Boolean(json, "lookCheck", "settings"),
                 LookAlikeDistance = version >= 3 ? reader.Number(json, "lookAlikeDistance", "settings") : new SteadyOptions().LookAlikeDistance,
                 FlatSpread = version >= 3 ? reader.Number(json, "flatSpread", "settings") : new SteadyOptions().FlatSpread,
+                // Optional: absent in sessions that never set them (and in those from before they existed).
+                Replacement = json["replacement"] == null ? ReplacementRule.Random
+                    : ReplacementRules.FromName(reader.String(json, "replacement", "settings")) is ReplacementRule rule
+                        ? rule : throw reader.Fail("settings.replacement", $"expected random or worst, found {json["replacement"]}"),
+                LikeOffspring = json["likeOffspring"] == null ? (int?)null : (int)reader.Integer(json, "likeOffspring", "settings"),
+                LookAlike = json["lookAlikeMeasure"] == null ? LookAlikeMeasure.TileDistance
+                    : LookAlikeMeasures.FromName(reader.String(json, "lookAlikeMeasure", "settings")) is LookAlikeMeasure measure
+                        ? measure : throw reader.Fail("settings.lookAlikeMeasure", $"expected tile or local, found {json["lookAlikeMeasure"]}"),
+                LocalLookAlike = json["localLookAlike"] == null ? new SteadyOptions().LocalLookAlike : reader.Number(json, "localLookAlike", "settings"),
             },
         };
 

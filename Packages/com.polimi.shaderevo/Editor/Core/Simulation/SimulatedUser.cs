@@ -17,7 +17,9 @@ namespace Polimi.ShaderEvo.Core.Simulation
     /// <list type="number">
     /// <item>if the tile it ranks first is within <see cref="UserRule.Threshold"/>, saves it and stops: reached;</item>
     /// <item>if that tile is within <see cref="UserRule.SaveDistance"/> and closer than anything saved, saves it;</item>
-    /// <item>every <see cref="UserRule.PickEvery"/>-th screen, picks the two it ranks first as parents (two actions);</item>
+    /// <item>with <see cref="UserRule.LikeMargin"/> set and a scheme that has the step (<see cref="IMoreLikeThis"/>), when the tile it ranks first beats the second by that margin (perceived
+    /// distances), says "more like this" of it (one action) and breeds that step from it alone;</item>
+    /// <item>otherwise, every <see cref="UserRule.PickEvery"/>-th screen, picks the two it ranks first as parents (two actions);</item>
     /// <item>otherwise gives a thumbs up to the <see cref="UserRule.Votes"/> it ranks first and, when a thumbs down means
     /// something to the session's scheme (<see cref="IBreedingScheme.TakesDownVotes"/>), a thumbs down to as many
     /// it ranks last, never voting twice on the same tile;</item>
@@ -111,7 +113,12 @@ namespace Polimi.ShaderEvo.Core.Simulation
                     }
                 }
                 List<int>? parents = null;
-                if (stop == null && screen % rule.PickEvery == rule.PickEvery - 1 && ranked.Count >= 2)
+                int? liked = null;
+                if (stop == null && session.Scheme is IMoreLikeThis && ClearlyClosest(ranked.Select(x => x.Perceived).ToList()))
+                {
+                    if (Spend(1)) liked = closest.Member.Id;
+                }
+                else if (stop == null && screen % rule.PickEvery == rule.PickEvery - 1 && ranked.Count >= 2)
                 {
                     if (Spend(2)) parents = new List<int> { ranked[0].Member.Id, ranked[1].Member.Id };
                 }
@@ -135,7 +142,8 @@ namespace Polimi.ShaderEvo.Core.Simulation
                 if (stop != null) return new SimulationResult(reached, stop, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count, seconds);
                 try
                 {
-                    session.Breed(parents);
+                    if (liked is int id) session.BreedLike(id);
+                    else session.Breed(parents);
                 }
                 catch (EvolutionException e)
                 {
@@ -143,6 +151,10 @@ namespace Polimi.ShaderEvo.Core.Simulation
                 }
             }
         }
+
+        /// <summary>Whether the rule says "more like this": a like margin, and the first of <paramref name="perceived"/> (ranked) ahead of the second by it.</summary>
+        private bool ClearlyClosest(IReadOnlyList<double> perceived) =>
+            rule.LikeMargin is double margin && perceived.Count >= 2 && perceived[1] - perceived[0] >= margin;
 
         private static string Format(double distance) => distance.ToString("0.####", CultureInfo.InvariantCulture);
     }

@@ -5,7 +5,7 @@ namespace Polimi.ShaderEvo.Core.Simulation
 {
     /// <summary>
     /// How the simulated user behaves (<see cref="SimulatedUser"/>) and when it stops. Every thumb,
-    /// parent and save counts as one action; going on to the next step is no action but counted as a step
+    /// parent, "more like this" and save counts as one action; going on to the next step is no action but counted as a step
     /// (and its click is in the user's time, <see cref="Time"/>).
     /// </summary>
     public sealed class UserRule
@@ -28,6 +28,13 @@ namespace Polimi.ShaderEvo.Core.Simulation
         /// <summary>Steps the user is willing to take (fatigue does not only come from clicks).</summary>
         public int MaxSteps { get; set; } = 60;
 
+        /// <summary>
+        /// When set, the user says "more like this" (one action, <see cref="Session.EvolutionSession.BreedLike"/>) of the tile it ranks
+        /// first whenever that tile's perceived distance beats the second's by at least this much, instead of voting or
+        /// picking on that screen; null (the default): never.
+        /// </summary>
+        public double? LikeMargin { get; set; }
+
         /// <summary>The Bradley–Terry temperature of the user's ranking (<see cref="ChoiceNoise"/>); 0 ranks exactly.</summary>
         public double Noise { get; set; }
 
@@ -47,6 +54,7 @@ namespace Polimi.ShaderEvo.Core.Simulation
             if (!(SaveDistance >= Threshold && SaveDistance <= 1)) problems.Add($"the save distance must be between the threshold and 1 (is {SaveDistance})");
             if (Budget < 1) problems.Add($"the budget must be at least 1 action (is {Budget})");
             if (MaxSteps < 0) problems.Add($"the step limit must be at least 0 (is {MaxSteps})");
+            if (LikeMargin is double margin && !(margin > 0 && margin <= 1)) problems.Add($"the like margin must be above 0 and at most 1 (is {margin})");
             if (!(Noise >= 0) || double.IsInfinity(Noise)) problems.Add($"the noise must be 0 or more (is {Noise})");
             problems.AddRange(Time.Problems());
             return problems;

@@ -55,6 +55,35 @@ namespace Polimi.ShaderEvo.Core.Preview.Metrics
         }
 
         /// <summary>
+        /// The largest local change between two previews of the same size: the largest mean CIE76 ΔE over an 8x8 window
+        /// (stride 4, the SSIM windows). A highlight that appears or goes is a large change in a few windows, which a mean
+        /// over the tile dilutes; a faint shift over the whole object is a small one everywhere. 0 for identical images.
+        /// </summary>
+        public static double LargestLocalChange(PreviewImage a, PreviewImage b)
+        {
+            if (a.Width != b.Width || a.Height != b.Height) throw new ArgumentException("compare previews of the same size");
+            var labA = Lab(a);
+            var labB = Lab(b);
+            var delta = new double[a.Width * a.Height];
+            for (int p = 0; p < delta.Length; p++)
+            {
+                double dl = labA[p * 3] - labB[p * 3], da = labA[p * 3 + 1] - labB[p * 3 + 1], db = labA[p * 3 + 2] - labB[p * 3 + 2];
+                delta[p] = Math.Sqrt(dl * dl + da * da + db * db);
+            }
+            double largest = 0;
+            for (int top = 0; top + Window <= a.Height; top += Stride)
+                for (int left = 0; left + Window <= a.Width; left += Stride)
+                {
+                    double sum = 0;
+                    for (int j = top; j < top + Window; j++)
+                        for (int i = left; i < left + Window; i++)
+                            sum += delta[j * a.Width + i];
+                    largest = Math.Max(largest, sum / (Window * Window));
+                }
+            return largest;
+        }
+
+        /// <summary>
         /// Why a preview would waste a tile, or null when it does not: NaN or infinite values, an
         /// object covering under 1% of the image (it vanished), all black, or nearly one colour over the
         /// object (95% of its pixels within <paramref name="uniformSpread"/> ΔE of its mean colour).
