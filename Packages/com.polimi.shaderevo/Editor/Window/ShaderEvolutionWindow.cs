@@ -451,7 +451,8 @@ namespace Polimi.ShaderEvo.Editor.Window
             {
                 if (!tiles.TryGetValue(id, out var tile))
                 {
-                    tile = new TileElement(id, clicked => Act(m => m.ToggleSelection(clicked)), (rated, vote) => Act(m => m.Rate(rated, vote)));
+                    tile = new TileElement(id, clicked => Act(m => m.ToggleSelection(clicked)), (rated, vote) => Act(m => m.Rate(rated, vote)),
+                        liked => Step(m => m.MoreLikeThis(liked)));
                     tiles[id] = tile;
                     reorder = true;
                 }

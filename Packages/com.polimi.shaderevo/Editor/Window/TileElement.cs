@@ -10,8 +10,8 @@ namespace Polimi.ShaderEvo.Editor.Window
 {
     /// <summary>
     /// One individual in the grid: its preview, thumbs up and down with its score, a select toggle, a
-    /// saved mark, its preview state, and a tooltip with its operations and parents. Clicking the
-    /// picture selects it too.
+    /// saved mark, its preview state, a "More like this" button, and a tooltip with its operations and
+    /// parents. Clicking the picture selects it too.
     /// </summary>
     internal sealed class TileElement : VisualElement
     {
@@ -20,9 +20,10 @@ namespace Polimi.ShaderEvo.Editor.Window
         private readonly Label score = new Label();
         private readonly Label badge = new Label();
         private readonly Toggle select = new Toggle();
+        private readonly Button like;
 
         /// <summary>The tile of member <paramref name="id"/>; its controls call back with the id.</summary>
-        public TileElement(int id, Action<int> toggleSelection, Action<int, Vote> rate)
+        public TileElement(int id, Action<int> toggleSelection, Action<int, Vote> rate, Action<int> moreLikeThis)
         {
             Id = id;
             AddToClassList("shaderevo-tile");
@@ -44,6 +45,8 @@ namespace Polimi.ShaderEvo.Editor.Window
             votes.Add(new Button(() => rate(id, Vote.Down)) { text = "-", tooltip = "Thumbs down" });
             votes.Add(new Button(() => rate(id, Vote.Clear)) { text = "x", tooltip = "Clear this individual's votes" });
             Add(votes);
+            like = new Button(() => moreLikeThis(id)) { text = "More like this", tooltip = "Breed every new tile of the next step from this one alone (mutated copies, no crossover)" };
+            Add(like);
         }
 
         /// <summary>The member shown.</summary>
@@ -74,6 +77,7 @@ namespace Polimi.ShaderEvo.Editor.Window
                 TileState.Replaced => "replaced",
                 _ => "",
             };
+            like.SetEnabled(model.IsEnabled(WindowAction.MoreLikeThis));
             select.SetValueWithoutNotify(selected);
             EnableInClassList("shaderevo-tile-selected", selected);
             EnableInClassList("shaderevo-tile-error", state == TileState.Error);

@@ -1,7 +1,7 @@
 #nullable enable
 namespace Polimi.ShaderEvo.Core.Window
 {
-    /// <summary>The window's toolbar actions, whose enabled state the model decides (<see cref="WindowModel.IsEnabled"/>).</summary>
+    /// <summary>The window's actions (the toolbar's, and a tile's "More like this"), whose enabled state the model decides (<see cref="WindowModel.IsEnabled"/>).</summary>
     public enum WindowAction
     {
         /// <summary>Breed from the selected members (two parents; in the baseline mode, the marks).</summary>
@@ -9,6 +9,9 @@ namespace Polimi.ShaderEvo.Core.Window
 
         /// <summary>Breed by the scheme's own choice (tournament; in the baseline mode, the thumbs up).</summary>
         Breed,
+
+        /// <summary>"More like this" on a tile: the step's offspring are all mutated copies of that one member (steady mode; a button on each tile).</summary>
+        MoreLikeThis,
 
         /// <summary>Take the last step back.</summary>
         Undo,

@@ -115,6 +115,12 @@ namespace Polimi.ShaderEvo.Core.Window
         /// <summary>Whether "Breed" (tournament) is enabled: a population to choose from.</summary>
         public bool CanBreed => Session.Members.Count >= 2;
 
+        /// <summary>
+        /// Whether a tile's "More like this" is enabled: the session's scheme has the step (<see cref="IMoreLikeThis"/>: the
+        /// steady state, not the baseline) and another member could leave for its offspring.
+        /// </summary>
+        public bool CanMoreLikeThis => Session.Scheme is IMoreLikeThis && Session.Members.Count(m => !m.Saved) >= 2;
+
         /// <summary>Whether "Undo" is enabled.</summary>
         public bool CanUndo => Session.CanUndo;
 
@@ -126,6 +132,7 @@ namespace Polimi.ShaderEvo.Core.Window
         {
             WindowAction.BreedSelected => CanBreedSelected,
             WindowAction.Breed => CanBreed,
+            WindowAction.MoreLikeThis => CanMoreLikeThis,
             WindowAction.Undo => CanUndo,
             WindowAction.SaveSelected => CanUseSelection,
             WindowAction.OpenInShaderGraph => CanUseSelection,
@@ -157,6 +164,26 @@ namespace Polimi.ShaderEvo.Core.Window
         /// members with a thumbs up). Returns the step, or null with a <see cref="Message"/>.
         /// </summary>
         public StepOutcome? BreedTournament() => Breed(null);
+
+        /// <summary>
+        /// "More like this" on member <paramref name="id"/>'s tile (<see cref="EvolutionSession.BreedLike"/>): every offspring of
+        /// the step is a mutated copy of it. Returns the step, or null with a <see cref="Message"/>.
+        /// </summary>
+        public StepOutcome? MoreLikeThis(int id)
+        {
+            if (Session.Scheme is not IMoreLikeThis)
+            {
+                Message = "\"more like this\" is a steady-state step; in the baseline mode select the tile and breed from it";
+                return null;
+            }
+            StepOutcome? outcome = null;
+            Act(() =>
+            {
+                outcome = Session.BreedLike(id);
+                Refresh();
+            });
+            return outcome;
+        }
 
         /// <summary>"Undo": the last step back. Returns it, or null with a <see cref="Message"/>.</summary>
         public StepOutcome? Undo()
