@@ -108,6 +108,35 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
         }
 
         [Test]
+        public void SaysMoreLikeThisOfAClearlyClosestTileAsOneActionOnlyWhenAsked()
+        {
+            var ranked = Ranked();
+            double gap = ranked[1].Distance - ranked[0].Distance;
+            Assert.That(gap, Is.GreaterThan(0.001), "the first screen has a clearly closest tile");
+            var session = Screen(SessionMode.Steady);
+            var result = Run(session, new UserRule { Votes = 2, PickEvery = 1, Threshold = 0, SaveDistance = 0, Budget = 20, MaxSteps = 1, LikeMargin = gap / 2 });
+            Assert.That(session.Steps[1].Liked, Is.True, "the closest beats the second by more than the margin");
+            Assert.That(session.Steps[1].Parents, Is.EqualTo(new[] { ranked[0].Id }));
+            Assert.That(session.Steps[1].Added.Count, Is.EqualTo(3), "population 5 - 2");
+            Assert.That(result.Screens[0].Actions, Is.EqualTo(1), "one action, instead of the pick's two");
+            Assert.That(session.Records.Sum(r => r.Ups + r.Downs), Is.EqualTo(0), "and no votes on that screen");
+
+            foreach (var rule in new[] { new UserRule { LikeMargin = gap * 2 }, new UserRule() })
+            {
+                var other = Screen(SessionMode.Steady);
+                rule.PickEvery = 1;
+                rule.Threshold = rule.SaveDistance = 0;
+                rule.MaxSteps = 1;
+                Run(other, rule);
+                Assert.That(other.Steps[1].Liked, Is.False, rule.LikeMargin == null ? "off by default" : "not when the lead is under the margin");
+                Assert.That(other.Steps[1].Parents, Is.EqualTo(new[] { ranked[0].Id, ranked[1].Id }));
+            }
+            var baseline = Screen(SessionMode.Baseline);
+            Run(baseline, new UserRule { PickEvery = 1, Threshold = 0, SaveDistance = 0, MaxSteps = 1, LikeMargin = gap / 2 });
+            Assert.That(baseline.Steps[1].Liked, Is.False, "the baseline has no such step, so the user does not ask for it");
+        }
+
+        [Test]
         public void StopsWithinTheBudget()
         {
             var ranked = Ranked();

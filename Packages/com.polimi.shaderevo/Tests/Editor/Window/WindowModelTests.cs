@@ -37,6 +37,28 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
         }
 
         [Test]
+        public void MoreLikeThisOnATileBreedsFromItAloneInTheSteadyModeOnly()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            Assert.That(model.IsEnabled(WindowAction.MoreLikeThis), Is.True);
+            int liked = model.Session.Members[2].Id;
+            var outcome = model.MoreLikeThis(liked);
+            Assert.That(outcome, Is.Not.Null, model.Message);
+            Assert.That(outcome!.Added.Count, Is.EqualTo(6));
+            Assert.That(outcome.Added.All(id => model.Session.Member(id).Parents.SequenceEqual(new[] { liked })), Is.True);
+            Assert.That(outcome.Added.All(id => model.Tile(id).State == TileState.Queued), Is.True, "the new tiles queue for their previews");
+            Assert.That(model.MoreLikeThis(999), Is.Null);
+            Assert.That(model.Message, Does.Contain("#999"), "a failed action says why and changes nothing");
+
+            var settings = new EvolutionSettings { Mode = SessionMode.Baseline, PopulationSize = 6, Strength = MutationStrength.High };
+            var baseline = new WindowModel(EvolutionSession.Create(temp["baseline"], settings, new[] { Corpus.SeedGraph }));
+            Assert.That(baseline.IsEnabled(WindowAction.MoreLikeThis), Is.False);
+            Assert.That(baseline.MoreLikeThis(2), Is.Null);
+            Assert.That(baseline.Message, Does.Contain("steady-state"));
+        }
+
+        [Test]
         public void BreedSelectedNeedsExactlyTwo()
         {
             using var temp = new TempFolder("window");
