@@ -50,7 +50,7 @@ namespace Polimi.ShaderEvo.Cli
                 var strengthValue = result.GetValue(strength) is string s ? EvolveOptions.Strength(s) : (Core.Operators.MutationStrength?)null;
                 var libraryPaths = result.GetValue(library) is string[] given && given.Length > 0 ? given : Simulations.SampleLibrary().ToArray();
                 var run = Simulations.Run(result.GetValue(target)!, result.GetValue(seeds)!, libraryPaths, chosen, strengthValue, result.GetValue(population), result.GetValue(rng), rule,
-                    replacement: user.Replacement(result));
+                    steady: steady => user.ApplySession(result, steady));
                 string file = Simulations.WriteNew(run.Best, result.GetValue(output)!, $"Simulated {chosen.ToString().ToLowerInvariant()} {run.BestId:D4}");
                 if (result.GetValue(json))
                 {

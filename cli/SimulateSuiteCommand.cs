@@ -61,7 +61,7 @@ namespace Polimi.ShaderEvo.Cli
             {
                 bool isQuick = result.GetValue(quick);
                 return Run(result.GetValue(corpus)!, result.GetValue(output)!, isQuick ? QuickPairs : result.GetValue(pairs), isQuick ? QuickRuns : result.GetValue(runs),
-                    result.GetValue(budget), result.GetValue(population), result.GetValue(threshold), result.GetValue(jobs), result.GetValue(pairsOnly), result.GetValue(modes)!, result.GetValue(offspring), user.Replacement(result),
+                    result.GetValue(budget), result.GetValue(population), result.GetValue(threshold), result.GetValue(jobs), result.GetValue(pairsOnly), result.GetValue(modes)!, result.GetValue(offspring), steady => user.ApplySession(result, steady),
                     rng =>
                     {
                         var rule = new UserRule();
@@ -92,7 +92,7 @@ namespace Polimi.ShaderEvo.Cli
 
         /// <summary>Runs the suite; <paramref name="userFor"/> gives a run's user (its noise and time) for its random-generator seed.</summary>
         private static int Run(string corpus, string output, int pairCount, int runs, int budget, int population, double threshold, int jobs, bool pairsOnly, string modeList, int offspring,
-            ReplacementRule replacement, Func<int, UserRule> userFor)
+            Action<SteadyOptions> steady, Func<int, UserRule> userFor)
         {
             if (pairCount < 1 || runs < 1 || budget < 1 || jobs < 1) throw new ArgumentException("--pairs, --runs, --budget and --jobs must be at least 1");
             var modes = modeList.Split(',').Select(m => m.Trim()).Select(m => BreedingSchemes.FromName(m)
@@ -127,7 +127,7 @@ namespace Polimi.ShaderEvo.Cli
                 rule.Budget = rule.MaxSteps = budget;
                 rule.Threshold = threshold * pairs[i].Distance;
                 rule.SaveDistance = (1 + threshold) / 2 * pairs[i].Distance;
-                var run = Simulations.Run(Path.Combine(files, pairs[i].Target), new[] { Path.Combine(files, pairs[i].Seed) }, library, mode, null, population, rng, rule, offspring, replacement);
+                var run = Simulations.Run(Path.Combine(files, pairs[i].Target), new[] { Path.Combine(files, pairs[i].Seed) }, library, mode, null, population, rng, rule, offspring, steady);
                 rows[k] = new Row(i + 1, mode, rng, run, watch.Elapsed.TotalSeconds);
                 int finished = System.Threading.Interlocked.Increment(ref done);
                 lock (rows)
@@ -143,8 +143,10 @@ namespace Polimi.ShaderEvo.Cli
             var summary = new StringBuilder();
             summary.Append($"{pairs.Count} pairs × {runs} seeds per mode; population {population}, {offspring} offspring per steady-state step, budget {budget} actions (and {budget} steps); reached at {F(threshold)} × the seed's distance to the target.\n");
             summary.Append($"The user: noise {sample.Noise.ToString(CultureInfo.InvariantCulture)} (Bradley–Terry temperature; its generator seeded with each run's seed); {sample.Time}.\n");
-            if (sample.LikeMargin != null || replacement != ReplacementRule.Random)
-                summary.Append($"\"More like this\" {(sample.LikeMargin is double m ? $"when the first tile beats the second by {F(m)}" : "never")}; steady-state replacement {ReplacementRules.Name(replacement)}.\n");
+            var options = new SteadyOptions();
+            steady(options);
+            if (sample.LikeMargin != null || options.Replacement != ReplacementRule.Random)
+                summary.Append($"\"More like this\" {(sample.LikeMargin is double m ? $"when the first tile beats the second by {F(m)}, {(options.LikeOffspring is int n ? n.ToString(CultureInfo.InvariantCulture) : "population - 2")} offspring" : "never")}; steady-state replacement {ReplacementRules.Name(options.Replacement)}.\n");
             summary.Append("\n");
             summary.Append($"| mode | success within {SecondMarks[0]:0} user-s | within {secondsBudget:0} user-s | median user-seconds to the threshold (failures at {secondsBudget:0}) | quartiles | success (action budget) | median actions (failures at the budget) | median new tiles seen | median steps | median best distance (× the seed's) | median seconds per session |\n");
             summary.Append("|---|---|---|---|---|---|---|---|---|---|---|\n");

@@ -32,15 +32,24 @@ namespace Polimi.ShaderEvo.Cli
             Description = "Steady-state replacement: random (default) or worst (the lowest-scored unsaved non-parents leave first)", DefaultValueFactory = _ => "random",
         };
 
+        private readonly Option<int?> likeOffspring = new Option<int?>("--like-offspring")
+        {
+            Description = "Offspring of the user's \"more like this\" steps (default: population size - 2)",
+        };
+
         public SimulateUserOptions() => replace.AcceptOnlyFromAmong("random", "worst");
 
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { noise, noiseRng, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace };
+        public IEnumerable<Option> All => new Option[] { noise, noiseRng, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring };
 
-        /// <summary>The session's replacement rule <c>--replace</c> gives.</summary>
-        public ReplacementRule Replacement(ParseResult result) => ReplacementRules.FromName(result.GetValue(replace)!) ?? ReplacementRule.Random;
+        /// <summary>The sessions' steady-state options these options set: the replacement rule and the offspring of a "more like this".</summary>
+        public void ApplySession(ParseResult result, SteadyOptions steady)
+        {
+            steady.Replacement = ReplacementRules.FromName(result.GetValue(replace)!) ?? ReplacementRule.Random;
+            steady.LikeOffspring = result.GetValue(likeOffspring);
+        }
 
         /// <summary>Sets <paramref name="rule"/>'s noise (its generator seeded with <paramref name="rng"/> unless --noise-rng is given) and time from <paramref name="result"/>.</summary>
         public void Apply(ParseResult result, UserRule rule, int rng)
