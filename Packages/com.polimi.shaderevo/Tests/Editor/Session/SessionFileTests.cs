@@ -33,7 +33,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         [TestCase("\"step\": 1,", "\"step\": 1,\n    \"step\": 2,", "population.json:", "step: expected valid JSON: Property with the name 'step' already exists")]
         [TestCase("\"version\": 5,", "\"version\": 7,", "version: expected 1 to 5", "found 7")]
         [TestCase("\"locks\": []", "\"locks\": 3", "settings.locks: expected an array", "")]
-        [TestCase("\"selection\": \"start\"", "\"selection\": \"luck\"", "steps[0].selection: expected start, user or tournament", "luck")]
+        [TestCase("\"selection\": \"start\"", "\"selection\": \"luck\"", "steps[0].selection: expected start, user, tournament or like", "luck")]
         [TestCase("\"mode\": \"steady\"", "\"mode\": \"fast\"", "settings.mode: expected steady or baseline", "found fast")]
         [TestCase("\"strength\": \"medium\"", "\"strength\": \"huge\"", "settings.strength: expected low, medium or high", "huge")]
         [TestCase("\"rng\": \"", "\"rng\": \"zz", "rng: expected 64 hexadecimal digits", "")]
