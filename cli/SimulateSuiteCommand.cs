@@ -72,6 +72,7 @@ namespace Polimi.ShaderEvo.Cli
                     Offspring = result.GetValue(offspring),
                     Noises = user.Noises(result),
                     Modes = Modes(result.GetValue(modes)!),
+                    Steady = steady => user.ApplySession(result, steady),
                 };
                 return Run(plan, result.GetValue(targetsOnly), (rng, noise) =>
                 {
@@ -122,7 +123,7 @@ namespace Polimi.ShaderEvo.Cli
                 rule.Budget = rule.MaxSteps = plan.Budget;
                 rule.Threshold = plan.Threshold * target.Distance;
                 rule.SaveDistance = (1 + plan.Threshold) / 2 * target.Distance;
-                var run = Simulations.Run(target.Copy(), new[] { Path.Combine(files, target.Seed) }, library, mode, null, plan.Population, rng, rule, plan.Offspring);
+                var run = Simulations.Run(target.Copy(), new[] { Path.Combine(files, target.Seed) }, library, mode, null, plan.Population, rng, rule, plan.Offspring, plan.Steady);
                 rows[k] = new SuiteRun(noise, i + 1, target, mode, rng, run, watch.Elapsed.TotalSeconds);
                 int finished = System.Threading.Interlocked.Increment(ref done);
                 lock (rows)
@@ -134,7 +135,7 @@ namespace Polimi.ShaderEvo.Cli
                 runText.Append($"{N(r.Noise)}\t{r.Number}\t{r.Target.KindName}\t{r.Target.Project}\t{BreedingSchemes.Name(r.Mode)}\t{r.Rng}\t{(r.Result.Reached ? 1 : 0)}\t{r.Result.Actions}\t{r.Result.Steps}\t{r.Result.TilesSeen}\t{S(r.Result.UserSeconds)}\t"
                     + $"{F(r.Result.BestDistance)}\t{F(r.Result.BestDistance / r.Target.Distance)}\t{r.Seconds.ToString("0.0", CultureInfo.InvariantCulture)}\t{r.Result.Stop}\n");
             AtomicFile.WriteAllBytes(Path.Combine(plan.Output, "runs.tsv"), Encoding.UTF8.GetBytes(runText.ToString()));
-            var report = new SuiteReport(plan, choice, all, userFor(1, plan.Noises[0]).Time);
+            var report = new SuiteReport(plan, choice, all, userFor(1, plan.Noises[0]));
             report.Write(clock.Elapsed);
             Console.Write(File.ReadAllText(Path.Combine(plan.Output, "summary.md")));
             return 0;

@@ -2,13 +2,14 @@ using System.Collections.Generic;
 using System.CommandLine;
 using System.CommandLine.Parsing;
 using Newtonsoft.Json.Linq;
+using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Simulation;
 
 namespace Polimi.ShaderEvo.Cli
 {
     /// <summary>
     /// The simulated user's options <c>simulate</c> and <c>simulate-suite</c> share: its noise (one level, or for the
-    /// suite several, run in turn) and the constants of its modelled time.
+    /// suite several, run in turn), the constants of its modelled time, its "more like this" margin, and the sessions' replacement rule.
     /// </summary>
     internal sealed class SimulateUserOptions
     {
@@ -28,9 +29,24 @@ namespace Polimi.ShaderEvo.Cli
         private readonly Option<double> newTile = Seconds("--time-new-tile", "Seconds to inspect a tile not seen before", Defaults.NewTile);
         private readonly Option<double> seenTile = Seconds("--time-seen-tile", "Seconds to glance at a tile seen before", Defaults.SeenTile);
 
+        private readonly Option<double?> likeMargin = new Option<double?>("--like-margin")
+        {
+            Description = "The user says \"more like this\" of the tile it ranks first when its perceived distance beats the second's by this much (steady mode; default: never)",
+        };
+        private readonly Option<string> replace = new Option<string>("--replace")
+        {
+            Description = "Steady-state replacement: random (default) or worst (the lowest-scored unsaved non-parents leave first)", DefaultValueFactory = _ => "random",
+        };
+
+        private readonly Option<int?> likeOffspring = new Option<int?>("--like-offspring")
+        {
+            Description = "Offspring of the user's \"more like this\" steps (default: population size - 2)",
+        };
+
         /// <summary>The options; with <paramref name="severalNoises"/>, <c>--noise</c> takes several levels (default 0 and 0.03).</summary>
         public SimulateUserOptions(bool severalNoises)
         {
+            replace.AcceptOnlyFromAmong("random", "worst");
             if (severalNoises)
                 noises = new Option<double[]>("--noise")
                 {
@@ -45,7 +61,14 @@ namespace Polimi.ShaderEvo.Cli
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, pointing, pressing, thinking, newTile, seenTile };
+        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring };
+
+        /// <summary>The sessions' steady-state options these options set: the replacement rule and the offspring of a "more like this".</summary>
+        public void ApplySession(ParseResult result, SteadyOptions steady)
+        {
+            steady.Replacement = ReplacementRules.FromName(result.GetValue(replace)!) ?? ReplacementRule.Random;
+            steady.LikeOffspring = result.GetValue(likeOffspring);
+        }
 
         /// <summary>
         /// Sets <paramref name="rule"/>'s noise to <paramref name="level"/> (the first level given when null), its
@@ -55,6 +78,7 @@ namespace Polimi.ShaderEvo.Cli
         {
             rule.Noise = level ?? Noises(result)[0];
             rule.NoiseSeed = result.GetValue(noiseRng) ?? rng;
+            rule.LikeMargin = result.GetValue(likeMargin);
             rule.Time = new UserTime
             {
                 Pointing = result.GetValue(pointing), Pressing = result.GetValue(pressing), Thinking = result.GetValue(thinking),

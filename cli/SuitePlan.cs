@@ -40,6 +40,9 @@ namespace Polimi.ShaderEvo.Cli
         /// <summary>The simulated user's noise levels, run in turn.</summary>
         public IReadOnlyList<double> Noises { get; set; } = Array.Empty<double>();
 
+        /// <summary>Sets each session's steady-state options beyond the offspring per step (the replacement rule, "more like this").</summary>
+        public Action<SteadyOptions> Steady { get; set; } = _ => { };
+
         /// <summary>The modes compared.</summary>
         public IReadOnlyList<SessionMode> Modes { get; set; } = Array.Empty<SessionMode>();
     }

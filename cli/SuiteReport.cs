@@ -29,14 +29,15 @@ namespace Polimi.ShaderEvo.Cli
         private readonly SuitePlan plan;
         private readonly SuiteTargets.Choice choice;
         private readonly IReadOnlyList<SuiteRun> runs;
-        private readonly UserTime time;
+        private readonly UserRule user;
 
-        public SuiteReport(SuitePlan plan, SuiteTargets.Choice choice, IReadOnlyList<SuiteRun> runs, UserTime time)
+        /// <summary>The report of <paramref name="runs"/> of <paramref name="plan"/> on <paramref name="choice"/>'s targets, by users like <paramref name="user"/>.</summary>
+        public SuiteReport(SuitePlan plan, SuiteTargets.Choice choice, IReadOnlyList<SuiteRun> runs, UserRule user)
         {
             this.plan = plan;
             this.choice = choice;
             this.runs = runs;
-            this.time = time;
+            this.user = user;
         }
 
         /// <summary>Writes summary.md and the plots into the plan's output folder; <paramref name="elapsed"/> is the whole suite's time.</summary>
@@ -46,7 +47,11 @@ namespace Polimi.ShaderEvo.Cli
             text.Append(Targets()).Append('\n');
             text.Append($"Sessions: {plan.Runs} random-generator seed{(plan.Runs == 1 ? "" : "s")} per target, mode and noise level; population {plan.Population}, {plan.Offspring} offspring per steady-state step, "
                 + $"budget {plan.Budget} actions (and {plan.Budget} steps); reached at {F(plan.Threshold)} × the seed's distance to the target.\n");
-            text.Append($"The user: noise {string.Join(" and ", plan.Noises.Select(N))} (Bradley–Terry temperature; its generator seeded with each run's seed); {time}.\n");
+            text.Append($"The user: noise {string.Join(" and ", plan.Noises.Select(N))} (Bradley–Terry temperature; its generator seeded with each run's seed); {user.Time}.\n");
+            var options = new SteadyOptions();
+            plan.Steady(options);
+            if (user.LikeMargin != null || options.Replacement != ReplacementRule.Random)
+                text.Append($"\"More like this\" {(user.LikeMargin is double m ? $"when the first tile beats the second by {F(m)}, {(options.LikeOffspring is int n ? n.ToString(CultureInfo.InvariantCulture) : "population - 2")} offspring" : "never")}; steady-state replacement {ReplacementRules.Name(options.Replacement)}.\n");
             foreach (double noise in plan.Noises)
             {
                 var mine = runs.Where(r => r.Noise == noise).ToList();
