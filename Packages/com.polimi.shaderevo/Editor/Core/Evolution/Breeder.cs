@@ -27,10 +27,16 @@ namespace Polimi.ShaderEvo.Core.Evolution
         private readonly IReplacement replacement;
         private readonly IReadOnlyList<IOffspringFilter> filters;
         private readonly BlankGraphs? blank;
+        private readonly IOffspringScreen? screen;
 
-        /// <summary>A breeder of these parts; <paramref name="blank"/> makes the offspring of a step with no parents (none: such a step is an error).</summary>
-        public Breeder(ISelection selection, ICrossover crossover, IMutator mutator, IReplacement replacement, IReadOnlyList<IOffspringFilter> filters, BlankGraphs? blank = null)
+        /// <summary>
+        /// A breeder of these parts; <paramref name="blank"/> makes the offspring of a step with no parents (none: such a step is an error),
+        /// and <paramref name="screen"/>, when given, chooses each step's offspring among several candidates each.
+        /// </summary>
+        public Breeder(ISelection selection, ICrossover crossover, IMutator mutator, IReplacement replacement, IReadOnlyList<IOffspringFilter> filters, BlankGraphs? blank = null,
+            IOffspringScreen? screen = null)
         {
+            this.screen = screen;
             this.selection = selection ?? throw new ArgumentNullException(nameof(selection));
             this.crossover = crossover ?? throw new ArgumentNullException(nameof(crossover));
             this.mutator = mutator ?? throw new ArgumentNullException(nameof(mutator));
@@ -55,6 +61,17 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
             var round = new BreedingRound(population, settings, filters, population.Step + 1, locks);
             round.KnowWhenAsked(population.Members.Select(m => (m, (parents.Contains(m) ? "parent " : "member ") + m)).ToList());
+            int breadth = screen?.Breadth(population, settings, byUser ? parents.Select(p => p.Id).ToList() : (IReadOnlyList<int>)Array.Empty<int>()) ?? 1;
+            var offspring = breadth > 1 ? Screened(round, parents, count, breadth, settings, locks, random) : Bred(round, parents, count, settings, locks, random);
+            for (int i = 0; i < offspring.Count; i++) population.Replace(removed[i], offspring[i]);
+            foreach (var gone in removed) gone.Document = null;
+            population.Step = round.Step;
+            return new StepOutcome(round.Step, parents.Select(p => p.Id).ToList(), byUser, offspring.Select(o => o.Id).ToList(), removed.Select(r => r.Id).ToList(), round.Discarded);
+        }
+
+        /// <summary>The step's <paramref name="count"/> offspring, each the first attempt the filters let through.</summary>
+        private List<Individual> Bred(BreedingRound round, IReadOnlyList<Individual> parents, int count, EvolutionSettings settings, BlockLocks locks, Random random)
+        {
             var offspring = new List<Individual>();
             int budget = AttemptsPerOffspring * count;
             while (offspring.Count < count)
@@ -69,14 +86,35 @@ namespace Polimi.ShaderEvo.Core.Evolution
                         break;
                     }
                     mutator.Mutate(child, settings.MutationsPerOffspring, settings.Strength, random, locks);
-                    string what = child.Parents.Count == 0 ? $"offspring {offspring.Count + 1}" : $"offspring {offspring.Count + 1} of #{child.Parents[0]}";
-                    if (round.Try(child, what) is Individual individual) offspring.Add(individual);
+                    if (round.Try(child, Name("offspring", offspring.Count + 1, child)) is Individual individual) offspring.Add(individual);
                 }
-            for (int i = 0; i < offspring.Count; i++) population.Replace(removed[i], offspring[i]);
-            foreach (var gone in removed) gone.Document = null;
-            population.Step = round.Step;
-            return new StepOutcome(round.Step, parents.Select(p => p.Id).ToList(), byUser, offspring.Select(o => o.Id).ToList(), removed.Select(r => r.Id).ToList(), round.Discarded);
+            return offspring;
         }
+
+        /// <summary>
+        /// The step's <paramref name="count"/> offspring as the screen chooses them among <paramref name="breadth"/> candidates
+        /// per offspring, each through the filters (as many attempts per candidate as unscreened per offspring); when the
+        /// attempts run out, the screen chooses among those there are, and near misses stand in for the rest.
+        /// </summary>
+        private List<Individual> Screened(BreedingRound round, IReadOnlyList<Individual> parents, int count, int breadth, EvolutionSettings settings, BlockLocks locks, Random random)
+        {
+            var candidates = new List<Candidate>();
+            int wanted = count * breadth;
+            int budget = AttemptsPerOffspring * wanted;
+            while (candidates.Count < wanted && budget > 0)
+                foreach (var child in Children(parents, random, locks))
+                {
+                    if (candidates.Count == wanted || budget-- == 0) break;
+                    mutator.Mutate(child, settings.MutationsPerOffspring, settings.Strength, random, locks);
+                    if (round.Consider(child, Name("candidate", candidates.Count + 1, child)) is Candidate candidate) candidates.Add(candidate);
+                }
+            var offspring = screen!.Choose(candidates, count, round).Select(c => round.Accept(c.Candidate, c.Why)).ToList();
+            if (offspring.Count < count) offspring.AddRange(round.TakeSpares(count - offspring.Count));
+            if (offspring.Count < count) throw round.OnlyCopies(string.Join(" and ", parents));
+            return offspring;
+        }
+
+        private static string Name(string what, int number, Offspring child) => child.Parents.Count == 0 ? $"{what} {number}" : $"{what} {number} of #{child.Parents[0]}";
 
         /// <summary>
         /// The next children, made as they are taken: of no parent, a blank graph; of one, a clone; of two, the

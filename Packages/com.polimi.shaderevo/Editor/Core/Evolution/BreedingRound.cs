@@ -79,15 +79,37 @@ namespace Polimi.ShaderEvo.Core.Evolution
         public Individual? Try(Offspring offspring, string what)
         {
             var candidate = new Candidate(offspring);
+            return Passes(candidate, what) ? Accept(candidate, offspring.Operations) : null;
+        }
+
+        /// <summary>
+        /// Runs the filters on <paramref name="offspring"/> as <see cref="Try"/> does, but keeps one that passes as a
+        /// candidate (no id, not yet among <see cref="Others"/>) for a screen to choose from: named <paramref name="what"/>,
+        /// it is known from now on, so no later candidate copies it. Null when a filter turned it down.
+        /// </summary>
+        public Candidate? Consider(Offspring offspring, string what)
+        {
+            var candidate = new Candidate(offspring);
+            if (!Passes(candidate, what)) return null;
+            Known[candidate.Fingerprint] = what;
+            return candidate;
+        }
+
+        /// <summary>Makes <paramref name="candidate"/> (from <see cref="Consider"/>) an individual of this round's step, its operations followed by <paramref name="note"/>.</summary>
+        public Individual Accept(Candidate candidate, string note) => Accept(candidate, candidate.Offspring.Operations.Concat(new[] { note }).ToList());
+
+        /// <summary>Whether <paramref name="candidate"/> (<paramref name="what"/> in the log) passes every filter; the first that turns it down logs why and may keep it as a near miss.</summary>
+        private bool Passes(Candidate candidate, string what)
+        {
             foreach (var filter in filters)
             {
                 var verdict = filter.Judge(candidate, this);
                 if (verdict.Passed) continue;
                 discarded.Add(new DiscardedAttempt(what, verdict.Reason!.Value, verdict.Detail!));
                 if (verdict.SpareScore is double score) spares.Add((candidate, score));
-                return null;
+                return false;
             }
-            return Accept(candidate, offspring.Operations);
+            return true;
         }
 
         /// <summary>

@@ -12,11 +12,12 @@ namespace Polimi.ShaderEvo.Core.Evolution
     {
         /// <summary>
         /// The scheme of <paramref name="mode"/> with <paramref name="catalog"/>'s nodes: offspring pass
-        /// <paramref name="lookCheck"/> too when given, and the baseline grafts from <paramref name="library"/> (the session's seeds).
+        /// <paramref name="lookCheck"/> too when given, the steady state's are pre-screened by <paramref name="screen"/> when
+        /// given (and the settings ask for it), and the baseline grafts from <paramref name="library"/> (the session's seeds).
         /// </summary>
-        public static IBreedingScheme For(SessionMode mode, NodeCatalog catalog, IOffspringFilter? lookCheck, Func<IReadOnlyList<GraphDocument>> library)
+        public static IBreedingScheme For(SessionMode mode, NodeCatalog catalog, IOffspringFilter? lookCheck, Func<IReadOnlyList<GraphDocument>> library, IOffspringScreen? screen = null)
         {
-            var steady = new SteadyScheme(catalog, lookCheck);
+            var steady = new SteadyScheme(catalog, lookCheck, screen);
             return mode switch
             {
                 SessionMode.Steady => steady,

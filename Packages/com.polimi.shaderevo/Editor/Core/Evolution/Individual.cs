@@ -15,6 +15,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
     public sealed class Individual
     {
         private readonly List<string> savedTo = new List<string>();
+        private readonly List<int> savedAt = new List<int>();
         private GraphDocument? document;
         private GraphFingerprint? view;
 
@@ -90,7 +91,13 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>Whether it was saved as an elite (and is so protected from removal).</summary>
         public bool Saved => savedTo.Count > 0;
 
+        /// <summary>The steps whose screens it was saved on, one per save whose step is known (sessions from before this was kept have none).</summary>
+        public IReadOnlyList<int> SavedAt => savedAt;
+
         internal void AddSavedTo(string path) => savedTo.Add(path);
+
+        /// <summary>Records a save of it made on the screen of step <paramref name="step"/>.</summary>
+        internal void AddSavedAt(int step) => savedAt.Add(step);
 
         /// <summary>Applies a vote.</summary>
         public void Rate(Vote vote)

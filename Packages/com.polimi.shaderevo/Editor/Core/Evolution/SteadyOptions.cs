@@ -34,6 +34,15 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>A preview whose object is within this many ΔE of one colour (95% of its pixels) is flat.</summary>
         public double FlatSpread { get; set; } = 2.0;
 
+        /// <summary>
+        /// The pre-screen (<see cref="IOffspringScreen"/>): how many candidates a step breeds per offspring wanted, of
+        /// which the preference model shows the best; null (the default) breeds each offspring once, unscreened.
+        /// </summary>
+        public int? Screen { get; set; }
+
+        /// <summary>The fewest and most candidates per offspring <see cref="Screen"/> may ask for.</summary>
+        public const int MinScreen = 2, MaxScreen = 16;
+
         /// <summary>A copy.</summary>
         public SteadyOptions Clone() => (SteadyOptions)MemberwiseClone();
 
@@ -48,6 +57,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
             if (TournamentSize < 1 || TournamentSize > populationSize - 1)
                 problems.Add($"tournament size must be between 1 and population size - 1 = {populationSize - 1} (is {TournamentSize})");
             if (!(LookAlikeDistance >= 0 && LookAlikeDistance <= 1)) problems.Add($"the look-alike distance must be between 0 and 1 (is {LookAlikeDistance})");
+            if (Screen is int k && (k < MinScreen || k > MaxScreen)) problems.Add($"the screen breeds {MinScreen} to {MaxScreen} candidates per offspring, or is off (is {k})");
             if (!(FlatSpread >= 0 && FlatSpread <= 100)) problems.Add($"the flat spread must be between 0 and 100 ΔE (is {FlatSpread})");
             return problems;
         }

@@ -22,15 +22,18 @@ namespace Polimi.ShaderEvo.Core.Evolution
         private readonly IReadOnlyList<IOffspringFilter> stepFilters;
         private readonly IReadOnlyList<IOffspringFilter> startFilters;
         private readonly IReadOnlyList<IOffspringFilter> randomFilters;
+        private readonly IOffspringScreen? screen;
         private Mutator? cachedMutator;
         private double mutatorExpansion;
 
         /// <summary>
         /// The steady state with <paramref name="catalog"/>'s nodes; <paramref name="lookCheck"/>, when given, turns
-        /// down offspring whose previews would waste a tile (while the settings' look check is on).
+        /// down offspring whose previews would waste a tile (while the settings' look check is on), and
+        /// <paramref name="screen"/>, when given, chooses a step's offspring among several candidates each (while the settings' <see cref="SteadyOptions.Screen"/> is on).
         /// </summary>
-        public SteadyScheme(NodeCatalog catalog, IOffspringFilter? lookCheck)
+        public SteadyScheme(NodeCatalog catalog, IOffspringFilter? lookCheck, IOffspringScreen? screen = null)
         {
+            this.screen = screen;
             this.catalog = catalog ?? throw new ArgumentNullException(nameof(catalog));
             // Operators build valid graphs; each offspring is validated once, after all of them.
             crossover = new SubtreeCrossover(catalog, validates: false);
@@ -105,7 +108,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
         {
             EvolutionSettings.Require(Problems(settings), "cannot breed");
             if (population.Members.Count < 2) throw new EvolutionException("cannot breed: the population has fewer than two individuals");
-            return BreederFor(population, settings, new RandomReplacement()).Step(population, settings, settings.Steady.OffspringPerStep, chosen, new BlockLocks(settings.Steady.Locks), random);
+            return BreederFor(population, settings, new RandomReplacement(), screened: true).Step(population, settings, settings.Steady.OffspringPerStep, chosen, new BlockLocks(settings.Steady.Locks), random);
         }
 
         /// <inheritdoc />
@@ -120,12 +123,15 @@ namespace Polimi.ShaderEvo.Core.Evolution
             return BreederFor(population, one, new ChosenReplacement(id), id).Step(population, one, 1, parents, new BlockLocks(one.Steady.Locks), random);
         }
 
-        /// <summary>The steady state's breeder; its tournaments never pick member <paramref name="replaced"/> when one is given (a broken member is no parent of its replacement).</summary>
-        private Breeder BreederFor(Population population, EvolutionSettings settings, IReplacement replacement, int? replaced = null)
+        /// <summary>
+        /// The steady state's breeder; its tournaments never pick member <paramref name="replaced"/> when one is given (a broken
+        /// member is no parent of its replacement), and its offspring pass the screen when <paramref name="screened"/> and the settings' screen is on.
+        /// </summary>
+        private Breeder BreederFor(Population population, EvolutionSettings settings, IReplacement replacement, int? replaced = null, bool screened = false)
         {
             ISelection selection = new TournamentSelection(Math.Min(settings.Steady.TournamentSize, population.Members.Count));
             if (replaced is int id) selection = new ExcludingSelection(selection, id);
-            return new Breeder(selection, crossover, MutatorFor(settings), replacement, stepFilters);
+            return new Breeder(selection, crossover, MutatorFor(settings), replacement, stepFilters, null, screened && settings.Steady.Screen != null ? screen : null);
         }
 
         private (Population, StepOutcome) StartRandom(Population population, EvolutionSettings settings, Random random)

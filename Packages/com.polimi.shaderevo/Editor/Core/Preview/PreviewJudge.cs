@@ -22,6 +22,9 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// <summary>The tile size judged, in pixels: enough for the metrics, cheap to render.</summary>
         public const int TileSize = 48;
 
+        /// <summary>The times, in seconds, a person watching a moving tile sees of it (the simulated user and the preference model look at these).</summary>
+        public static readonly IReadOnlyList<float> Frames = new[] { 0f, 0.5f, 1f };
+
         private readonly PreviewResources resources;
         private readonly PreviewSettings tile = new PreviewSettings { Size = TileSize };
         private readonly Dictionary<string, (PreviewImage Image, bool Exact, bool Animated)> previews = new Dictionary<string, (PreviewImage, bool, bool)>(System.StringComparer.Ordinal);
@@ -43,6 +46,15 @@ namespace Polimi.ShaderEvo.Core.Preview
         {
             if (time == 0) return Preview(document, fingerprint);
             return new PreviewRenderer(document, resources).Render(new PreviewSettings { Size = TileSize, Time = time });
+        }
+
+        /// <summary>What a person watching the tile of <paramref name="document"/> sees: its previews at <see cref="Frames"/> when it moves, else the one at time 0.</summary>
+        public IReadOnlyList<PreviewImage> Watched(GraphDocument document, string fingerprint)
+        {
+            if (!Animated(document, fingerprint)) return new[] { Preview(document, fingerprint) };
+            var frames = new PreviewImage[Frames.Count];
+            for (int f = 0; f < frames.Length; f++) frames[f] = PreviewAt(document, fingerprint, Frames[f]);
+            return frames;
         }
 
         private (PreviewImage Image, bool Exact, bool Animated) Rendered(GraphDocument document, string fingerprint)

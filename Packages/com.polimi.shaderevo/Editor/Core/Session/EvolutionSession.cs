@@ -7,6 +7,7 @@ using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Preference;
 using Polimi.ShaderEvo.Core.Preview;
 using Polimi.ShaderEvo.Core.Preview.Textures;
 using Polimi.ShaderEvo.Core.Upgrade;
@@ -24,17 +25,19 @@ namespace Polimi.ShaderEvo.Core.Session
     public sealed class EvolutionSession
     {
         private readonly IBreedingScheme scheme;
+        private readonly PreferenceScreen screen;
         private readonly IReadOnlyList<GraphDocument> grafts;
         private SessionState state;
         private bool broken;
         private IReadOnlyList<GraphDocument>? library;
 
-        private EvolutionSession(ISessionStore store, SessionState state, NodeCatalog catalog, IOffspringFilter? lookCheck, IReadOnlyList<GraphDocument> grafts)
+        private EvolutionSession(ISessionStore store, SessionState state, NodeCatalog catalog, PreviewJudge judge, IReadOnlyList<GraphDocument> grafts)
         {
             Store = store;
             this.state = state;
             this.grafts = grafts;
-            scheme = BreedingSchemes.For(state.Settings.Mode, catalog, lookCheck, Library);
+            screen = new PreferenceScreen(judge, () => SessionHistory.Screens(this.state), Store.LoadRecord);
+            scheme = BreedingSchemes.For(state.Settings.Mode, catalog, judge, Library, screen);
         }
 
         internal ISessionStore Store { get; }
@@ -59,6 +62,13 @@ namespace Polimi.ShaderEvo.Core.Session
 
         /// <summary>What each step did, oldest first: step 0 is the first population; undone steps are gone.</summary>
         public IReadOnlyList<StepOutcome> Steps => state.Steps;
+
+        /// <summary>
+        /// Whether the preference model pre-screens steps (<see cref="SteadyOptions.Screen"/>) and how confident it is now
+        /// (<see cref="ModelConfidence"/>; null while screening is off, as it costs a preview of every individual voted on).
+        /// </summary>
+        public ScreeningStatus Screening =>
+            new ScreeningStatus(state.Settings.Steady.Screen, state.Settings.Steady.Screen == null ? null : screen.Confidence(state.Population));
 
         /// <summary>Whether there is a step to undo.</summary>
         public bool CanUndo => state.Undo.Count > 0;
@@ -350,7 +360,11 @@ namespace Polimi.ShaderEvo.Core.Session
             try
             {
                 string path = Store.SaveElite(id, target, member.Document!);
-                Commit(() => member.AddSavedTo(Relative(Folder, path)));
+                Commit(() =>
+                {
+                    member.AddSavedTo(Relative(Folder, path));
+                    member.AddSavedAt(Step);
+                });
                 return path;
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)

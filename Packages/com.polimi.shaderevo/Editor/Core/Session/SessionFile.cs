@@ -45,16 +45,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 ["step"] = population.Step,
                 ["nextId"] = population.NextId,
                 ["members"] = new JArray(population.Members.Select(m => m.Id)),
-                ["individuals"] = new JArray(population.Records.Select(record => new JObject
-                {
-                    ["id"] = record.Id,
-                    ["parents"] = new JArray(record.Parents),
-                    ["born"] = record.Born,
-                    ["operations"] = new JArray(record.Operations),
-                    ["ups"] = record.Ups,
-                    ["downs"] = record.Downs,
-                    ["savedTo"] = new JArray(record.SavedTo),
-                })),
+                ["individuals"] = new JArray(population.Records.Select(WriteRecord)),
                 ["undo"] = new JArray(state.Undo.Select(snapshot => new JObject
                 {
                     ["step"] = snapshot.Step,
@@ -88,8 +79,33 @@ namespace Polimi.ShaderEvo.Core.Session
             return PlainJson.Print(root) + "\n";
         }
 
+        private static JObject WriteRecord(Individual record)
+        {
+            var json = new JObject
+            {
+                ["id"] = record.Id,
+                ["parents"] = new JArray(record.Parents),
+                ["born"] = record.Born,
+                ["operations"] = new JArray(record.Operations),
+                ["ups"] = record.Ups,
+                ["downs"] = record.Downs,
+                ["savedTo"] = new JArray(record.SavedTo),
+            };
+            // Optional, so files without saves read as before and older ShaderEvos read this one.
+            if (record.SavedAt.Count > 0) json["savedAt"] = new JArray(record.SavedAt);
+            return json;
+        }
+
         /// <summary>The settings as JSON (also printed by <c>shaderevo list --json</c>).</summary>
-        public static JObject WriteSettings(EvolutionSettings settings) => new JObject
+        public static JObject WriteSettings(EvolutionSettings settings)
+        {
+            var json = WriteSharedSettings(settings);
+            // Optional, written only when on, so a session without it reads as before in older ShaderEvos too.
+            if (settings.Steady.Screen is int k) json["screen"] = k;
+            return json;
+        }
+
+        private static JObject WriteSharedSettings(EvolutionSettings settings) => new JObject
         {
             ["mode"] = ModeName(settings.Mode),
             ["populationSize"] = settings.PopulationSize,
@@ -137,6 +153,8 @@ namespace Polimi.ShaderEvo.Core.Session
                 };
                 var saved = reader.Array(json, "savedTo", where);
                 for (int j = 0; j < saved.Count; j++) individual.AddSavedTo(reader.StringValue(saved[j], $"{where}.savedTo[{j}]"));
+                if (json.ContainsKey("savedAt"))
+                    foreach (int step in Integers(reader, json, "savedAt", where)) individual.AddSavedAt(step);
                 population.AddRecord(individual);
             }
             population.SetMembers(Ids(reader, reader.Array(root, "members"), "members", population));
@@ -304,6 +322,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 LookCheck = version >= 3 && reader.Boolean(json, "lookCheck", "settings"),
                 LookAlikeDistance = version >= 3 ? reader.Number(json, "lookAlikeDistance", "settings") : new SteadyOptions().LookAlikeDistance,
                 FlatSpread = version >= 3 ? reader.Number(json, "flatSpread", "settings") : new SteadyOptions().FlatSpread,
+                Screen = json.ContainsKey("screen") ? (int)reader.Integer(json, "screen", "settings") : (int?)null,
             },
         };
 

@@ -17,8 +17,8 @@ namespace Polimi.ShaderEvo.Core.Simulation
     /// </summary>
     public sealed class UserEyes
     {
-        /// <summary>The times looked at, in seconds, when the target or the tile is animated.</summary>
-        public static readonly IReadOnlyList<float> Frames = new[] { 0f, 0.5f, 1f };
+        /// <summary>The times looked at, in seconds, when the target or the tile is animated (<see cref="PreviewJudge.Frames"/>).</summary>
+        public static IReadOnlyList<float> Frames => PreviewJudge.Frames;
 
         private readonly PreviewJudge judge;
         private readonly bool targetMoves;

@@ -187,7 +187,7 @@ namespace Polimi.ShaderEvo.Core.Preview.Metrics
         }
 
         /// <summary>CIELAB (D65) of every pixel's linear RGB (clamped to [0, 1]), three values per pixel.</summary>
-        private static double[] Lab(PreviewImage image)
+        internal static double[] Lab(PreviewImage image)
         {
             int count = image.Width * image.Height;
             var lab = new double[count * 3];
