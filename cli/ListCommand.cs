@@ -4,6 +4,7 @@ using System.Linq;
 using Newtonsoft.Json.Linq;
 using Polimi.ShaderEvo.Core;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Preference;
 using Polimi.ShaderEvo.Core.Session;
 
 namespace Polimi.ShaderEvo.Cli
@@ -32,6 +33,7 @@ namespace Polimi.ShaderEvo.Cli
         {
             Console.WriteLine($"step {session.Step}, {session.Members.Count} members{", " + BreedingSchemes.Name(session.Scheme.Mode) + " mode"}{(session.CanUndo ? "" : ", nothing to undo")}");
             if (session.Settings.Steady.Locks.Count > 0) Console.WriteLine("locked: " + string.Join(", ", session.Settings.Steady.Locks));
+            if (session.Settings.Steady.Screen != null) Console.WriteLine(session.Screening);
             Console.WriteLine("  id  score  up  down  saved  born  parents  file");
             foreach (var member in session.Members)
                 Console.WriteLine($"{member.Id,4}  {member.Score,5}  {member.Ups,2}  {member.Downs,4}  {(member.Saved ? "yes" : "no"),5}  {member.Born,4}  {Parents(member),-7}  {Relative(session, member)}");
@@ -43,7 +45,18 @@ namespace Polimi.ShaderEvo.Cli
             ["step"] = session.Step,
             ["canUndo"] = session.CanUndo,
             ["settings"] = SessionFile.WriteSettings(session.Settings),
+            ["screening"] = Json(session.Screening),
             ["individuals"] = new JArray(session.Members.Select(member => Json(session, member))),
+        };
+
+        /// <summary>Whether the session pre-screens offspring, with how many candidates each, and its model's confidence now (nulls while off or unknown).</summary>
+        public static JObject Json(ScreeningStatus status) => new JObject
+        {
+            ["on"] = status.On,
+            ["candidates"] = status.Candidates,
+            ["preferences"] = status.Confidence?.Preferences,
+            ["accuracy"] = status.Confidence?.Accuracy is double accuracy ? PlainJson.Number(Math.Round(accuracy, 4)) : null,
+            ["screensNextStep"] = status.Confidence?.Open ?? false,
         };
 
         /// <summary>A member as <c>list --json</c> and <c>breed --json</c> print it.</summary>

@@ -27,6 +27,10 @@ namespace Polimi.ShaderEvo.Cli
             Description = "on (default) or off: breed again offspring whose software preview shows nothing, one flat colour, or the same picture as a parent, sibling or member",
         };
         public Option<double?> LookAlike { get; } = new Option<double?>("--look-alike") { Description = "Preview distance below which two tiles look alike (0 to 1; default 0.01)" };
+        public Option<string?> Screen { get; } = new Option<string?>("--screen")
+        {
+            Description = "K (2 to 16) or off (default): breed K candidates per offspring and show those the preference model, fitted to the votes, ranks best (while it predicts the latest votes well)",
+        };
         public Option<string?> Lock { get; } = new Option<string?>("--lock")
         {
             Description = "Blocks whose inputs must not change, as shaderevo info names them (BaseColor,NormalTS), or none; kept in the session's settings",
@@ -39,10 +43,10 @@ namespace Polimi.ShaderEvo.Cli
         }
 
         /// <summary>The options a step may override (all but the population size and the seed).</summary>
-        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike };
+        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, Screen };
 
         /// <summary>Every option, for <c>init</c>.</summary>
-        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, Lock };
+        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, Screen, Lock };
 
         /// <summary>Applies the options given in <paramref name="result"/> to <paramref name="settings"/>.</summary>
         public void Apply(ParseResult result, EvolutionSettings settings)
@@ -62,6 +66,15 @@ namespace Polimi.ShaderEvo.Cli
             if (result.GetValue(Tournament) is int tournament) settings.Steady.TournamentSize = tournament;
             if (result.GetValue(LookCheck) is string look) settings.Steady.LookCheck = look == "on";
             if (result.GetValue(LookAlike) is double distance) settings.Steady.LookAlikeDistance = distance;
+            if (result.GetValue(Screen) is string screen) settings.Steady.Screen = ParseScreen(screen);
+        }
+
+        /// <summary>A <c>--screen</c> value: candidates per offspring, or null for off.</summary>
+        public static int? ParseScreen(string text)
+        {
+            if (text == "off") return null;
+            if (int.TryParse(text, System.Globalization.NumberStyles.None, System.Globalization.CultureInfo.InvariantCulture, out int k)) return k;
+            throw new EvolutionException($"--screen {text}: expected a number of candidates per offspring ({SteadyOptions.MinScreen} to {SteadyOptions.MaxScreen}) or off");
         }
 
         /// <summary>The textures and sub-graphs of the project around <paramref name="path"/> (a graph, or a session's file), images decoded with SkiaSharp.</summary>

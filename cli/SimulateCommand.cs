@@ -34,10 +34,11 @@ namespace Polimi.ShaderEvo.Cli
             var library = new Option<string[]>("--library") { Description = "Graphs the baseline grafts from, besides the seeds (default: the package's sample seeds)", AllowMultipleArgumentsPerToken = true };
             var output = new Option<string>("--out") { Description = "Folder to write the best individual's graph into (created if missing; nothing is overwritten)", DefaultValueFactory = _ => "." };
             var json = new Option<bool>("--json") { Description = "Print the run as JSON" };
+            var screen = new Option<string>("--screen") { Description = "Steady-state steps pre-screened: K candidates per offspring, or off (default)", DefaultValueFactory = _ => "off" };
             var user = new SimulateUserOptions();
             var command = new Command("simulate", "Run a simulated user through a session towards a target: it votes on the tiles closest to and farthest from the target's preview, sometimes picks the two closest as parents, saves close ones, and stops at the threshold or when its budget is spent.")
             {
-                target, seeds, mode, budget, steps, population, rng, threshold, strength, library, output, json,
+                target, seeds, mode, budget, steps, population, rng, threshold, strength, library, output, json, screen,
             };
             foreach (var option in user.All) command.Options.Add(option);
             command.SetAction(result => SessionOptions.Guard(() =>
@@ -49,7 +50,8 @@ namespace Polimi.ShaderEvo.Cli
                 var chosen = BreedingSchemes.FromName(result.GetValue(mode)!) ?? SessionMode.Steady;
                 var strengthValue = result.GetValue(strength) is string s ? EvolveOptions.Strength(s) : (Core.Operators.MutationStrength?)null;
                 var libraryPaths = result.GetValue(library) is string[] given && given.Length > 0 ? given : Simulations.SampleLibrary().ToArray();
-                var run = Simulations.Run(result.GetValue(target)!, result.GetValue(seeds)!, libraryPaths, chosen, strengthValue, result.GetValue(population), result.GetValue(rng), rule);
+                var run = Simulations.Run(result.GetValue(target)!, result.GetValue(seeds)!, libraryPaths, chosen, strengthValue, result.GetValue(population), result.GetValue(rng), rule,
+                    screen: SessionOptions.ParseScreen(result.GetValue(screen)!));
                 string file = Simulations.WriteNew(run.Best, result.GetValue(output)!, $"Simulated {chosen.ToString().ToLowerInvariant()} {run.BestId:D4}");
                 if (result.GetValue(json))
                 {

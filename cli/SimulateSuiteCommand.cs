@@ -50,11 +50,12 @@ namespace Polimi.ShaderEvo.Cli
             var pairsOnly = new Option<bool>("--pairs-only") { Description = "Only choose and print the pairs" };
             var modes = new Option<string>("--modes") { Description = "The modes to run, comma-separated", DefaultValueFactory = _ => "steady,baseline" };
             var offspring = new Option<int>("--offspring") { Description = "Offspring per steady-state step (ShaderEvo's default: 2)", DefaultValueFactory = _ => 2 };
+            var screen = new Option<string>("--screen") { Description = "Steady-state steps pre-screened: K candidates per offspring, or off (ShaderEvo's default)", DefaultValueFactory = _ => "off" };
             var quick = new Option<bool>("--quick") { Description = $"A quick subset: the first {QuickPairs} pairs, {QuickRuns} seeds each (overrides --pairs and --runs)" };
             var user = new SimulateUserOptions();
             var command = new Command("simulate-suite", "Benchmark: simulated users reach corpus targets from seeds of the same project, in steady and baseline mode; writes a table and plots of success against user-seconds and of distance against actions.")
             {
-                corpus, output, pairs, runs, budget, population, threshold, jobs, pairsOnly, modes, offspring, quick,
+                corpus, output, pairs, runs, budget, population, threshold, jobs, pairsOnly, modes, offspring, screen, quick,
             };
             foreach (var option in user.All) command.Options.Add(option);
             command.SetAction(result => SessionOptions.Guard(() =>
@@ -62,6 +63,7 @@ namespace Polimi.ShaderEvo.Cli
                 bool isQuick = result.GetValue(quick);
                 return Run(result.GetValue(corpus)!, result.GetValue(output)!, isQuick ? QuickPairs : result.GetValue(pairs), isQuick ? QuickRuns : result.GetValue(runs),
                     result.GetValue(budget), result.GetValue(population), result.GetValue(threshold), result.GetValue(jobs), result.GetValue(pairsOnly), result.GetValue(modes)!, result.GetValue(offspring),
+                    SessionOptions.ParseScreen(result.GetValue(screen)!),
                     rng =>
                     {
                         var rule = new UserRule();
@@ -92,7 +94,7 @@ namespace Polimi.ShaderEvo.Cli
 
         /// <summary>Runs the suite; <paramref name="userFor"/> gives a run's user (its noise and time) for its random-generator seed.</summary>
         private static int Run(string corpus, string output, int pairCount, int runs, int budget, int population, double threshold, int jobs, bool pairsOnly, string modeList, int offspring,
-            Func<int, UserRule> userFor)
+            int? screen, Func<int, UserRule> userFor)
         {
             if (pairCount < 1 || runs < 1 || budget < 1 || jobs < 1) throw new ArgumentException("--pairs, --runs, --budget and --jobs must be at least 1");
             var modes = modeList.Split(',').Select(m => m.Trim()).Select(m => BreedingSchemes.FromName(m)
@@ -127,7 +129,7 @@ namespace Polimi.ShaderEvo.Cli
                 rule.Budget = rule.MaxSteps = budget;
                 rule.Threshold = threshold * pairs[i].Distance;
                 rule.SaveDistance = (1 + threshold) / 2 * pairs[i].Distance;
-                var run = Simulations.Run(Path.Combine(files, pairs[i].Target), new[] { Path.Combine(files, pairs[i].Seed) }, library, mode, null, population, rng, rule, offspring);
+                var run = Simulations.Run(Path.Combine(files, pairs[i].Target), new[] { Path.Combine(files, pairs[i].Seed) }, library, mode, null, population, rng, rule, offspring, mode == SessionMode.Steady ? screen : null);
                 rows[k] = new Row(i + 1, mode, rng, run, watch.Elapsed.TotalSeconds);
                 int finished = System.Threading.Interlocked.Increment(ref done);
                 lock (rows)
@@ -141,7 +143,7 @@ namespace Polimi.ShaderEvo.Cli
 
             double secondsBudget = SecondMarks[SecondMarks.Count - 1];
             var summary = new StringBuilder();
-            summary.Append($"{pairs.Count} pairs × {runs} seeds per mode; population {population}, {offspring} offspring per steady-state step, budget {budget} actions (and {budget} steps); reached at {F(threshold)} × the seed's distance to the target.\n");
+            summary.Append($"{pairs.Count} pairs × {runs} seeds per mode; population {population}, {offspring} offspring per steady-state step{(screen is int k ? $" (pre-screened from {k} candidates each)" : "")}, budget {budget} actions (and {budget} steps); reached at {F(threshold)} × the seed's distance to the target.\n");
             summary.Append($"The user: noise {sample.Noise.ToString(CultureInfo.InvariantCulture)} (Bradley–Terry temperature; its generator seeded with each run's seed); {sample.Time}.\n\n");
             summary.Append($"| mode | success within {SecondMarks[0]:0} user-s | within {secondsBudget:0} user-s | median user-seconds to the threshold (failures at {secondsBudget:0}) | quartiles | success (action budget) | median actions (failures at the budget) | median new tiles seen | median steps | median best distance (× the seed's) | median seconds per session |\n");
             summary.Append("|---|---|---|---|---|---|---|---|---|---|---|\n");

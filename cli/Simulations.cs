@@ -18,9 +18,12 @@ namespace Polimi.ShaderEvo.Cli
         public static IReadOnlyList<string> SampleLibrary() =>
             Directory.EnumerateFiles(Path.Combine(AppContext.BaseDirectory, "samples"), "*.shadergraph").OrderBy(f => f, StringComparer.Ordinal).ToList();
 
-        /// <summary>Runs a simulated user aiming at <paramref name="targetPath"/> through a session of <paramref name="mode"/> from <paramref name="seedPaths"/>.</summary>
+        /// <summary>
+        /// Runs a simulated user aiming at <paramref name="targetPath"/> through a session of <paramref name="mode"/> from <paramref name="seedPaths"/>,
+        /// its steps pre-screened with <paramref name="screen"/> candidates per offspring when given.
+        /// </summary>
         public static SimulationResult Run(string targetPath, IReadOnlyList<string> seedPaths, IReadOnlyList<string> libraryPaths, SessionMode mode,
-            MutationStrength? strength, int population, int rng, UserRule rule, int offspring = 2)
+            MutationStrength? strength, int population, int rng, UserRule rule, int offspring = 2, int? screen = null)
         {
             if (seedPaths.Count == 0) throw new EvolutionException("give at least one --seed graph");
             var target = EvolveOptions.LoadSeed(targetPath);
@@ -31,7 +34,7 @@ namespace Polimi.ShaderEvo.Cli
                 Strength = strength ?? BreedingSchemes.DefaultStrength(mode),
                 RngSeed = rng,
                 Mode = mode,
-                Steady = { OffspringPerStep = offspring },
+                Steady = { OffspringPerStep = offspring, Screen = screen },
             };
             var judge = new PreviewJudge(SessionOptions.Resources(seedPaths[0]));
             var session = EvolutionSession.InMemory("simulated session", settings, seeds, judge, libraryPaths.Select(EvolveOptions.LoadSeed).ToList());
