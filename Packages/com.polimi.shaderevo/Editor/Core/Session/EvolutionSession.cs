@@ -70,6 +70,9 @@ namespace Polimi.ShaderEvo.Core.Session
         public ScreeningStatus Screening =>
             new ScreeningStatus(state.Settings.Steady.Screen, state.Settings.Steady.Screen == null ? null : screen.Confidence(state.Population));
 
+        /// <summary>The preferences the session's screens imply now (<see cref="ImpliedPreferences"/>), oldest screen first.</summary>
+        internal IReadOnlyList<PairwisePreference> Preferences => ImpliedPreferences.Of(SessionHistory.Screens(state));
+
         /// <summary>Whether there is a step to undo.</summary>
         public bool CanUndo => state.Undo.Count > 0;
 
