@@ -38,6 +38,7 @@ namespace Polimi.ShaderEvo.Editor.Window
         private readonly Dictionary<WindowAction, Button> actions = new Dictionary<WindowAction, Button>();
         private VisualElement? grid;
         private Label? page;
+        private Label? screening;
         private Label? status;
         private Label? lineage;
         private ScrollView? scroll;
@@ -168,6 +169,9 @@ namespace Polimi.ShaderEvo.Editor.Window
             page = new Label();
             pager.Add(page);
             pager.Add(new Button(() => Act(m => m.ShowPage(m.Page + 1))) { text = ">", tooltip = "Next page" });
+            screening = new Label { tooltip = "The preference model's pre-screen of offspring (the Screen setting) and how well it predicts your latest votes" };
+            screening.AddToClassList("shaderevo-screening");
+            pager.Add(screening);
             main.Add(pager);
             body.Add(main);
             root.Add(body);
@@ -430,12 +434,13 @@ namespace Polimi.ShaderEvo.Editor.Window
         /// <summary>Shows the model: the page's tiles, the enabled actions, the status line and the lineage.</summary>
         private void Refresh()
         {
-            if (grid == null || status == null || page == null || lineage == null) return;
+            if (grid == null || status == null || page == null || lineage == null || screening == null) return;
             if (model == null || previews == null)
             {
                 foreach (var button in actions.Values) button.SetEnabled(false);
                 page.text = "No session: choose seeds or a random start, then New run";
                 status.text = problem ?? "";
+                screening.text = "";
                 return;
             }
             foreach (var pair in actions) pair.Value.SetEnabled(model.IsEnabled(pair.Key));
@@ -465,6 +470,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             }
             page.text = $"Page {model.Page + 1} of {model.PageCount} · {model.Session.Members.Count} individuals · step {model.Session.Step}";
             status.text = problem ?? model.Message ?? previews.MeshProblem ?? model.ProgressText;
+            screening.text = model.ScreeningText;
             lineage.text = model.Selection.Count > 0 ? model.Lineage(model.Selection[model.Selection.Count - 1]) : "Select a tile to see where it comes from.";
         }
     }

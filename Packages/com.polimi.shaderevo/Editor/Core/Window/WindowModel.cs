@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Preference;
 using Polimi.ShaderEvo.Core.Session;
 
 namespace Polimi.ShaderEvo.Core.Window
@@ -43,6 +44,8 @@ namespace Polimi.ShaderEvo.Core.Window
 
         /// <summary>What the last action could not do (for the window's status line), or null.</summary>
         public string? Message { get; private set; }
+
+        private ScreeningStatus? screening;
 
         /// <summary>Tiles per page (at least 1); changing it keeps the first tile of the page in view.</summary>
         public int PageSize
@@ -221,6 +224,13 @@ namespace Polimi.ShaderEvo.Core.Window
             }
         }
 
+        /// <summary>
+        /// Whether the session pre-screens offspring and how confident its preference model is, for the window's
+        /// screening label: <c>screening off</c>, or e.g. <c>screening 4 candidates per offspring: accuracy 0.72 on the
+        /// latest 18 preferences</c>. Worked out once per action (it fits the model), not at every repaint.
+        /// </summary>
+        public string ScreeningText => (screening ??= Session.Screening).ToString();
+
         /// <summary>Whether the user cancelled the GPU previews (the tiles keep their instant pictures until the next step).</summary>
         public bool PreviewsCancelled { get; private set; }
 
@@ -345,6 +355,7 @@ namespace Polimi.ShaderEvo.Core.Window
         public bool Reload()
         {
             if (!Session.ReloadIfChanged()) return false;
+            screening = null;
             Refresh();
             return true;
         }
@@ -367,6 +378,7 @@ namespace Polimi.ShaderEvo.Core.Window
                 // The disk refused (a file locked by another program, a full disk): the session on disk is as it was.
                 Message = "the session's files could not be written or read: " + e.Message;
             }
+            screening = null;
         }
     }
 }

@@ -326,5 +326,18 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
             Assert.That(model.Session.Members.Select(m => m.Id), Is.EqualTo(EvolutionSession.Open(folder).Members.Select(m => m.Id)));
             Assert.That(EvolutionSession.Open(folder).Step, Is.EqualTo(1));
         }
-    }
+
+        [Test]
+        public void TheScreeningLabelSaysWhetherTheModelScreensAndHowWell()
+        {
+            using var temp = new TempFolder("window");
+            var model = Model(temp);
+            Assert.That(model.ScreeningText, Is.EqualTo("screening off"));
+            model.ChangeSettings(s => s.Steady.Screen = 4);
+            Assert.That(model.ScreeningText, Does.StartWith("screening 4 candidates per offspring: too few votes yet (0 preferences"));
+            var ids = model.Session.Members.Select(m => m.Id).ToList();
+            model.Rate(ids[0], Vote.Up);
+            Assert.That(model.ScreeningText, Does.Contain("(7 preferences"), "a thumbs up over the seven others, counted after the action");
+        }
+}
 }
