@@ -86,6 +86,36 @@ namespace Polimi.ShaderEvo.Cli.Tests
         }
 
         [Test]
+        public void ScreeningFromTheCommandLine()
+        {
+            Init("--screen", "4");
+            var list = JsonParse(Ok("list", Session, "--json").Out);
+            var screening = (JsonObject)list["screening"]!;
+            Assert.That(screening["on"]!.ToString(), Is.EqualTo("true"));
+            Assert.That(screening["candidates"]!.ToString(), Is.EqualTo("4"));
+            Assert.That(screening["accuracy"]!.ToString(), Is.EqualTo("null"), "no votes yet");
+            Assert.That(screening["screensNextStep"]!.ToString(), Is.EqualTo("false"));
+            Assert.That(((JsonObject)list["settings"]!)["screen"]!.ToString(), Is.EqualTo("4"));
+            Ok("rate", Session, "2", "up");
+            Assert.That(((JsonObject)JsonParse(Ok("list", Session, "--json").Out)["screening"]!)["preferences"]!.ToString(), Is.EqualTo("5"), "#2 beats the five others");
+            Assert.That(Ok("list", Session).Out, Does.Contain("screening 4 candidates per offspring: too few votes yet"));
+            Ok("breed", Session, "--screen", "off");
+            Assert.That(((JsonObject)JsonParse(Ok("list", Session, "--json").Out)["screening"]!)["on"]!.ToString(), Is.EqualTo("true"), "an override is for one step");
+            Assert.That(Fails("breed", Session, "--screen", "1"), Does.Contain("the screen breeds 2 to 16 candidates per offspring, or is off (is 1)"));
+            Assert.That(Fails("breed", Session, "--screen", "many"), Does.Contain("--screen many: expected a number of candidates per offspring (2 to 16) or off"));
+        }
+
+        [Test]
+        public void WithoutScreeningTheSettingsSayNothingOfIt()
+        {
+            Init();
+            var list = JsonParse(Ok("list", Session, "--json").Out);
+            Assert.That(((JsonObject)list["settings"]!)["screen"], Is.Null, "the setting is written only when on, so files stay as they were");
+            Assert.That(((JsonObject)list["screening"]!)["on"]!.ToString(), Is.EqualTo("false"));
+            Assert.That(File.ReadAllText(Path.Combine(Session, "population.json")), Does.Not.Contain("\"screen\""));
+        }
+
+        [Test]
         public void ABaselineSessionFromTheCommandLine()
         {
             Init("--mode", "baseline");

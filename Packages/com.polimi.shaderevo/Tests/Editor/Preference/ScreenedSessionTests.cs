@@ -141,6 +141,24 @@ namespace Polimi.ShaderEvo.Core.Tests.Preference
         }
 
         [Test]
+        public void TheScreenAndTheScreenOfEachSaveAreKeptInTheSessionFile()
+        {
+            using var temp = new TempFolder("screened");
+            var session = EvolutionSession.Create(temp["session"], Settings(3), new[] { Corpus.SeedGraph });
+            session.Breed();
+            int id = session.Members[0].Id;
+            session.SaveElite(id, temp["Assets"]);
+            var reopened = EvolutionSession.Open(temp["session"]);
+            Assert.That(reopened.Settings.Steady.Screen, Is.EqualTo(3));
+            Assert.That(reopened.Record(id).SavedAt, Is.EqualTo(new[] { 1 }));
+            Assert.That(reopened.Preferences.Select(p => p.ToString()), Is.EqualTo(session.Preferences.Select(p => p.ToString())));
+            Assert.That(reopened.Preferences.Count(p => p.Reason == PreferenceReason.Save && p.Winner == id && p.Screen == 1), Is.EqualTo(7), "the save beats the seven others of its screen");
+            reopened.ChangeSettings(s => s.Steady.Screen = null);
+            Assert.That(File.ReadAllText(Path.Combine(temp["session"], "population.json")), Does.Not.Contain("\"screen\""), "off is no field at all");
+            Assert.That(EvolutionSession.Open(temp["session"]).Settings.Steady.Screen, Is.Null);
+        }
+
+        [Test]
         public void TheBaselineHasNoScreen()
         {
             var settings = Settings(4);
