@@ -70,8 +70,11 @@ namespace Polimi.ShaderEvo.Core.Session
         public ScreeningStatus Screening =>
             new ScreeningStatus(state.Settings.Steady.Screen, state.Settings.Steady.Screen == null ? null : screen.Confidence(state.Population));
 
+        /// <summary>The session's screens as the preference model reads them (<see cref="SessionHistory"/>), the current one last.</summary>
+        internal IReadOnlyList<ScreenRecord> Screens => SessionHistory.Screens(state);
+
         /// <summary>The preferences the session's screens imply now (<see cref="ImpliedPreferences"/>), oldest screen first.</summary>
-        internal IReadOnlyList<PairwisePreference> Preferences => ImpliedPreferences.Of(SessionHistory.Screens(state));
+        internal IReadOnlyList<PairwisePreference> Preferences => ImpliedPreferences.Of(Screens);
 
         /// <summary>Whether there is a step to undo.</summary>
         public bool CanUndo => state.Undo.Count > 0;
