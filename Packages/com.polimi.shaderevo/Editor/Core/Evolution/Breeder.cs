@@ -14,7 +14,8 @@ namespace Polimi.ShaderEvo.Core.Evolution
     /// parents (one parent: a clone; none: a blank graph), the <see cref="IMutator"/> mutates each, and
     /// the offspring filters, in order, turn down the ones that would waste a tile: each is bred again,
     /// up to <see cref="AttemptsPerOffspring"/> times, and when the attempts run out the filters' near
-    /// misses stand in. Every draw comes from the one random generator given.
+    /// misses stand in. With an <see cref="IOffspringScreen"/> that takes the step, each offspring wanted is several
+    /// candidates through the filters, and the screen chooses which are shown. Every draw comes from the one random generator given.
     /// </summary>
     public sealed class Breeder
     {
