@@ -37,6 +37,10 @@ namespace Polimi.ShaderEvo.Cli
             Description = "Who leaves to make room for offspring: random (default) unsaved non-parents, or worst: the lowest-scored first, never the best-scored member",
         };
         public Option<int?> LikeOffspring { get; } = new Option<int?>("--like-offspring") { Description = "Offspring of a \"more like this\" step (breed --like; default: population size - 2, fewer when fewer members may leave)" };
+        public Option<string?> Screen { get; } = new Option<string?>("--screen")
+        {
+            Description = "K (2 to 16) or off (default): breed K candidates per offspring and show those the preference model, fitted to the votes, ranks best (while it predicts the latest votes well)",
+        };
         public Option<string?> Lock { get; } = new Option<string?>("--lock")
         {
             Description = "Blocks whose inputs must not change, as shaderevo info names them (BaseColor,NormalTS), or none; kept in the session's settings",
@@ -51,10 +55,10 @@ namespace Polimi.ShaderEvo.Cli
         }
 
         /// <summary>The options a step may override (all but the population size and the seed).</summary>
-        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, LikeOffspring };
+        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, LikeOffspring, Screen };
 
         /// <summary>Every option, for <c>init</c>.</summary>
-        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, Replace, LikeOffspring, Lock };
+        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, Replace, LikeOffspring, Screen, Lock };
 
         /// <summary>Applies the options given in <paramref name="result"/> to <paramref name="settings"/>.</summary>
         public void Apply(ParseResult result, EvolutionSettings settings)
@@ -78,6 +82,15 @@ namespace Polimi.ShaderEvo.Cli
             if (result.GetValue(LocalLookAlike) is double local) settings.Steady.LocalLookAlike = local;
             if (result.GetValue(Replace) is string replace) settings.Steady.Replacement = ReplacementRules.FromName(replace) ?? settings.Steady.Replacement;
             if (result.GetValue(LikeOffspring) is int like) settings.Steady.LikeOffspring = like;
+            if (result.GetValue(Screen) is string screen) settings.Steady.Screen = ParseScreen(screen);
+        }
+
+        /// <summary>A <c>--screen</c> value: candidates per offspring, or null for off.</summary>
+        public static int? ParseScreen(string text)
+        {
+            if (text == "off") return null;
+            if (int.TryParse(text, System.Globalization.NumberStyles.None, System.Globalization.CultureInfo.InvariantCulture, out int k)) return k;
+            throw new EvolutionException($"--screen {text}: expected a number of candidates per offspring ({SteadyOptions.MinScreen} to {SteadyOptions.MaxScreen}) or off");
         }
 
         /// <summary>The textures and sub-graphs of the project around <paramref name="path"/> (a graph, or a session's file), images decoded with SkiaSharp.</summary>

@@ -38,6 +38,11 @@ namespace Polimi.ShaderEvo.Cli
             Description = "Steady-state replacement: random (default) or worst (the lowest-scored unsaved non-parents leave first)", DefaultValueFactory = _ => "random",
         };
 
+        private readonly Option<string> screen = new Option<string>("--screen")
+        {
+            Description = "Steady-state steps pre-screened by the preference model: K candidates per offspring, or off (default)", DefaultValueFactory = _ => "off",
+        };
+
         private readonly Option<int?> likeOffspring = new Option<int?>("--like-offspring")
         {
             Description = "Offspring of the user's \"more like this\" steps (default: population size - 2)",
@@ -61,13 +66,14 @@ namespace Polimi.ShaderEvo.Cli
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring };
+        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring, screen };
 
-        /// <summary>The sessions' steady-state options these options set: the replacement rule and the offspring of a "more like this".</summary>
+        /// <summary>The steady-state sessions' options these options set: the replacement rule, the offspring of a "more like this", and the pre-screen.</summary>
         public void ApplySession(ParseResult result, SteadyOptions steady)
         {
             steady.Replacement = ReplacementRules.FromName(result.GetValue(replace)!) ?? ReplacementRule.Random;
             steady.LikeOffspring = result.GetValue(likeOffspring);
+            steady.Screen = SessionOptions.ParseScreen(result.GetValue(screen)!);
         }
 
         /// <summary>

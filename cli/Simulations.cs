@@ -35,7 +35,8 @@ namespace Polimi.ShaderEvo.Cli
                 Mode = mode,
                 Steady = { OffspringPerStep = offspring },
             };
-            steady?.Invoke(settings.Steady);
+            // The steady state's own options mean nothing to the baseline, which refuses some (a screen).
+            if (mode == SessionMode.Steady) steady?.Invoke(settings.Steady);
             var judge = new PreviewJudge(SessionOptions.Resources(seedPaths[0]));
             var session = EvolutionSession.InMemory("simulated session", settings, seeds, judge, libraryPaths.Select(EvolveOptions.LoadSeed).ToList());
             return new SimulatedUser(target, judge, rule).Run(session);

@@ -50,6 +50,7 @@ namespace Polimi.ShaderEvo.Cli
             text.Append($"The user: noise {string.Join(" and ", plan.Noises.Select(N))} (Bradley–Terry temperature; its generator seeded with each run's seed); {user.Time}.\n");
             var options = new SteadyOptions();
             plan.Steady(options);
+            if (options.Screen is int k) text.Append($"Steady-state steps pre-screened from {k} candidates per offspring by the preference model.\n");
             if (user.LikeMargin != null || options.Replacement != ReplacementRule.Random)
                 text.Append($"\"More like this\" {(user.LikeMargin is double m ? $"when the first tile beats the second by {F(m)}, {(options.LikeOffspring is int n ? n.ToString(CultureInfo.InvariantCulture) : "population - 2")} offspring" : "never")}; steady-state replacement {ReplacementRules.Name(options.Replacement)}.\n");
             foreach (double noise in plan.Noises)

@@ -45,16 +45,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 ["step"] = population.Step,
                 ["nextId"] = population.NextId,
                 ["members"] = new JArray(population.Members.Select(m => m.Id)),
-                ["individuals"] = new JArray(population.Records.Select(record => new JObject
-                {
-                    ["id"] = record.Id,
-                    ["parents"] = new JArray(record.Parents),
-                    ["born"] = record.Born,
-                    ["operations"] = new JArray(record.Operations),
-                    ["ups"] = record.Ups,
-                    ["downs"] = record.Downs,
-                    ["savedTo"] = new JArray(record.SavedTo),
-                })),
+                ["individuals"] = new JArray(population.Records.Select(WriteRecord)),
                 ["undo"] = new JArray(state.Undo.Select(snapshot => new JObject
                 {
                     ["step"] = snapshot.Step,
@@ -88,6 +79,23 @@ namespace Polimi.ShaderEvo.Core.Session
             return PlainJson.Print(root) + "\n";
         }
 
+        private static JObject WriteRecord(Individual record)
+        {
+            var json = new JObject
+            {
+                ["id"] = record.Id,
+                ["parents"] = new JArray(record.Parents),
+                ["born"] = record.Born,
+                ["operations"] = new JArray(record.Operations),
+                ["ups"] = record.Ups,
+                ["downs"] = record.Downs,
+                ["savedTo"] = new JArray(record.SavedTo),
+            };
+            // Optional, so files without saves read as before and older ShaderEvos read this one.
+            if (record.SavedAt.Count > 0) json["savedAt"] = new JArray(record.SavedAt);
+            return json;
+        }
+
         /// <summary>The settings as JSON (also printed by <c>shaderevo list --json</c>).</summary>
         public static JObject WriteSettings(EvolutionSettings settings)
         {
@@ -116,6 +124,7 @@ namespace Polimi.ShaderEvo.Core.Session
             if (steady.LikeOffspring is int like) json["likeOffspring"] = like;
             if (steady.LookAlike != LookAlikeMeasure.TileDistance) json["lookAlikeMeasure"] = LookAlikeMeasures.Name(steady.LookAlike);
             if (steady.LocalLookAlike != new SteadyOptions().LocalLookAlike) json["localLookAlike"] = PlainJson.Number(steady.LocalLookAlike);
+            if (steady.Screen is int k) json["screen"] = k;
             return json;
         }
 
@@ -147,6 +156,8 @@ namespace Polimi.ShaderEvo.Core.Session
                 };
                 var saved = reader.Array(json, "savedTo", where);
                 for (int j = 0; j < saved.Count; j++) individual.AddSavedTo(reader.StringValue(saved[j], $"{where}.savedTo[{j}]"));
+                if (json.ContainsKey("savedAt"))
+                    foreach (int step in Integers(reader, json, "savedAt", where)) individual.AddSavedAt(step);
                 population.AddRecord(individual);
             }
             population.SetMembers(Ids(reader, reader.Array(root, "members"), "members", population));
@@ -324,6 +335,7 @@ namespace Polimi.ShaderEvo.Core.Session
                     : LookAlikeMeasures.FromName(reader.String(json, "lookAlikeMeasure", "settings")) is LookAlikeMeasure measure
                         ? measure : throw reader.Fail("settings.lookAlikeMeasure", $"expected tile or local, found {json["lookAlikeMeasure"]}"),
                 LocalLookAlike = json["localLookAlike"] == null ? new SteadyOptions().LocalLookAlike : reader.Number(json, "localLookAlike", "settings"),
+                Screen = json.ContainsKey("screen") ? (int)reader.Integer(json, "screen", "settings") : (int?)null,
             },
         };
 
