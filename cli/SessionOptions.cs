@@ -27,6 +27,10 @@ namespace Polimi.ShaderEvo.Cli
             Description = "on (default) or off: breed again offspring whose software preview shows nothing, one flat colour, or the same picture as a parent, sibling or member",
         };
         public Option<double?> LookAlike { get; } = new Option<double?>("--look-alike") { Description = "Preview distance below which two tiles look alike (0 to 1; default 0.01)" };
+        public Option<string?> Jitter { get; } = new Option<string?>("--jitter")
+        {
+            Description = "on or off (default): add to the mutation mix a jitter of every unlocked constant at once, its step adapted to the votes (larger after a thumbs up on a jittered offspring, smaller after a down)",
+        };
         public Option<string?> Lock { get; } = new Option<string?>("--lock")
         {
             Description = "Blocks whose inputs must not change, as shaderevo info names them (BaseColor,NormalTS), or none; kept in the session's settings",
@@ -36,13 +40,14 @@ namespace Polimi.ShaderEvo.Cli
         {
             Strength.AcceptOnlyFromAmong("low", "medium", "high");
             LookCheck.AcceptOnlyFromAmong("on", "off");
+            Jitter.AcceptOnlyFromAmong("on", "off");
         }
 
         /// <summary>The options a step may override (all but the population size and the seed).</summary>
-        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike };
+        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, Jitter };
 
         /// <summary>Every option, for <c>init</c>.</summary>
-        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, Lock };
+        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, Jitter, Lock };
 
         /// <summary>Applies the options given in <paramref name="result"/> to <paramref name="settings"/>.</summary>
         public void Apply(ParseResult result, EvolutionSettings settings)
@@ -62,6 +67,7 @@ namespace Polimi.ShaderEvo.Cli
             if (result.GetValue(Tournament) is int tournament) settings.Steady.TournamentSize = tournament;
             if (result.GetValue(LookCheck) is string look) settings.Steady.LookCheck = look == "on";
             if (result.GetValue(LookAlike) is double distance) settings.Steady.LookAlikeDistance = distance;
+            if (result.GetValue(Jitter) is string jitter) settings.Steady.JitterConstants = jitter == "on";
         }
 
         /// <summary>The textures and sub-graphs of the project around <paramref name="path"/> (a graph, or a session's file), images decoded with SkiaSharp.</summary>

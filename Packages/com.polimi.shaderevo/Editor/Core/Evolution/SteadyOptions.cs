@@ -34,6 +34,12 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>A preview whose object is within this many ΔE of one colour (95% of its pixels) is flat.</summary>
         public double FlatSpread { get; set; } = 2.0;
 
+        /// <summary>
+        /// Whether the mutation mix also jitters every unlocked constant at once (<see cref="Operators.JitterConstantsMutation"/>, its
+        /// step adapted to the votes by <see cref="JitterStep"/>); off by default, so the mix is the seven standard mutations.
+        /// </summary>
+        public bool JitterConstants { get; set; }
+
         /// <summary>A copy.</summary>
         public SteadyOptions Clone() => (SteadyOptions)MemberwiseClone();
 

@@ -24,6 +24,8 @@ namespace Polimi.ShaderEvo.Core.Evolution
         private readonly IReadOnlyList<IOffspringFilter> randomFilters;
         private Mutator? cachedMutator;
         private double mutatorExpansion;
+        private bool mutatorJitters;
+        private readonly JitterConstantsMutation jitter = new JitterConstantsMutation { Scale = JitterStep.Initial };
 
         /// <summary>
         /// The steady state with <paramref name="catalog"/>'s nodes; <paramref name="lookCheck"/>, when given, turns
@@ -105,6 +107,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
         {
             EvolutionSettings.Require(Problems(settings), "cannot breed");
             if (population.Members.Count < 2) throw new EvolutionException("cannot breed: the population has fewer than two individuals");
+            jitter.Scale = JitterStep.Of(population.Records);
             return BreederFor(population, settings, new RandomReplacement()).Step(population, settings, settings.Steady.OffspringPerStep, chosen, new BlockLocks(settings.Steady.Locks), random);
         }
 
@@ -117,6 +120,7 @@ namespace Polimi.ShaderEvo.Core.Evolution
             one.Steady.OffspringPerStep = 1;
             EvolutionSettings.Require(Problems(one), "cannot breed");
             if (population.Members.Count < 2) throw new EvolutionException("cannot breed: the population has fewer than two individuals");
+            jitter.Scale = JitterStep.Of(population.Records);
             return BreederFor(population, one, new ChosenReplacement(id), id).Step(population, one, 1, parents, new BlockLocks(one.Steady.Locks), random);
         }
 
@@ -147,14 +151,20 @@ namespace Polimi.ShaderEvo.Core.Evolution
         private static StepOutcome Outcome(Population population, IReadOnlyList<DiscardedAttempt> discarded) =>
             new StepOutcome(0, Array.Empty<int>(), false, population.Members.Select(m => m.Id).ToList(), Array.Empty<int>(), discarded);
 
-        /// <summary>The mutator for the settings' expansion probability, made once per probability (its tables are not small).</summary>
+        /// <summary>
+        /// The mutator for the settings' expansion probability and mix, made once per both (its tables are not small); with
+        /// <see cref="SteadyOptions.JitterConstants"/> the mix ends with the jitter, whose scale is set before each step.
+        /// </summary>
         private Mutator MutatorFor(EvolutionSettings settings)
         {
             double expansion = settings.Expansion ? settings.ExpansionProbability : 0;
-            if (cachedMutator == null || mutatorExpansion != expansion)
+            bool jitters = settings.Steady.JitterConstants;
+            if (cachedMutator == null || mutatorExpansion != expansion || mutatorJitters != jitters)
             {
-                cachedMutator = new Mutator(StandardMutations.Create(catalog, expansion), catalog);
+                var mutations = StandardMutations.Create(catalog, expansion);
+                cachedMutator = new Mutator(jitters ? mutations.Concat(new IMutation[] { jitter }).ToList() : mutations, catalog);
                 mutatorExpansion = expansion;
+                mutatorJitters = jitters;
             }
             return cachedMutator;
         }

@@ -3,6 +3,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.Linq;
+using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Json;
 
@@ -21,26 +22,33 @@ namespace Polimi.ShaderEvo.Core.Operators
         /// <inheritdoc />
         public MutationOutcome Apply(MutationContext context)
         {
-            // The leaves of the blocks the policy and the locks allow, owned by nodes that feed only such
-            // blocks; a property default only when every node reading the property may change too.
+            var candidates = Candidates(context);
+            if (candidates.Count == 0) return MutationOutcome.Unchanged;
+            var leaf = candidates[context.Random.Next(candidates.Count)];
+            string before = Describe(leaf.Value);
+            Move(leaf, context.StepFraction(leaf.Node), context.Random);
+            return MutationOutcome.Changed($"{Name}: {leaf.Description} {before} -> {Describe(leaf.Value)}");
+        }
+
+        /// <summary>
+        /// The constants a constant mutation may move: the leaves of the blocks the policy and the locks allow, owned
+        /// by nodes that feed only such blocks; a property default only when every node reading the property may
+        /// change too. A constant reached from two blocks counts once, in the genome's order.
+        /// </summary>
+        internal static List<Leaf> Candidates(MutationContext context)
+        {
             var touchable = new HashSet<GraphNode>(context.Nodes(MutationKind.Constant));
             var readers = context.Document.Nodes.Where(n => n.Kind == NodeKind.Property && context.Genome.BlocksFedBy(n).Count > 0)
                 .ToLookup(n => n.PropertyId ?? "", StringComparer.Ordinal);
-            var candidates = context.Blocks(MutationKind.Constant).SelectMany(b => context.Genome.Leaves(b))
+            return context.Blocks(MutationKind.Constant).SelectMany(b => context.Genome.Leaves(b))
                 .Where(l => l.Node.Kind == NodeKind.Block || touchable.Contains(l.Node))
                 .Where(l => l.Node.Kind != NodeKind.Property || readers[l.Node.PropertyId ?? ""].All(touchable.Contains))
                 .GroupBy(l => (l.Owner, l.Key)).Select(g => g.First()).ToList();
-            if (candidates.Count == 0) return MutationOutcome.Unchanged;
-            var leaf = candidates[context.Random.Next(candidates.Count)];
-            JsonObject owner = leaf.Owner;
-            string key = leaf.Key, what = leaf.Description;
-            double low = leaf.Low, high = leaf.High;
-            bool relative = leaf.Relative;
-            var value = owner[key]!;
-            string before = Describe(value);
-            owner.Set(key, Perturb(value, low, high, relative, context.StepFraction(leaf.Node), context.Random));
-            return MutationOutcome.Changed($"{Name}: {what} {before} -> {Describe(owner[key]!)}");
         }
+
+        /// <summary>Moves <paramref name="leaf"/>'s value by a normal step of deviation <paramref name="fraction"/> of its range, each component on its own (a colour's alpha stays).</summary>
+        internal static void Move(Leaf leaf, double fraction, Random random) =>
+            leaf.Owner.Set(leaf.Key, Perturb(leaf.Value, leaf.Low, leaf.High, leaf.Relative, fraction, random));
 
         private static JsonNode Perturb(JsonNode value, double low, double high, bool relative, double fraction, Random random)
         {
@@ -73,7 +81,8 @@ namespace Polimi.ShaderEvo.Core.Operators
             return result;
         }
 
-        private static string Describe(JsonNode value) => value is JsonNumber number
+        /// <summary>A constant's value for a record line: <c>0.5</c>, <c>(0.1, 0.2, 0.3, 1)</c>.</summary>
+        internal static string Describe(JsonNode value) => value is JsonNumber number
             ? number.ToSingle().ToString("0.####", CultureInfo.InvariantCulture)
             : "(" + string.Join(", ", ((JsonObject)value).Members.Select(m => ((JsonNumber)m.Value).ToSingle().ToString("0.####", CultureInfo.InvariantCulture))) + ")";
     }

@@ -88,8 +88,18 @@ namespace Polimi.ShaderEvo.Core.Session
             return PlainJson.Print(root) + "\n";
         }
 
-        /// <summary>The settings as JSON (also printed by <c>shaderevo list --json</c>).</summary>
-        public static JObject WriteSettings(EvolutionSettings settings) => new JObject
+        /// <summary>
+        /// The settings as JSON (also printed by <c>shaderevo list --json</c>). An opt-in setting that is off is not written,
+        /// so sessions that do not use it have the bytes they had before it, and older ShaderEvo reads them.
+        /// </summary>
+        public static JObject WriteSettings(EvolutionSettings settings)
+        {
+            var json = Settings(settings);
+            if (settings.Steady.JitterConstants) json["jitterConstants"] = true;
+            return json;
+        }
+
+        private static JObject Settings(EvolutionSettings settings) => new JObject
         {
             ["mode"] = ModeName(settings.Mode),
             ["populationSize"] = settings.PopulationSize,
@@ -304,6 +314,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 LookCheck = version >= 3 && reader.Boolean(json, "lookCheck", "settings"),
                 LookAlikeDistance = version >= 3 ? reader.Number(json, "lookAlikeDistance", "settings") : new SteadyOptions().LookAlikeDistance,
                 FlatSpread = version >= 3 ? reader.Number(json, "flatSpread", "settings") : new SteadyOptions().FlatSpread,
+                JitterConstants = json["jitterConstants"] != null && reader.Boolean(json, "jitterConstants", "settings"),
             },
         };
 
