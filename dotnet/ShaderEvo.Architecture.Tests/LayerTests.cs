@@ -12,7 +12,7 @@ namespace Polimi.ShaderEvo.Architecture.Tests
 {
     /// <summary>
     /// The core's folders are layers, each using only those before it, in this order: Json, Graph, Catalog,
-    /// Resave, Validation and Upgrade (neither uses the other), Genome, Operators, Evolution, Preview,
+    /// Resave, Validation and Upgrade (neither uses the other), Genome, Operators, Evolution, Preview and Refine (neither uses the other),
     /// Session, Simulation, Window; no two folders (sub-folders included) use each other, directly or
     /// through a chain; and the core uses nothing of the Unity layer or of Unity.
     /// </summary>
@@ -25,7 +25,7 @@ namespace Polimi.ShaderEvo.Architecture.Tests
         private static readonly string[][] Layers =
         {
             new[] { "Json" }, new[] { "Graph" }, new[] { "Catalog" }, new[] { "Resave" }, new[] { "Validation", "Upgrade" }, new[] { "Genome" },
-            new[] { "Operators" }, new[] { "Evolution" }, new[] { "Preview" }, new[] { "Session" }, new[] { "Simulation" }, new[] { "Window" },
+            new[] { "Operators" }, new[] { "Evolution" }, new[] { "Preview", "Refine" }, new[] { "Session" }, new[] { "Simulation" }, new[] { "Window" },
         };
 
         private static readonly ArchUnitNET.Domain.Architecture Loaded = new ArchLoader()

@@ -21,7 +21,7 @@ namespace Polimi.ShaderEvo.Core.Session
     /// holds the session's lock (<see cref="SessionLock"/>) from reading to commit, and first reads the
     /// session again if another writer committed since this view read it, so it applies to what is there.
     /// </summary>
-    public sealed class EvolutionSession
+    public sealed partial class EvolutionSession
     {
         private readonly IBreedingScheme scheme;
         private readonly IReadOnlyList<GraphDocument> grafts;
@@ -228,6 +228,7 @@ namespace Polimi.ShaderEvo.Core.Session
         public void ChangeSettings(Action<EvolutionSettings> change)
         {
             using var writing = Writing();
+            RequireNoRefine("change the settings");
             var changed = Changed(state.Settings, change);
             Commit(() => state.Settings = changed);
         }
@@ -245,6 +246,7 @@ namespace Polimi.ShaderEvo.Core.Session
         {
             RequireUsable();
             using var writing = Writing();
+            RequireNoRefine("breed");
             var kept = lasting == null ? state.Settings : Changed(state.Settings, lasting);
             var settings = kept.Clone();
             overrides?.Invoke(settings);
@@ -262,6 +264,7 @@ namespace Polimi.ShaderEvo.Core.Session
         {
             RequireUsable();
             using var writing = Writing();
+            RequireNoRefine("replace a member");
             Member(id);
             return TakeStep(state.Settings, () => scheme.ReplaceBroken(state.Population, state.Settings.Clone(), id, state.Random));
         }
@@ -301,6 +304,8 @@ namespace Polimi.ShaderEvo.Core.Session
         {
             RequireUsable();
             using var writing = Writing();
+            if (state.Refine != null)
+                throw new EvolutionException($"a refine of #{state.Refine.Member} is open: undo its last pick (shaderevo refine DIR --undo), or finish or cancel it first");
             if (state.Undo.Count == 0) throw new EvolutionException("nothing to undo: no step has been taken (or every step has been undone)");
             var snapshot = state.Undo[state.Undo.Count - 1];
             var population = state.Population;

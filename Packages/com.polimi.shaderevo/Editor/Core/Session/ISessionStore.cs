@@ -55,6 +55,15 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <exception cref="EvolutionException">It cannot be read.</exception>
         SessionState Read();
 
+        /// <summary>The graph file of variant <paramref name="variant"/> (from 1) of the refine strip shown.</summary>
+        string StripPath(int variant);
+
+        /// <summary>
+        /// Writes the refine strip shown, <paramref name="strip"/> (none when no refine is open), over the one before: files derived
+        /// from the committed state, for Unity and a person to look at, written after the commit.
+        /// </summary>
+        void WriteStrip(IReadOnlyList<GraphDocument> strip);
+
         /// <summary>
         /// Keeps <paramref name="graph"/>, member <paramref name="id"/>'s, as a new <c>.shadergraph</c> in
         /// <paramref name="folder"/> under a name no file has there; returns its path.

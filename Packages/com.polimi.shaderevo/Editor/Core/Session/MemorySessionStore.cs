@@ -83,6 +83,14 @@ namespace Polimi.ShaderEvo.Core.Session
         }
 
         /// <inheritdoc />
+        public string StripPath(int variant) => Path.Combine(Folder, SessionStore.StripFolderName, SessionStore.StripFileName(variant));
+
+        /// <inheritdoc />
+        public void WriteStrip(IReadOnlyList<GraphDocument> strip)
+        {
+        }
+
+        /// <inheritdoc />
         public string SaveElite(int id, string folder, GraphDocument graph)
         {
             for (int n = 0; ; n++)

@@ -9,6 +9,7 @@ using Polimi.ShaderEvo.Core.Catalog;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Operators;
+using Polimi.ShaderEvo.Core.Refine;
 
 namespace Polimi.ShaderEvo.Core.Session
 {
@@ -85,6 +86,8 @@ namespace Polimi.ShaderEvo.Core.Session
                     })),
                 })),
             };
+            // Only while a refine is open: other sessions keep the bytes they had, and older ShaderEvo reads them.
+            if (state.Refine != null) root["refine"] = WriteRefine(state.Refine);
             return PlainJson.Print(root) + "\n";
         }
 
@@ -192,7 +195,8 @@ namespace Polimi.ShaderEvo.Core.Session
                     if (member.Genes == null) throw reader.Fail("ranges", $"expected the constant ranges of member #{member.Id} (a {ModeName(settings.Mode)} session keeps every member's)");
             var problems = scheme.Problems(settings);
             if (problems.Count > 0) throw reader.Fail("settings", string.Join("; ", problems));
-            return new SessionState(settings, random, population, undo, steps) { Revision = ReadRevision(reader, root, version) };
+            var refine = root["refine"] == null ? null : ReadRefine(reader, reader.Object(root["refine"], "refine"), population);
+            return new SessionState(settings, random, population, undo, steps) { Revision = ReadRevision(reader, root, version), Refine = refine };
         }
 
         /// <summary>The revision of the population file whose text is <paramref name="text"/> (read at a commit, to see whether another writer committed since).</summary>
@@ -239,6 +243,52 @@ namespace Polimi.ShaderEvo.Core.Session
             long revision = reader.Integer(root, "revision");
             if (revision < 0) throw reader.Fail("revision", $"expected a count of commits, 0 or more, found {revision}");
             return revision;
+        }
+
+        private static JObject WriteRefine(RefineState refine) => new JObject
+        {
+            ["member"] = refine.Member,
+            ["seed"] = refine.Seed,
+            ["rounds"] = new JArray(refine.Rounds.Select(round =>
+            {
+                var json = new JObject { ["points"] = new JArray(round.Points.Select(p => new JArray(p.Select(PlainJson.Number)))) };
+                if (round.Pick is int pick) json["pick"] = pick;
+                return json;
+            })),
+        };
+
+        private static RefineState ReadRefine(SessionFileReader reader, JObject json, Population population)
+        {
+            int member = (int)reader.Integer(json, "member", "refine");
+            if (population.Member(member) == null) throw reader.Fail("refine.member", $"expected the id of a member, found {member}");
+            int seed = (int)reader.Integer(json, "seed", "refine");
+            var rounds = new List<RefineRound>();
+            var list = reader.Array(json, "rounds", "refine");
+            for (int i = 0; i < list.Count; i++)
+            {
+                string where = $"refine.rounds[{i}]";
+                var round = reader.Object(list[i], where);
+                var points = reader.Array(round, "points", where).Select((p, j) => p is JArray coordinates
+                    ? coordinates.Select((c, k) => reader.NumberValue(c, $"{where}.points[{j}][{k}]")).ToArray()
+                    : throw reader.Fail($"{where}.points[{j}]", "expected an array of coordinates")).ToList();
+                int? pick = round["pick"] == null ? (int?)null : (int)reader.Integer(round, "pick", where);
+                try
+                {
+                    rounds.Add(new RefineRound(points, pick));
+                }
+                catch (System.ArgumentException e)
+                {
+                    throw reader.Fail(where, "expected a strip of points in the unit box and the variant picked: " + e.Message.Split(" (Parameter")[0]);
+                }
+            }
+            try
+            {
+                return new RefineState(member, seed, rounds);
+            }
+            catch (System.ArgumentException e)
+            {
+                throw reader.Fail("refine.rounds", e.Message.Split(" (Parameter")[0]);
+            }
         }
 
         private static string ModeName(SessionMode mode) => BreedingSchemes.Name(mode);

@@ -36,6 +36,9 @@ namespace Polimi.ShaderEvo.Core.Session
         /// <summary>What each step did (step 0 is the first population), oldest first; undoing a step removes its record.</summary>
         public List<StepOutcome> Steps { get; }
 
+        /// <summary>The refine in progress (<see cref="Core.Refine.RefineState"/>), or null.</summary>
+        public Refine.RefineState? Refine { get; set; }
+
         /// <summary>Snapshots for undo, oldest first.</summary>
         public List<UndoSnapshot> Undo { get; }
     }

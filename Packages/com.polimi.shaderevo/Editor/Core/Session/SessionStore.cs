@@ -57,6 +57,37 @@ namespace Polimi.ShaderEvo.Core.Session
 
         public static string FileName(int id) => $"individual-{id:D4}.shadergraph";
 
+        /// <summary>The folder of the refine strip's variants, beside <c>population/</c>.</summary>
+        public const string StripFolderName = "refine";
+
+        /// <summary>The file name of a refine strip's variant <paramref name="variant"/> (from 1).</summary>
+        public static string StripFileName(int variant) => $"variant-{variant}.shadergraph";
+
+        /// <inheritdoc />
+        public string StripPath(int variant) => Path.Combine(Folder, StripFolderName, StripFileName(variant));
+
+        /// <inheritdoc />
+        public void WriteStrip(IReadOnlyList<GraphDocument> strip)
+        {
+            string folder = Path.Combine(Folder, StripFolderName);
+            if (strip.Count > 0)
+            {
+                Directory.CreateDirectory(folder);
+                Change("write the refine strip");
+                AtomicFile.WriteAllBytes(strip.Select((graph, i) => (StripPath(i + 1), graph.ToBytes())).ToList(), flush: false);
+            }
+            if (!Directory.Exists(folder)) return;
+            // Variants past the strip's end (a smaller strip, or none) go, with Unity's .meta files.
+            foreach (var file in Directory.EnumerateFiles(folder, "variant-*.shadergraph").ToList())
+                if (!Enumerable.Range(1, strip.Count).Any(n => Path.GetFileName(file) == StripFileName(n))) DeleteWithMeta(file);
+            if (strip.Count == 0 && !Directory.EnumerateFileSystemEntries(folder).Any(f => !f.EndsWith(".meta", StringComparison.Ordinal)))
+            {
+                foreach (var meta in Directory.EnumerateFiles(folder).ToList()) File.Delete(meta);
+                Directory.Delete(folder);
+                if (File.Exists(folder + ".meta")) File.Delete(folder + ".meta");
+            }
+        }
+
         /// <summary>The <paramref name="n"/>th name for member <paramref name="id"/>'s saved elite: Unity's own convention for a free name ("Name", "Name 1", ...).</summary>
         public static string EliteName(int id, int n) => $"ShaderEvo {id:D4}{(n == 0 ? "" : " " + n)}.shadergraph";
 

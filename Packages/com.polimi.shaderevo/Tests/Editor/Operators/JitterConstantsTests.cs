@@ -30,15 +30,6 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
                 .Select(p => ($"{p.Block.ShortName}: {p.Leaf.Description}", p.Leaf.Value.ToString() ?? "")).ToList();
         }
 
-        /// <summary>The graph's text with every leaf value blanked: what must not change when only constants move.</summary>
-        private static string Structure(GraphDocument document)
-        {
-            var copy = document.Copy();
-            var genome = new GenomeView(copy);
-            foreach (var leaf in genome.Blocks.SelectMany(genome.Leaves)) leaf.Owner.Set(leaf.Key, new Core.Json.JsonString("constant"));
-            return copy.ToText();
-        }
-
         [TestCase(MutationStrength.Medium)]
         [TestCase(MutationStrength.High)]
         public void OnlyConstantsChangeAndEveryUnlockedOneMoves(MutationStrength strength)
@@ -50,7 +41,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Operators
             {
                 var (child, operations) = mutator.Mutate(parent, 1, strength, new Random(seed));
                 Assert.That(operations.Single(), Does.StartWith(JitterConstantsMutation.RecordName + ": "));
-                Assert.That(Structure(child), Is.EqualTo(Structure(unchanged)), "no node, edge, setting or anything but a constant changes");
+                Assert.That(GraphStructure.WithoutConstants(child), Is.EqualTo(GraphStructure.WithoutConstants(unchanged)), "no node, edge, setting or anything but a constant changes");
                 var before = LeafValues(unchanged);
                 var after = LeafValues(child);
                 Assert.That(after.Select(a => a.Where), Is.EqualTo(before.Select(b => b.Where)));
