@@ -21,6 +21,7 @@ namespace Polimi.ShaderEvo.Cli
             root.Subcommands.Add(BreedCommand.Create());
             root.Subcommands.Add(SaveCommand.Create());
             root.Subcommands.Add(UndoCommand.Create());
+            root.Subcommands.Add(RefineCommand.Create());
             root.Subcommands.Add(LineageCommand.Create());
             root.Subcommands.Add(RenderCommand.Create());
             root.Subcommands.Add(SheetCommand.Create());
