@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Preview;
 using Polimi.ShaderEvo.Core.Preview.Scene;
 using Polimi.ShaderEvo.Core.Preview.Textures;
@@ -75,12 +76,19 @@ namespace Polimi.ShaderEvo.Editor.Previews
         {
             if (model.Tile(id).State == TileState.Ready && gpu.TryGetValue(id, out var rendered)) return rendered;
             if (instant.TryGetValue(id, out var known)) return known;
+            var texture = Instant(model.Session.Member(id).Document!);
+            instant[id] = texture;
+            return texture;
+        }
+
+        /// <summary>The software renderer's picture of <paramref name="document"/> in the mesh and scene shown: a new texture the caller destroys.</summary>
+        public Texture2D Instant(GraphDocument document)
+        {
             var (_, coreMesh, _) = meshes.Get(Mesh);
-            var image = new PreviewRenderer(model.Session.Member(id).Document!, Resources).Render(new PreviewSettings { Mesh = coreMesh, Scene = Scene, Size = Pixels });
+            var image = new PreviewRenderer(document, Resources).Render(new PreviewSettings { Mesh = coreMesh, Scene = Scene, Size = Pixels });
             var texture = new Texture2D(image.Width, image.Height, TextureFormat.RGBA32, false) { hideFlags = HideFlags.HideAndDontSave };
             texture.LoadRawTextureData(image.ToSrgbBytes(bottomRowFirst: true));
             texture.Apply();
-            instant[id] = texture;
             return texture;
         }
 

@@ -41,6 +41,7 @@ namespace Polimi.ShaderEvo.Editor.Window
         private Label? status;
         private Label? lineage;
         private ScrollView? scroll;
+        private RefineStripElement? strip;
         private string? problem;
         // Unity sends OnBecameVisible when the window's tab shows, also after a domain reload.
         private bool visible;
@@ -109,6 +110,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             finally
             {
                 // The preview scene must be cleaned up before the domain reloads, whatever happened.
+                strip?.Release();
                 previews?.Dispose();
                 previews = null;
                 // Interrupted work leaves no entry behind in the Background Tasks window; it resumes in OnEnable.
@@ -155,6 +157,12 @@ namespace Polimi.ShaderEvo.Editor.Window
 
             var main = new VisualElement();
             main.AddToClassList("shaderevo-main");
+            var stripBar = new VisualElement();
+            stripBar.AddToClassList("shaderevo-row");
+            AddAction(stripBar, WindowAction.FinishRefine, "Keep refined", "Close the refine: the last variant picked takes the tile's place (Undo takes it back)", () => Step(m => m.FinishRefine()));
+            AddAction(stripBar, WindowAction.CancelRefine, "Cancel refine", "Close the refine without changing the population", () => Act(m => m.CancelRefine()));
+            strip = new RefineStripElement(variant => Act(m => m.PickVariant(variant)), stripBar);
+            main.Add(strip);
             scroll = new ScrollView();
             scroll.AddToClassList("shaderevo-grid-scroll");
             scroll.AddManipulator(new ContextualMenuManipulator(FillViewMenu));
@@ -433,12 +441,15 @@ namespace Polimi.ShaderEvo.Editor.Window
             if (grid == null || status == null || page == null || lineage == null) return;
             if (model == null || previews == null)
             {
+                strip?.Release();
+                strip?.EnableInClassList("shaderevo-hidden", true);
                 foreach (var button in actions.Values) button.SetEnabled(false);
                 page.text = "No session: choose seeds or a random start, then New run";
                 status.text = problem ?? "";
                 return;
             }
             foreach (var pair in actions) pair.Value.SetEnabled(model.IsEnabled(pair.Key));
+            strip?.Show(model, previews);
 
             var shown = model.PageMembers.Select(m => m.Id).ToList();
             foreach (var id in tiles.Keys.Where(id => !shown.Contains(id)).ToList())
@@ -451,7 +462,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             {
                 if (!tiles.TryGetValue(id, out var tile))
                 {
-                    tile = new TileElement(id, clicked => Act(m => m.ToggleSelection(clicked)), (rated, vote) => Act(m => m.Rate(rated, vote)));
+                    tile = new TileElement(id, clicked => Act(m => m.ToggleSelection(clicked)), (rated, vote) => Act(m => m.Rate(rated, vote)), refined => Act(m => m.Refine(refined)));
                     tiles[id] = tile;
                     reorder = true;
                 }

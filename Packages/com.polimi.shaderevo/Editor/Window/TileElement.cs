@@ -20,9 +20,10 @@ namespace Polimi.ShaderEvo.Editor.Window
         private readonly Label score = new Label();
         private readonly Label badge = new Label();
         private readonly Toggle select = new Toggle();
+        private readonly Button refine;
 
-        /// <summary>The tile of member <paramref name="id"/>; its controls call back with the id.</summary>
-        public TileElement(int id, Action<int> toggleSelection, Action<int, Vote> rate)
+        /// <summary>The tile of member <paramref name="id"/>; its controls call back with the id (<paramref name="refine"/> opens a refine of its constants).</summary>
+        public TileElement(int id, Action<int> toggleSelection, Action<int, Vote> rate, Action<int> refine)
         {
             Id = id;
             AddToClassList("shaderevo-tile");
@@ -43,6 +44,8 @@ namespace Polimi.ShaderEvo.Editor.Window
             votes.Add(score);
             votes.Add(new Button(() => rate(id, Vote.Down)) { text = "-", tooltip = "Thumbs down" });
             votes.Add(new Button(() => rate(id, Vote.Clear)) { text = "x", tooltip = "Clear this individual's votes" });
+            this.refine = new Button(() => refine(id)) { text = "Refine", tooltip = "Refine this individual's constants: pick the best of a strip of variants, round after round" };
+            votes.Add(this.refine);
             Add(votes);
         }
 
@@ -75,6 +78,7 @@ namespace Polimi.ShaderEvo.Editor.Window
                 _ => "",
             };
             select.SetValueWithoutNotify(selected);
+            refine.SetEnabled(model.CanRefine);
             EnableInClassList("shaderevo-tile-selected", selected);
             EnableInClassList("shaderevo-tile-error", state == TileState.Error);
             tooltip = model.Tooltip(Id);

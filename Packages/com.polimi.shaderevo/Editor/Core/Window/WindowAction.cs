@@ -24,5 +24,11 @@ namespace Polimi.ShaderEvo.Core.Window
 
         /// <summary>Stop the GPU previews still queued or compiling.</summary>
         CancelPreviews,
+
+        /// <summary>Close the refine, keeping its last picked variant in the tile's place.</summary>
+        FinishRefine,
+
+        /// <summary>Close the refine, changing nothing.</summary>
+        CancelRefine,
     }
 }

@@ -3,6 +3,8 @@ using System;
 using System.Collections.Generic;
 using System.Linq;
 using Polimi.ShaderEvo.Core.Evolution;
+using Polimi.ShaderEvo.Core.Graph;
+using Polimi.ShaderEvo.Core.Refine;
 using Polimi.ShaderEvo.Core.Session;
 
 namespace Polimi.ShaderEvo.Core.Window
@@ -110,13 +112,19 @@ namespace Polimi.ShaderEvo.Core.Window
         /// Whether "Breed selected" is enabled: as many members selected as the session's scheme takes as parents
         /// (<see cref="IBreedingScheme.ParentChoice"/>: exactly two; in the baseline mode, the marks, at least one).
         /// </summary>
-        public bool CanBreedSelected => Session.Scheme.ParentChoice == ParentChoice.AnyNumber ? selection.Count > 0 : selection.Count == 2;
+        public bool CanBreedSelected => !IsRefining && (Session.Scheme.ParentChoice == ParentChoice.AnyNumber ? selection.Count > 0 : selection.Count == 2);
 
-        /// <summary>Whether "Breed" (tournament) is enabled: a population to choose from.</summary>
-        public bool CanBreed => Session.Members.Count >= 2;
+        /// <summary>Whether "Breed" (tournament) is enabled: a population to choose from, and no refine open.</summary>
+        public bool CanBreed => !IsRefining && Session.Members.Count >= 2;
 
-        /// <summary>Whether "Undo" is enabled.</summary>
-        public bool CanUndo => Session.CanUndo;
+        /// <summary>Whether "Undo" is enabled: a step to undo, or, while a refine is open, its last pick (or its start).</summary>
+        public bool CanUndo => IsRefining || Session.CanUndo;
+
+        /// <summary>Whether a refine is open: the window shows its strip above the grid, and the population does not breed meanwhile.</summary>
+        public bool IsRefining => Session.Refining != null;
+
+        /// <summary>Whether a tile's "Refine" button is enabled: the steady mode, and no refine open.</summary>
+        public bool CanRefine => !IsRefining && Session.Scheme.Mode == SessionMode.Steady;
 
         /// <summary>Whether "Save selected as elite", "Open in Shader Graph" and "Show in Project" are enabled: something selected.</summary>
         public bool CanUseSelection => selection.Count > 0;
@@ -131,6 +139,8 @@ namespace Polimi.ShaderEvo.Core.Window
             WindowAction.OpenInShaderGraph => CanUseSelection,
             WindowAction.ShowInProject => CanUseSelection,
             WindowAction.CancelPreviews => !PreviewsCancelled && PreviewProgress.Done < PreviewProgress.Total,
+            WindowAction.FinishRefine => Session.Refining?.Picks > 0,
+            WindowAction.CancelRefine => IsRefining,
             _ => false,
         };
 
@@ -158,16 +168,66 @@ namespace Polimi.ShaderEvo.Core.Window
         /// </summary>
         public StepOutcome? BreedTournament() => Breed(null);
 
-        /// <summary>"Undo": the last step back. Returns it, or null with a <see cref="Message"/>.</summary>
+        /// <summary>
+        /// "Undo": the last step back; while a refine is open, its last pick (with none, the refine closes). Returns the step
+        /// undone, or null (for a pick, or with a <see cref="Message"/>).
+        /// </summary>
         public StepOutcome? Undo()
         {
             StepOutcome? undone = null;
             Act(() =>
             {
-                undone = Session.Undo();
+                if (Session.Refining != null) Session.UndoPick();
+                else undone = Session.Undo();
                 Refresh();
             });
             return undone;
+        }
+
+        /// <summary>A tile's "Refine": opens a refine of member <paramref name="id"/>'s constants. Returns it, or null with a <see cref="Message"/>.</summary>
+        public RefineState? Refine(int id)
+        {
+            RefineState? opened = null;
+            Act(() => opened = Session.StartRefine(id));
+            return opened;
+        }
+
+        /// <summary>A strip variant's "Pick": variant <paramref name="variant"/> (from 1) is the best; the next strip is shown. Null with a <see cref="Message"/> when it cannot.</summary>
+        public RefineState? PickVariant(int variant)
+        {
+            RefineState? next = null;
+            Act(() => next = Session.PickVariant(variant));
+            return next;
+        }
+
+        /// <summary>"Keep refined": the last picked variant takes the tile's place. Returns the step, or null with a <see cref="Message"/>.</summary>
+        public StepOutcome? FinishRefine()
+        {
+            StepOutcome? outcome = null;
+            Act(() =>
+            {
+                outcome = Session.FinishRefine();
+                Refresh();
+            });
+            return outcome;
+        }
+
+        /// <summary>"Cancel refine": the refine closes, the population as it was.</summary>
+        public void CancelRefine() => Act(() => Session.CancelRefine());
+
+        /// <summary>The variants of the strip shown (variant 1 first), none when no refine is open.</summary>
+        public IReadOnlyList<GraphDocument> StripVariants() => IsRefining ? Session.RefineStrip() : Array.Empty<GraphDocument>();
+
+        /// <summary>The strip's heading, e.g. "Refine #3: round 2, 1 pick, 26 constants. Pick the best variant."; empty when no refine is open.</summary>
+        public string StripText
+        {
+            get
+            {
+                var refine = Session.Refining;
+                if (refine == null) return "";
+                return $"Refine #{refine.Member}: round {refine.Rounds.Count}, {refine.Picks} pick{(refine.Picks == 1 ? "" : "s")}, {Session.RefineBox().Dimensions} constants. " +
+                    (refine.Picks == 0 ? "Variant 1 is the tile; pick the best variant." : "Variant 1 is the best so far; pick the best variant, or keep the last pick.");
+            }
         }
 
         /// <summary>"Save selected as elite": each selected member into <paramref name="folder"/>; the paths written (those saved before an error).</summary>
