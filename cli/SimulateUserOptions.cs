@@ -19,16 +19,23 @@ namespace Polimi.ShaderEvo.Cli
         private readonly Option<double> newTile = Seconds("--time-new-tile", "Seconds to inspect a tile not seen before", Defaults.NewTile);
         private readonly Option<double> seenTile = Seconds("--time-seen-tile", "Seconds to glance at a tile seen before", Defaults.SeenTile);
 
+        private readonly Option<double> refineWithin = new Option<double>("--refine-within")
+        {
+            Description = "Refine the closest tile's constants when it is within this distance of the target and not yet within the threshold, once per tile (0: never, the default; 0.15 is the save distance)",
+            DefaultValueFactory = _ => 0,
+        };
+
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { noise, noiseRng, pointing, pressing, thinking, newTile, seenTile };
+        public IEnumerable<Option> All => new Option[] { noise, noiseRng, refineWithin, pointing, pressing, thinking, newTile, seenTile };
 
         /// <summary>Sets <paramref name="rule"/>'s noise (its generator seeded with <paramref name="rng"/> unless --noise-rng is given) and time from <paramref name="result"/>.</summary>
         public void Apply(ParseResult result, UserRule rule, int rng)
         {
             rule.Noise = result.GetValue(noise);
             rule.NoiseSeed = result.GetValue(noiseRng) ?? rng;
+            rule.RefineWithin = result.GetValue(refineWithin);
             rule.Time = new UserTime
             {
                 Pointing = result.GetValue(pointing), Pressing = result.GetValue(pressing), Thinking = result.GetValue(thinking),

@@ -121,6 +121,8 @@ namespace Polimi.ShaderEvo.Core.Session
                         throw new EvolutionException($"the refined variant computes what {copy} does; pick another variant, or cancel the refine");
                     var leaving = tile.Saved ? new RandomReplacement().ChooseRemoved(population.Members, new HashSet<int> { tile.Id }, 1, state.Random)[0] : tile;
                     population.Replace(leaving, child);
+                    // As a step's removed members: a record's graph is read back when an undo needs it.
+                    leaving.Document = null;
                     population.Step++;
                     state.Refine = null;
                     return new StepOutcome(population.Step, new[] { tile.Id }, true, new[] { child.Id }, new[] { leaving.Id });

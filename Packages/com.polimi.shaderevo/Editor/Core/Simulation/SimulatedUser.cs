@@ -22,7 +22,11 @@ namespace Polimi.ShaderEvo.Core.Simulation
     /// something to the session's scheme (<see cref="IBreedingScheme.TakesDownVotes"/>), a thumbs down to as many
     /// it ranks last, never voting twice on the same tile;</item>
     /// </list>
-    /// and goes on to the next step. The threshold and the save distance are judged on the first tile's
+    /// and goes on to the next step. With <see cref="UserRule.RefineWithin"/> above 0, a first-ranked tile that close (and not
+    /// within the threshold) is refined instead, once per tile: one action to open the refine, one per pick of the variant it
+    /// ranks first in each strip (each strip a screen whose variants but the first are new tiles), until a pick is within the
+    /// threshold, <see cref="UserRule.RefineRounds"/> picks, or <see cref="UserRule.RefineStale"/> picks in a row bring nothing
+    /// closer; then one action keeps the last pick (when it is not the tile) or cancels, and the next screen is the grid. The threshold and the save distance are judged on the first tile's
     /// true distance (they are the benchmark's criteria, not a perception); which tile is first, and every
     /// vote and pick, follow the noisy ranking. It stops unreached when an action would exceed the budget, at the
     /// step limit, or when the session cannot breed. Each screen's modelled seconds are <see cref="UserTime.Screen"/>'s.
@@ -59,6 +63,7 @@ namespace Polimi.ShaderEvo.Core.Simulation
             var screens = new List<SimulationStep>();
             var voted = new HashSet<(int, Vote)>();
             var seen = new HashSet<int>();
+            var refined = new HashSet<int>();
             int actions = 0;
             double seconds = 0;
             double best = double.PositiveInfinity, saved = double.PositiveInfinity;
@@ -110,6 +115,17 @@ namespace Polimi.ShaderEvo.Core.Simulation
                         saved = closest.Distance;
                     }
                 }
+                if (stop == null && rule.RefineWithin > 0 && closest.Distance <= rule.RefineWithin && session.Scheme.Mode == SessionMode.Steady && refined.Add(closest.Member.Id))
+                {
+                    // The Refine click is this screen's; the strips are screens of their own.
+                    bool opened = Spend(1);
+                    double gridSeconds = rule.Time.Screen(actions - before, newTiles, ranked.Count - newTiles, false);
+                    seconds += gridSeconds;
+                    screens.Add(new SimulationStep(session.Step, actions - before, actions, best, nearest.Distance, newTiles, gridSeconds, seconds));
+                    stop = !opened ? stop : Refine(session, closest.Member.Id, closest.Distance, Spend, screens, ref seconds, best, ref actions);
+                    if (stop != null) return new SimulationResult(false, stop, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count, seconds);
+                    continue;
+                }
                 List<int>? parents = null;
                 if (stop == null && screen % rule.PickEvery == rule.PickEvery - 1 && ranked.Count >= 2)
                 {
@@ -142,6 +158,65 @@ namespace Polimi.ShaderEvo.Core.Simulation
                     return new SimulationResult(false, "the session could not breed: " + e.Message, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count, seconds);
                 }
             }
+        }
+
+        /// <summary>
+        /// One refine of member <paramref name="tile"/> (at <paramref name="distance"/>), as the class says; each strip is a screen of
+        /// <paramref name="screens"/>. Returns why the user stopped (the budget), or null to go on.
+        /// </summary>
+        private string? Refine(EvolutionSession session, int tile, double distance, Func<int, bool> spend, List<SimulationStep> screens, ref double seconds, double best, ref int actions)
+        {
+            session.StartRefine(tile);
+            double closest = distance;
+            int stale = 0;
+            for (int round = 1; ; round++)
+            {
+                int before = actions;
+                var strip = session.RefineStrip();
+                var distances = strip.Select(v => eyes.Distance(v)).ToList();
+                // Perceived in strip order, then the first of the perceived closest.
+                var perceived = distances.Select(noise.Perceive).ToList();
+                int pick = Enumerable.Range(0, strip.Count).OrderBy(i => perceived[i]).ThenBy(i => i).First();
+                string? stop = null;
+                bool last = false;
+                if (spend(1))
+                {
+                    session.PickVariant(pick + 1);
+                    if (distances[pick] < closest)
+                    {
+                        closest = distances[pick];
+                        stale = 0;
+                    }
+                    else stale++;
+                    // The closing click (keep or cancel) is on the last strip's screen.
+                    last = round >= rule.RefineRounds || closest <= rule.Threshold || stale >= rule.RefineStale;
+                    if (last && spend(1)) Close(session);
+                    else if (last) stop = $"budget of {rule.Budget} actions spent";
+                }
+                else stop = $"budget of {rule.Budget} actions spent";
+                double stripSeconds = rule.Time.Screen(actions - before, strip.Count - 1, 1, false);
+                seconds += stripSeconds;
+                screens.Add(new SimulationStep(session.Step, actions - before, actions, best, distances.Min(), strip.Count - 1, stripSeconds, seconds, strip: true));
+                if (stop != null || last) return stop;
+            }
+        }
+
+        /// <summary>Keeps the refine's last pick when it is not the tile itself (nor a copy of a member), else cancels.</summary>
+        private static void Close(EvolutionSession session)
+        {
+            if (session.Refining!.LastPicked is double[] last && !last.SequenceEqual(session.RefineBox().Origin))
+            {
+                try
+                {
+                    session.FinishRefine();
+                    return;
+                }
+                catch (EvolutionException)
+                {
+                    // The pick computes what a member does: nothing to keep.
+                }
+            }
+            session.CancelRefine();
         }
 
         private static string Format(double distance) => distance.ToString("0.####", CultureInfo.InvariantCulture);

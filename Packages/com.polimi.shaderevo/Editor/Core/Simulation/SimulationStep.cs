@@ -5,8 +5,9 @@ namespace Polimi.ShaderEvo.Core.Simulation
     public sealed class SimulationStep
     {
         /// <summary>Describes one screen.</summary>
-        public SimulationStep(int step, int actions, int totalActions, double best, double closestOnScreen, int newTiles, double seconds, double totalSeconds)
+        public SimulationStep(int step, int actions, int totalActions, double best, double closestOnScreen, int newTiles, double seconds, double totalSeconds, bool strip = false)
         {
+            Strip = strip;
             NewTiles = newTiles;
             Seconds = seconds;
             TotalSeconds = totalSeconds;
@@ -16,6 +17,9 @@ namespace Polimi.ShaderEvo.Core.Simulation
             Best = best;
             ClosestOnScreen = closestOnScreen;
         }
+
+        /// <summary>Whether this screen was a refine strip (<see cref="UserRule.RefineWithin"/>) rather than the population's grid.</summary>
+        public bool Strip { get; }
 
         /// <summary>Tiles on this screen the user had not seen before.</summary>
         public int NewTiles { get; }

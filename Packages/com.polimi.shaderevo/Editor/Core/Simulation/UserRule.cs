@@ -28,6 +28,19 @@ namespace Polimi.ShaderEvo.Core.Simulation
         /// <summary>Steps the user is willing to take (fatigue does not only come from clicks).</summary>
         public int MaxSteps { get; set; } = 60;
 
+        /// <summary>
+        /// Refine (<see cref="Session.EvolutionSession.StartRefine"/>) the tile it ranks first when it is this close to the target
+        /// and not yet within the threshold, once per tile; 0 (the default) never refines. The last approach to a look is
+        /// where constants matter, so the save distance (0.15) is the natural setting.
+        /// </summary>
+        public double RefineWithin { get; set; }
+
+        /// <summary>At most this many picks per refine; it also ends after <see cref="RefineStale"/> picks in a row that bring nothing closer.</summary>
+        public int RefineRounds { get; set; } = 8;
+
+        /// <summary>A refine ends after this many picks in a row that bring nothing closer to the target.</summary>
+        public int RefineStale { get; set; } = 2;
+
         /// <summary>The Bradley–Terry temperature of the user's ranking (<see cref="ChoiceNoise"/>); 0 ranks exactly.</summary>
         public double Noise { get; set; }
 
@@ -47,6 +60,9 @@ namespace Polimi.ShaderEvo.Core.Simulation
             if (!(SaveDistance >= Threshold && SaveDistance <= 1)) problems.Add($"the save distance must be between the threshold and 1 (is {SaveDistance})");
             if (Budget < 1) problems.Add($"the budget must be at least 1 action (is {Budget})");
             if (MaxSteps < 0) problems.Add($"the step limit must be at least 0 (is {MaxSteps})");
+            if (!(RefineWithin >= 0 && RefineWithin <= 1)) problems.Add($"the refine distance must be between 0 (off) and 1 (is {RefineWithin})");
+            if (RefineRounds < 1) problems.Add($"a refine takes at least 1 pick (is {RefineRounds})");
+            if (RefineStale < 1) problems.Add($"the refine's stale picks must be at least 1 (is {RefineStale})");
             if (!(Noise >= 0) || double.IsInfinity(Noise)) problems.Add($"the noise must be 0 or more (is {Noise})");
             problems.AddRange(Time.Problems());
             return problems;
