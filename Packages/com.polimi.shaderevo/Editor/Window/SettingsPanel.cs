@@ -39,6 +39,10 @@ namespace Polimi.ShaderEvo.Editor.Window
         private readonly IntegerField mutations = new IntegerField("Mutations per offspring");
         private readonly EnumField strength = new EnumField("Mutation strength", MutationStrength.Medium);
         private readonly Toggle expansion = new Toggle("Graph expansion");
+        private readonly Toggle jitter = new Toggle("Jitter all constants")
+        {
+            tooltip = "Add to the mutations one that moves every unlocked constant at once; its step grows after a thumbs up on a jittered tile and shrinks after a down (off by default)",
+        };
         private readonly FloatField probability = new FloatField("Expansion probability") { tooltip = "How likely a mutation grows the graph (0 to 1)" };
         private readonly IntegerField tournament = new IntegerField("Tournament size");
         private readonly TextField locks = new TextField("Locked blocks");
@@ -107,6 +111,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             strength.tooltip = "Low: small steps of constants, more on the low-impact blocks. Medium: node swaps, noise and animation anywhere. High: subtrees grow and shrink on every block.";
             strength.RegisterValueChangedCallback(change => Change(s => s.Strength = (MutationStrength)change.newValue));
             expansion.RegisterValueChangedCallback(change => Change(s => s.Expansion = change.newValue));
+            jitter.RegisterValueChangedCallback(change => Change(s => s.Steady.JitterConstants = change.newValue));
             probability.isDelayed = true;
             probability.RegisterValueChangedCallback(change => Change(s => s.ExpansionProbability = change.newValue));
             locks.tooltip = "Blocks no mutation or crossover changes, comma-separated, by their short names (as shaderevo info prints them): e.g. BaseColor, NormalTS. An unknown name is refused with the list of the graph's blocks";
@@ -116,6 +121,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             breeding.Add(mutations);
             breeding.Add(strength);
             breeding.Add(expansion);
+            breeding.Add(jitter);
             breeding.Add(probability);
             breeding.Add(tournament);
             breeding.Add(locks);
@@ -168,6 +174,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             mutations.SetValueWithoutNotify(settings.MutationsPerOffspring);
             strength.SetValueWithoutNotify(settings.Strength);
             expansion.SetValueWithoutNotify(settings.Expansion);
+            jitter.SetValueWithoutNotify(settings.Steady.JitterConstants);
             probability.SetValueWithoutNotify((float)settings.ExpansionProbability);
             tournament.SetValueWithoutNotify(settings.Steady.TournamentSize);
             locks.SetValueWithoutNotify(string.Join(", ", settings.Steady.Locks));
