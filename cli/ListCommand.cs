@@ -32,19 +32,26 @@ namespace Polimi.ShaderEvo.Cli
         {
             Console.WriteLine($"step {session.Step}, {session.Members.Count} members{", " + BreedingSchemes.Name(session.Scheme.Mode) + " mode"}{(session.CanUndo ? "" : ", nothing to undo")}");
             if (session.Settings.Steady.Locks.Count > 0) Console.WriteLine("locked: " + string.Join(", ", session.Settings.Steady.Locks));
+            if (session.Refining is { } refine) Console.WriteLine($"refining #{refine.Member}: round {refine.Rounds.Count} (shaderevo refine DIR shows the strip)");
             Console.WriteLine("  id  score  up  down  saved  born  parents  file");
             foreach (var member in session.Members)
                 Console.WriteLine($"{member.Id,4}  {member.Score,5}  {member.Ups,2}  {member.Downs,4}  {(member.Saved ? "yes" : "no"),5}  {member.Born,4}  {Parents(member),-7}  {Relative(session, member)}");
         }
 
-        public static JObject Json(EvolutionSession session) => new JObject
+        public static JObject Json(EvolutionSession session)
         {
-            ["folder"] = session.Folder,
-            ["step"] = session.Step,
-            ["canUndo"] = session.CanUndo,
-            ["settings"] = SessionFile.WriteSettings(session.Settings),
-            ["individuals"] = new JArray(session.Members.Select(member => Json(session, member))),
-        };
+            var json = new JObject
+            {
+                ["folder"] = session.Folder,
+                ["step"] = session.Step,
+                ["canUndo"] = session.CanUndo,
+                ["settings"] = SessionFile.WriteSettings(session.Settings),
+                ["individuals"] = new JArray(session.Members.Select(member => Json(session, member))),
+            };
+            // Only while a refine is open (as refine --json prints it), so other sessions print what they printed.
+            if (session.Refining != null) json["refine"] = RefineCommand.Json(session);
+            return json;
+        }
 
         /// <summary>A member as <c>list --json</c> and <c>breed --json</c> print it.</summary>
         public static JObject Json(EvolutionSession session, Individual member) => new JObject

@@ -127,6 +127,8 @@ namespace Polimi.ShaderEvo.Cli
                 rule.Budget = rule.MaxSteps = budget;
                 rule.Threshold = threshold * pairs[i].Distance;
                 rule.SaveDistance = (1 + threshold) / 2 * pairs[i].Distance;
+                // As the threshold, the refine distance is a fraction of the seed's own distance here.
+                rule.RefineWithin = Math.Min(1, rule.RefineWithin * pairs[i].Distance);
                 var run = Simulations.Run(Path.Combine(files, pairs[i].Target), new[] { Path.Combine(files, pairs[i].Seed) }, library, mode, null, population, rng, rule, offspring);
                 rows[k] = new Row(i + 1, mode, rng, run, watch.Elapsed.TotalSeconds);
                 int finished = System.Threading.Interlocked.Increment(ref done);

@@ -21,7 +21,7 @@ namespace Polimi.ShaderEvo.Cli
 
         private readonly Option<double> refineWithin = new Option<double>("--refine-within")
         {
-            Description = "Refine the closest tile's constants when it is within this distance of the target and not yet within the threshold, once per tile (0: never, the default; 0.15 is the save distance)",
+            Description = "Refine the closest tile's constants when it is within this distance of the target and not yet within the threshold, once per tile (0: never, the default; simulate: a distance, 0.15 is its save distance; simulate-suite: a fraction of the seed's own distance, as --threshold, 0.75 is its save distance)",
             DefaultValueFactory = _ => 0,
         };
 

@@ -55,6 +55,8 @@ namespace Polimi.ShaderEvo.Cli.Tests
             string text = Ok("refine", Session, "--pick", "2", "--json").Out;
             var picked = (JsonObject)JsonParser.ParseValue(new JsonSource(text, "output"), 0, text.Length, "the command's JSON");
             Assert.That(picked["picks"]!.ToString(), Is.EqualTo("1"));
+            Assert.That(Ok("list", Session).Out, Does.Contain("refining #3: round 2"));
+            Assert.That(Ok("list", Session, "--json").Out, Does.Contain("\"refine\": {"));
             Assert.That(((JsonArray)picked["variants"]!).Count, Is.EqualTo(4));
             Assert.That(Ok("refine", Session, "--undo").Out, Does.Contain("round 1, 0 picks"));
             Ok("refine", Session, "--pick", "3");
@@ -63,7 +65,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(finished, Does.Contain("refine of #3: 1 pick"));
             Assert.That(finished, Does.Contain("removed #3"));
             Assert.That(Directory.Exists(Path.Combine(Session, "refine")), Is.False, "the strip's files go with the refine");
-            Assert.That(Ok("list", Session).Out, Does.Contain("population/individual-0006.shadergraph"));
+            Assert.That(Ok("list", Session).Out, Does.Contain("population/individual-0006.shadergraph").And.Not.Contain("refining"));
             Ok("breed", Session);
         }
 
