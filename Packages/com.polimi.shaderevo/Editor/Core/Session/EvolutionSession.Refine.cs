@@ -147,6 +147,14 @@ namespace Polimi.ShaderEvo.Core.Session
                 throw new EvolutionException($"cannot {action} while the refine of #{state.Refine.Member} is open: finish it (keeping the picked variant) or cancel it first");
         }
 
-        private ConstantBox BoxOf(RefineState refine) => ConstantBox.Of(Member(refine.Member).Document!, new BlockLocks(state.Settings.Steady.Locks));
+        /// <summary>The box of the refine's tile; a refine whose points are not of it (a hand-edited file) is a located error.</summary>
+        private ConstantBox BoxOf(RefineState refine)
+        {
+            var box = ConstantBox.Of(Member(refine.Member).Document!, new BlockLocks(state.Settings.Steady.Locks));
+            int coordinates = refine.Current.Points[0].Length;
+            if (coordinates != box.Dimensions)
+                throw new EvolutionException($"{System.IO.Path.Combine(Folder, "population.json")}: refine.rounds: the strips' points have {coordinates} coordinates, but #{refine.Member} has {box.Dimensions} constants to refine; cancel the refine");
+            return box;
+        }
     }
 }

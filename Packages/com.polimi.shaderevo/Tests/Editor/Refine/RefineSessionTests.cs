@@ -155,5 +155,27 @@ namespace Polimi.ShaderEvo.Core.Tests.Refine
             Assert.That(PopulationFile(session), Does.Not.Contain("\"refine\""));
             session.Breed();
         }
+
+        [Test]
+        public void ADamagedRefineIsALocatedErrorAndCanBeCancelled()
+        {
+            using var temp = new TempFolder("refine-damaged");
+            var session = NewSession(temp);
+            session.StartRefine(session.Members[1].Id);
+            string file = Path.Combine(session.Folder, "population.json");
+            var root = Newtonsoft.Json.Linq.JObject.Parse(File.ReadAllText(file));
+            var points = (Newtonsoft.Json.Linq.JArray)root["refine"]!["rounds"]![0]!["points"]!;
+            var outside = (Newtonsoft.Json.Linq.JObject)root.DeepClone();
+            ((Newtonsoft.Json.Linq.JArray)outside["refine"]!["rounds"]![0]!["points"]![2]!)[0] = 1.5;
+            File.WriteAllText(file, outside.ToString());
+            Assert.That(() => EvolutionSession.Open(session.Folder), Throws.TypeOf<EvolutionException>().With.Message.Contains("refine.rounds[0]").And.Message.Contains("unit box"));
+            // One coordinate fewer in every point: the file reads, but its strip is not of the tile's box.
+            foreach (var point in points) ((Newtonsoft.Json.Linq.JArray)point).RemoveAt(((Newtonsoft.Json.Linq.JArray)point).Count - 1);
+            File.WriteAllText(file, root.ToString());
+            var reopened = EvolutionSession.Open(session.Folder);
+            Assert.That(() => reopened.RefineStrip(), Throws.TypeOf<EvolutionException>().With.Message.Contains("population.json: refine.rounds").And.Message.Contains("constants to refine"));
+            reopened.CancelRefine();
+            Assert.That(reopened.Refining, Is.Null);
+        }
     }
 }
