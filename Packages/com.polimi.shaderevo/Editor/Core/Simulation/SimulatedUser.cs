@@ -64,6 +64,8 @@ namespace Polimi.ShaderEvo.Core.Simulation
             var voted = new HashSet<(int, Vote)>();
             var seen = new HashSet<int>();
             var refined = new HashSet<int>();
+            // Refine variants are new tiles the user looked at, though never members.
+            int stripTiles = 0;
             int actions = 0;
             double seconds = 0;
             double best = double.PositiveInfinity, saved = double.PositiveInfinity;
@@ -122,8 +124,8 @@ namespace Polimi.ShaderEvo.Core.Simulation
                     double gridSeconds = rule.Time.Screen(actions - before, newTiles, ranked.Count - newTiles, false);
                     seconds += gridSeconds;
                     screens.Add(new SimulationStep(session.Step, actions - before, actions, best, nearest.Distance, newTiles, gridSeconds, seconds));
-                    stop = !opened ? stop : Refine(session, closest.Member.Id, closest.Distance, Spend, screens, ref seconds, best, ref actions);
-                    if (stop != null) return new SimulationResult(false, stop, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count, seconds);
+                    stop = !opened ? stop : Refine(session, closest.Member.Id, closest.Distance, Spend, screens, ref seconds, best, ref actions, ref stripTiles);
+                    if (stop != null) return new SimulationResult(false, stop, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count + stripTiles, seconds);
                     continue;
                 }
                 List<int>? parents = null;
@@ -148,14 +150,14 @@ namespace Polimi.ShaderEvo.Core.Simulation
                 double screenSeconds = rule.Time.Screen(actions - before, newTiles, ranked.Count - newTiles, stop == null);
                 seconds += screenSeconds;
                 screens.Add(new SimulationStep(session.Step, actions - before, actions, best, nearest.Distance, newTiles, screenSeconds, seconds));
-                if (stop != null) return new SimulationResult(reached, stop, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count, seconds);
+                if (stop != null) return new SimulationResult(reached, stop, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count + stripTiles, seconds);
                 try
                 {
                     session.Breed(parents);
                 }
                 catch (EvolutionException e)
                 {
-                    return new SimulationResult(false, "the session could not breed: " + e.Message, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count, seconds);
+                    return new SimulationResult(false, "the session could not breed: " + e.Message, actions, session.Step, best, bestId, bestGraph!, screens, seen.Count + stripTiles, seconds);
                 }
             }
         }
@@ -164,7 +166,7 @@ namespace Polimi.ShaderEvo.Core.Simulation
         /// One refine of member <paramref name="tile"/> (at <paramref name="distance"/>), as the class says; each strip is a screen of
         /// <paramref name="screens"/>. Returns why the user stopped (the budget), or null to go on.
         /// </summary>
-        private string? Refine(EvolutionSession session, int tile, double distance, Func<int, bool> spend, List<SimulationStep> screens, ref double seconds, double best, ref int actions)
+        private string? Refine(EvolutionSession session, int tile, double distance, Func<int, bool> spend, List<SimulationStep> screens, ref double seconds, double best, ref int actions, ref int stripTiles)
         {
             session.StartRefine(tile);
             double closest = distance;
@@ -194,6 +196,7 @@ namespace Polimi.ShaderEvo.Core.Simulation
                     else if (last) stop = $"budget of {rule.Budget} actions spent";
                 }
                 else stop = $"budget of {rule.Budget} actions spent";
+                stripTiles += strip.Count - 1;
                 double stripSeconds = rule.Time.Screen(actions - before, strip.Count - 1, 1, false);
                 seconds += stripSeconds;
                 screens.Add(new SimulationStep(session.Step, actions - before, actions, best, distances.Min(), strip.Count - 1, stripSeconds, seconds, strip: true));

@@ -62,6 +62,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
             Assert.That(kept, Is.Not.Empty, "the refine was kept");
             Assert.That(screens[after].ClosestOnScreen, Is.LessThan(screens[first - 1].ClosestOnScreen), "the kept variant took the refined tile's place, closer to the target");
             Assert.That(result.Actions, Is.EqualTo(screens.Sum(s => s.Actions)), "every open, pick and close is an action on some screen");
+            Assert.That(result.TilesSeen, Is.EqualTo(screens.Sum(s => s.NewTiles)), "the strips' variants count among the tiles seen");
         }
     }
 }
