@@ -34,20 +34,27 @@ namespace Polimi.ShaderEvo.Cli
             Console.WriteLine($"step {session.Step}, {session.Members.Count} members{", " + BreedingSchemes.Name(session.Scheme.Mode) + " mode"}{(session.CanUndo ? "" : ", nothing to undo")}");
             if (session.Settings.Steady.Locks.Count > 0) Console.WriteLine("locked: " + string.Join(", ", session.Settings.Steady.Locks));
             if (session.Settings.Steady.Screen != null) Console.WriteLine(session.Screening);
+            if (session.Refining is { } refine) Console.WriteLine($"refining #{refine.Member}: round {refine.Rounds.Count} (shaderevo refine DIR shows the strip)");
             Console.WriteLine("  id  score  up  down  saved  born  parents  file");
             foreach (var member in session.Members)
                 Console.WriteLine($"{member.Id,4}  {member.Score,5}  {member.Ups,2}  {member.Downs,4}  {(member.Saved ? "yes" : "no"),5}  {member.Born,4}  {Parents(member),-7}  {Relative(session, member)}");
         }
 
-        public static JObject Json(EvolutionSession session) => new JObject
+        public static JObject Json(EvolutionSession session)
         {
-            ["folder"] = session.Folder,
-            ["step"] = session.Step,
-            ["canUndo"] = session.CanUndo,
-            ["settings"] = SessionFile.WriteSettings(session.Settings),
-            ["screening"] = Json(session.Screening),
-            ["individuals"] = new JArray(session.Members.Select(member => Json(session, member))),
-        };
+            var json = new JObject
+            {
+                ["folder"] = session.Folder,
+                ["step"] = session.Step,
+                ["canUndo"] = session.CanUndo,
+                ["settings"] = SessionFile.WriteSettings(session.Settings),
+                ["screening"] = Json(session.Screening),
+                ["individuals"] = new JArray(session.Members.Select(member => Json(session, member))),
+            };
+            // Only while a refine is open (as refine --json prints it), so other sessions print what they printed.
+            if (session.Refining != null) json["refine"] = RefineCommand.Json(session);
+            return json;
+        }
 
         /// <summary>Whether the session pre-screens offspring, with how many candidates each, and its model's confidence now (nulls while off or unknown).</summary>
         public static JObject Json(ScreeningStatus status) => new JObject

@@ -41,6 +41,10 @@ namespace Polimi.ShaderEvo.Cli
         {
             Description = "K (2 to 16) or off (default): breed K candidates per offspring and show those the preference model, fitted to the votes, ranks best (while it predicts the latest votes well)",
         };
+        public Option<string?> Jitter { get; } = new Option<string?>("--jitter")
+        {
+            Description = "on or off (default): add to the mutation mix a jitter of every unlocked constant at once, its step adapted to the votes (larger after a thumbs up on a jittered offspring, smaller after a down)"
+        };
         public Option<string?> Lock { get; } = new Option<string?>("--lock")
         {
             Description = "Blocks whose inputs must not change, as shaderevo info names them (BaseColor,NormalTS), or none; kept in the session's settings",
@@ -52,13 +56,14 @@ namespace Polimi.ShaderEvo.Cli
             LookCheck.AcceptOnlyFromAmong("on", "off");
             LookAlikeMeasure.AcceptOnlyFromAmong("tile", "local");
             Replace.AcceptOnlyFromAmong("random", "worst");
+            Jitter.AcceptOnlyFromAmong("on", "off");
         }
 
         /// <summary>The options a step may override (all but the population size and the seed).</summary>
-        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, LikeOffspring, Screen };
+        public IEnumerable<Option> StepOptions => new Option[] { Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, LikeOffspring, Screen, Jitter };
 
         /// <summary>Every option, for <c>init</c>.</summary>
-        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, Replace, LikeOffspring, Screen, Lock };
+        public IEnumerable<Option> All => new Option[] { Population, Rng, Strength, Mutations, Offspring, Expand, NoExpand, Tournament, LookCheck, LookAlike, LookAlikeMeasure, LocalLookAlike, Replace, LikeOffspring, Screen, Jitter, Lock };
 
         /// <summary>Applies the options given in <paramref name="result"/> to <paramref name="settings"/>.</summary>
         public void Apply(ParseResult result, EvolutionSettings settings)
@@ -83,6 +88,7 @@ namespace Polimi.ShaderEvo.Cli
             if (result.GetValue(Replace) is string replace) settings.Steady.Replacement = ReplacementRules.FromName(replace) ?? settings.Steady.Replacement;
             if (result.GetValue(LikeOffspring) is int like) settings.Steady.LikeOffspring = like;
             if (result.GetValue(Screen) is string screen) settings.Steady.Screen = ParseScreen(screen);
+            if (result.GetValue(Jitter) is string jitter) settings.Steady.JitterConstants = jitter == "on";
         }
 
         /// <summary>A <c>--screen</c> value: candidates per offspring, or null for off.</summary>

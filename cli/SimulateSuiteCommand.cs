@@ -123,6 +123,8 @@ namespace Polimi.ShaderEvo.Cli
                 rule.Budget = rule.MaxSteps = plan.Budget;
                 rule.Threshold = plan.Threshold * target.Distance;
                 rule.SaveDistance = (1 + plan.Threshold) / 2 * target.Distance;
+                // As the threshold, the refine distance is a fraction of the seed's own distance here.
+                rule.RefineWithin = Math.Min(1, rule.RefineWithin * target.Distance);
                 var run = Simulations.Run(target.Copy(), new[] { Path.Combine(files, target.Seed) }, library, mode, null, plan.Population, rng, rule, plan.Offspring, plan.Steady);
                 rows[k] = new SuiteRun(noise, i + 1, target, mode, rng, run, watch.Elapsed.TotalSeconds);
                 int finished = System.Threading.Interlocked.Increment(ref done);

@@ -63,10 +63,16 @@ namespace Polimi.ShaderEvo.Cli
         /// <summary>The noise levels given.</summary>
         public IReadOnlyList<double> Noises(ParseResult result) => noises != null ? result.GetValue(noises)! : new[] { result.GetValue(noise!) };
 
+        private readonly Option<double> refineWithin = new Option<double>("--refine-within")
+        {
+            Description = "Refine the closest tile's constants when it is within this distance of the target and not yet within the threshold, once per tile (0: never, the default; simulate: a distance, 0.15 is its save distance; simulate-suite: a fraction of the seed's own distance, as --threshold, 0.75 is its save distance)",
+            DefaultValueFactory = _ => 0,
+        };
+
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring, screen };
+        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, refineWithin, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring, screen };
 
         /// <summary>The steady-state sessions' options these options set: the replacement rule, the offspring of a "more like this", and the pre-screen.</summary>
         public void ApplySession(ParseResult result, SteadyOptions steady)
@@ -85,6 +91,7 @@ namespace Polimi.ShaderEvo.Cli
             rule.Noise = level ?? Noises(result)[0];
             rule.NoiseSeed = result.GetValue(noiseRng) ?? rng;
             rule.LikeMargin = result.GetValue(likeMargin);
+            rule.RefineWithin = result.GetValue(refineWithin);
             rule.Time = new UserTime
             {
                 Pointing = result.GetValue(pointing), Pressing = result.GetValue(pressing), Thinking = result.GetValue(thinking),

@@ -10,8 +10,8 @@ namespace Polimi.ShaderEvo.Editor.Window
 {
     /// <summary>
     /// One individual in the grid: its preview, thumbs up and down with its score, a select toggle, a
-    /// saved mark, its preview state, a "More like this" button, and a tooltip with its operations and
-    /// parents. Clicking the picture selects it too.
+    /// saved mark, its preview state, "Refine" and "More like this" buttons, and a tooltip with its operations
+    /// and parents. Clicking the picture selects it too.
     /// </summary>
     internal sealed class TileElement : VisualElement
     {
@@ -21,9 +21,10 @@ namespace Polimi.ShaderEvo.Editor.Window
         private readonly Label badge = new Label();
         private readonly Toggle select = new Toggle();
         private readonly Button like;
+        private readonly Button refine;
 
-        /// <summary>The tile of member <paramref name="id"/>; its controls call back with the id.</summary>
-        public TileElement(int id, Action<int> toggleSelection, Action<int, Vote> rate, Action<int> moreLikeThis)
+        /// <summary>The tile of member <paramref name="id"/>; its controls call back with the id (<paramref name="refine"/> opens a refine of its constants).</summary>
+        public TileElement(int id, Action<int> toggleSelection, Action<int, Vote> rate, Action<int> moreLikeThis, Action<int> refine)
         {
             Id = id;
             AddToClassList("shaderevo-tile");
@@ -44,6 +45,8 @@ namespace Polimi.ShaderEvo.Editor.Window
             votes.Add(score);
             votes.Add(new Button(() => rate(id, Vote.Down)) { text = "-", tooltip = "Thumbs down" });
             votes.Add(new Button(() => rate(id, Vote.Clear)) { text = "x", tooltip = "Clear this individual's votes" });
+            this.refine = new Button(() => refine(id)) { text = "Refine", tooltip = "Refine this individual's constants: pick the best of a strip of variants, round after round" };
+            votes.Add(this.refine);
             Add(votes);
             like = new Button(() => moreLikeThis(id)) { text = "More like this", tooltip = "Breed every new tile of the next step from this one alone (mutated copies, no crossover)" };
             Add(like);
@@ -78,6 +81,7 @@ namespace Polimi.ShaderEvo.Editor.Window
                 _ => "",
             };
             like.SetEnabled(model.IsEnabled(WindowAction.MoreLikeThis));
+            refine.SetEnabled(model.CanRefine);
             select.SetValueWithoutNotify(selected);
             EnableInClassList("shaderevo-tile-selected", selected);
             EnableInClassList("shaderevo-tile-error", state == TileState.Error);

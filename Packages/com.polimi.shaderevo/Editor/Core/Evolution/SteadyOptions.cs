@@ -61,6 +61,12 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>The fewest and most candidates per offspring <see cref="Screen"/> may ask for.</summary>
         public const int MinScreen = 2, MaxScreen = 16;
 
+        /// <summary>
+        /// Whether the mutation mix also jitters every unlocked constant at once (<see cref="Operators.JitterConstantsMutation"/>, its
+        /// step adapted to the votes by <see cref="JitterStep"/>); off by default, so the mix is the seven standard mutations.
+        /// </summary>
+        public bool JitterConstants { get; set; }
+
         /// <summary>A copy.</summary>
         public SteadyOptions Clone() => (SteadyOptions)MemberwiseClone();
 

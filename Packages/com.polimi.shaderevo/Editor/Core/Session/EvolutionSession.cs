@@ -22,7 +22,7 @@ namespace Polimi.ShaderEvo.Core.Session
     /// holds the session's lock (<see cref="SessionLock"/>) from reading to commit, and first reads the
     /// session again if another writer committed since this view read it, so it applies to what is there.
     /// </summary>
-    public sealed class EvolutionSession
+    public sealed partial class EvolutionSession
     {
         private readonly IBreedingScheme scheme;
         private readonly PreferenceScreen screen;
@@ -244,6 +244,7 @@ namespace Polimi.ShaderEvo.Core.Session
         public void ChangeSettings(Action<EvolutionSettings> change)
         {
             using var writing = Writing();
+            RequireNoRefine("change the settings");
             var changed = Changed(state.Settings, change);
             Commit(() => state.Settings = changed);
         }
@@ -261,6 +262,7 @@ namespace Polimi.ShaderEvo.Core.Session
         {
             RequireUsable();
             using var writing = Writing();
+            RequireNoRefine("breed");
             var kept = lasting == null ? state.Settings : Changed(state.Settings, lasting);
             var settings = kept.Clone();
             overrides?.Invoke(settings);
@@ -298,6 +300,7 @@ namespace Polimi.ShaderEvo.Core.Session
         {
             RequireUsable();
             using var writing = Writing();
+            RequireNoRefine("replace a member");
             Member(id);
             return TakeStep(state.Settings, () => scheme.ReplaceBroken(state.Population, state.Settings.Clone(), id, state.Random));
         }
@@ -337,6 +340,8 @@ namespace Polimi.ShaderEvo.Core.Session
         {
             RequireUsable();
             using var writing = Writing();
+            if (state.Refine != null)
+                throw new EvolutionException($"a refine of #{state.Refine.Member} is open: undo its last pick (shaderevo refine DIR --undo), or finish or cancel it first");
             if (state.Undo.Count == 0) throw new EvolutionException("nothing to undo: no step has been taken (or every step has been undone)");
             var snapshot = state.Undo[state.Undo.Count - 1];
             var population = state.Population;
