@@ -43,6 +43,11 @@ namespace Polimi.ShaderEvo.Cli
             Description = "Steady-state steps pre-screened by the preference model: K candidates per offspring, or off (default)", DefaultValueFactory = _ => "off",
         };
 
+        private readonly Option<bool> jitter = new Option<bool>("--jitter")
+        {
+            Description = "Steady-state sessions add the jitter of every unlocked constant at once to their mutation mix (default: off)",
+        };
+
         private readonly Option<int?> likeOffspring = new Option<int?>("--like-offspring")
         {
             Description = "Offspring of the user's \"more like this\" steps (default: population size - 2)",
@@ -72,14 +77,15 @@ namespace Polimi.ShaderEvo.Cli
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, refineWithin, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring, screen };
+        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, refineWithin, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring, screen, jitter };
 
-        /// <summary>The steady-state sessions' options these options set: the replacement rule, the offspring of a "more like this", and the pre-screen.</summary>
+        /// <summary>The steady-state sessions' options these options set: the replacement rule, the offspring of a "more like this", the pre-screen and the jitter.</summary>
         public void ApplySession(ParseResult result, SteadyOptions steady)
         {
             steady.Replacement = ReplacementRules.FromName(result.GetValue(replace)!) ?? ReplacementRule.Random;
             steady.LikeOffspring = result.GetValue(likeOffspring);
             steady.Screen = SessionOptions.ParseScreen(result.GetValue(screen)!);
+            steady.JitterConstants = result.GetValue(jitter);
         }
 
         /// <summary>

@@ -50,6 +50,8 @@ namespace Polimi.ShaderEvo.Cli
             text.Append($"The user: noise {string.Join(" and ", plan.Noises.Select(N))} (Bradley–Terry temperature; its generator seeded with each run's seed); {user.Time}.\n");
             var options = new SteadyOptions();
             plan.Steady(options);
+            if (options.JitterConstants) text.Append("Steady-state mutations include the jitter of every unlocked constant at once.\n");
+            if (user.RefineWithin > 0) text.Append($"The user refines a first-ranked tile within {F(user.RefineWithin)} × the seed's distance of the target.\n");
             if (options.Screen is int k) text.Append($"Steady-state steps pre-screened from {k} candidates per offspring by the preference model.\n");
             if (user.LikeMargin != null || options.Replacement != ReplacementRule.Random)
                 text.Append($"\"More like this\" {(user.LikeMargin is double m ? $"when the first tile beats the second by {F(m)}, {(options.LikeOffspring is int n ? n.ToString(CultureInfo.InvariantCulture) : "population - 2")} offspring" : "never")}; steady-state replacement {ReplacementRules.Name(options.Replacement)}.\n");
@@ -112,8 +114,8 @@ namespace Polimi.ShaderEvo.Cli
         private string Table(List<SuiteRun> runs)
         {
             var text = new StringBuilder($"| targets | mode | success within {SecondMarks[0]:0} user-s | within {SecondsBudget:0} user-s | median user-seconds to the threshold (failures at {SecondsBudget:0}) | quartiles "
-                + "| success (action budget) | median actions (failures at the budget) | median new tiles seen | median steps | median best distance (× the seed's) |\n");
-            text.Append("|---|---|---|---|---|---|---|---|---|---|---|\n");
+                + "| of them on the first screen | success (action budget) | median actions (failures at the budget) | median new tiles seen | median steps | median best distance (× the seed's) |\n");
+            text.Append("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
             foreach (var (kind, ofKind) in Kinds(runs))
                 foreach (var mode in plan.Modes)
                 {
@@ -121,8 +123,10 @@ namespace Polimi.ShaderEvo.Cli
                     var toThreshold = mine.Select(r => ToThreshold(r)).ToList();
                     var actions = mine.Select(r => (double)(r.Result.Reached ? r.Result.Actions : plan.Budget)).ToList();
                     string Within(double limit) => Share(mine.Count(r => r.Result.Reached && r.Result.UserSeconds <= limit), mine.Count);
+                    // Reached before any step: a seed variant of the first population was already close enough.
+                    int first = mine.Count(r => r.Result.Reached && r.Result.UserSeconds <= SecondsBudget && r.Result.Steps == 0);
                     text.Append($"| {kind} | {BreedingSchemes.Name(mode)} | {Within(SecondMarks[0])} | {Within(SecondsBudget)} | {Q(toThreshold, 0.5)} | {Q(toThreshold, 0.25)}–{Q(toThreshold, 0.75)} "
-                        + $"| {Share(mine.Count(r => r.Result.Reached), mine.Count)} | {Q(actions, 0.5)} | {Q(mine.Select(r => (double)r.Result.TilesSeen).ToList(), 0.5)} "
+                        + $"| {first} | {Share(mine.Count(r => r.Result.Reached), mine.Count)} | {Q(actions, 0.5)} | {Q(mine.Select(r => (double)r.Result.TilesSeen).ToList(), 0.5)} "
                         + $"| {Q(mine.Select(r => (double)r.Result.Steps).ToList(), 0.5)} | {F(PairedComparison.Quantile(mine.Select(r => r.Result.BestDistance / r.Target.Distance).ToList(), 0.5))} |\n");
                 }
             return text.ToString();

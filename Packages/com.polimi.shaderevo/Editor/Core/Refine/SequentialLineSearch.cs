@@ -7,7 +7,7 @@ namespace Polimi.ShaderEvo.Core.Refine
 {
     /// <summary>
     /// Koyama et al.'s Sequential Line Search (SIGGRAPH 2017), shown as a strip of variants as in their Sequential Gallery
-    /// (2020): the user's pick in each strip says it beats the strip's other variants; a <see cref="PreferenceModel"/> of all
+    /// (2020): the user's pick in each strip says it beats the strip's other variants; a <see cref="GaussianPreferenceModel"/> of all
     /// picks gives the best point so far x⁺ (the observed point of highest mean utility) and the point of highest expected
     /// improvement x_EI, and the next strip runs from x⁺ (variant 1, so "none is better" is a pick) to x_EI. As the model
     /// grows sure of the region around the picks, x_EI comes closer and the strips narrow in.
@@ -56,14 +56,14 @@ namespace Polimi.ShaderEvo.Core.Refine
         }
 
         /// <summary>The model of the picks in <paramref name="rounds"/>.</summary>
-        public static PreferenceModel Model(IEnumerable<RefineRound> rounds)
+        public static GaussianPreferenceModel Model(IEnumerable<RefineRound> rounds)
         {
             var (points, preferences) = Data(rounds);
-            return PreferenceModel.Fit(points, preferences, PreferenceModel.DefaultLengthScale(points.Count == 0 ? 1 : points[0].Length));
+            return GaussianPreferenceModel.Fit(points, preferences, GaussianPreferenceModel.DefaultLengthScale(points.Count == 0 ? 1 : points[0].Length));
         }
 
         /// <summary>The observed point of highest mean utility under <paramref name="model"/> (the first of equals).</summary>
-        public static double[] Best(PreferenceModel model)
+        public static double[] Best(GaussianPreferenceModel model)
         {
             int best = 0;
             for (int i = 1; i < model.Points.Count; i++)
@@ -89,7 +89,7 @@ namespace Polimi.ShaderEvo.Core.Refine
         /// The point of highest expected improvement: the best of uniform draws and of draws around x⁺, then a few rounds of
         /// local search from the three best. Points within 0.01 of x⁺ are passed over, so the strip has a length.
         /// </summary>
-        private static double[] MaximiseImprovement(PreferenceModel model, double[] best, double bestUtility, Random random)
+        private static double[] MaximiseImprovement(GaussianPreferenceModel model, double[] best, double bestUtility, Random random)
         {
             int d = best.Length;
             var candidates = new List<(double[] Point, double Score)>();

@@ -60,8 +60,8 @@ namespace Polimi.ShaderEvo.Core.Tests.Refine
         {
             var points = new[] { new[] { 0.1, 0.2 }, new[] { 0.5, 0.5 }, new[] { 0.9, 0.7 }, new[] { 0.3, 0.8 } };
             var preferences = new[] { (1, 0), (1, 2), (1, 3), (3, 0) };
-            var a = PreferenceModel.Fit(points, preferences, 0.3);
-            var b = PreferenceModel.Fit(points.Select(p => p.ToArray()).ToArray(), preferences, 0.3);
+            var a = GaussianPreferenceModel.Fit(points, preferences, 0.3);
+            var b = GaussianPreferenceModel.Fit(points.Select(p => p.ToArray()).ToArray(), preferences, 0.3);
             Assert.That(a.Utility(1), Is.GreaterThan(a.Utility(0)).And.GreaterThan(a.Utility(2)).And.GreaterThan(a.Utility(3)));
             Assert.That(a.Utility(3), Is.GreaterThan(a.Utility(0)));
             Assert.That(Enumerable.Range(0, 4).Select(b.Utility), Is.EqualTo(Enumerable.Range(0, 4).Select(a.Utility)), "the same data, the same fit, bit for bit");

@@ -11,7 +11,7 @@ namespace Polimi.ShaderEvo.Core.Refine
     /// found by damped Newton steps from zero: fixed hyperparameters and a fixed order of operations, so the same
     /// points and preferences always give the same model (a reopened or undone refine refits it exactly).
     /// </summary>
-    public sealed class PreferenceModel
+    public sealed class GaussianPreferenceModel
     {
         /// <summary>The prior variance of the utility.</summary>
         public const double SignalVariance = 1.0;
@@ -32,7 +32,7 @@ namespace Polimi.ShaderEvo.Core.Refine
         private readonly double[,] covarianceCorrection;
         private readonly double inverseTwoLengthSquared;
 
-        private PreferenceModel(IReadOnlyList<double[]> points, double lengthScale, double[] alpha, double[] utilities, double[,] correction)
+        private GaussianPreferenceModel(IReadOnlyList<double[]> points, double lengthScale, double[] alpha, double[] utilities, double[,] correction)
         {
             this.points = points;
             this.alpha = alpha;
@@ -59,7 +59,7 @@ namespace Polimi.ShaderEvo.Core.Refine
         /// one box) with the kernel's <paramref name="lengthScale"/>.
         /// </summary>
         /// <exception cref="ArgumentException">A preference names a point that is not there, or a point against itself.</exception>
-        public static PreferenceModel Fit(IReadOnlyList<double[]> points, IReadOnlyList<(int Winner, int Loser)> preferences, double lengthScale)
+        public static GaussianPreferenceModel Fit(IReadOnlyList<double[]> points, IReadOnlyList<(int Winner, int Loser)> preferences, double lengthScale)
         {
             if (!(lengthScale > 0)) throw new ArgumentOutOfRangeException(nameof(lengthScale), lengthScale, "the length scale must be positive");
             int n = points.Count;
@@ -131,7 +131,7 @@ namespace Polimi.ShaderEvo.Core.Refine
                     for (int i = 0; i < n; i++) correction[i, j] = solved[i];
                 }
             }
-            return new PreferenceModel(points, lengthScale, a, f, correction);
+            return new GaussianPreferenceModel(points, lengthScale, a, f, correction);
         }
 
         /// <summary>The posterior mean utility at <paramref name="x"/>.</summary>
