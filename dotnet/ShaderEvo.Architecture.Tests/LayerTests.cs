@@ -11,7 +11,7 @@ using static ArchUnitNET.Fluent.ArchRuleDefinition;
 namespace Polimi.ShaderEvo.Architecture.Tests
 {
     /// <summary>
-    /// The core's folders are layers, each using only those before it, in this order: Json, Graph, Catalog,
+    /// The core's folders are layers, each using only those before it, in this order: Numerics, Json, Graph, Catalog,
     /// Resave, Validation and Upgrade (neither uses the other), Genome, Operators, Evolution, Preview and Refine (neither uses the other),
     /// Preference, Session, Simulation, Window; no two folders (sub-folders included) use each other, directly or
     /// through a chain; and the core uses nothing of the Unity layer or of Unity.
@@ -24,7 +24,7 @@ namespace Polimi.ShaderEvo.Architecture.Tests
         /// <summary>The layers, lowest first; the folders of one entry are peers.</summary>
         private static readonly string[][] Layers =
         {
-            new[] { "Json" }, new[] { "Graph" }, new[] { "Catalog" }, new[] { "Resave" }, new[] { "Validation", "Upgrade" }, new[] { "Genome" },
+            new[] { "Numerics" }, new[] { "Json" }, new[] { "Graph" }, new[] { "Catalog" }, new[] { "Resave" }, new[] { "Validation", "Upgrade" }, new[] { "Genome" },
             new[] { "Operators" }, new[] { "Evolution" }, new[] { "Preview", "Refine" }, new[] { "Preference" }, new[] { "Session" }, new[] { "Simulation" }, new[] { "Window" },
         };
 

@@ -2,6 +2,7 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using Polimi.ShaderEvo.Core.Numerics;
 
 namespace Polimi.ShaderEvo.Core.Preference
 {
@@ -103,7 +104,7 @@ namespace Polimi.ShaderEvo.Core.Preference
                 }
                 for (int i = 0; i < n; i++)
                     for (int j = 0; j < i; j++) hessian[i, j] = hessian[j, i];
-                var delta = CholeskySolve(hessian, gradient);
+                var delta = new DenseSolver(hessian).Solve(gradient);
                 for (int i = 0; i < n; i++) theta[i] -= delta[i];
                 theta[d] = Math.Max(0, theta[d]);
             }
@@ -168,34 +169,5 @@ namespace Polimi.ShaderEvo.Core.Preference
         }
 
         private static double Sigmoid(double x) => x >= 0 ? 1 / (1 + Math.Exp(-x)) : Math.Exp(x) / (1 + Math.Exp(x));
-
-        /// <summary>Solves A x = b for a symmetric positive definite A (the Hessian: λI plus a sum of outer products).</summary>
-        private static double[] CholeskySolve(double[,] a, double[] b)
-        {
-            int n = b.Length;
-            var l = new double[n, n];
-            for (int i = 0; i < n; i++)
-                for (int j = 0; j <= i; j++)
-                {
-                    double sum = a[i, j];
-                    for (int k = 0; k < j; k++) sum -= l[i, k] * l[j, k];
-                    l[i, j] = i == j ? Math.Sqrt(Math.Max(sum, 1e-300)) : sum / l[j, j];
-                }
-            var y = new double[n];
-            for (int i = 0; i < n; i++)
-            {
-                double sum = b[i];
-                for (int k = 0; k < i; k++) sum -= l[i, k] * y[k];
-                y[i] = sum / l[i, i];
-            }
-            var x = new double[n];
-            for (int i = n - 1; i >= 0; i--)
-            {
-                double sum = y[i];
-                for (int k = i + 1; k < n; k++) sum -= l[k, i] * x[k];
-                x[i] = sum / l[i, i];
-            }
-            return x;
-        }
     }
 }

@@ -1,6 +1,7 @@
 #nullable enable
 using System;
 using System.Collections.Generic;
+using Polimi.ShaderEvo.Core.Numerics;
 
 namespace Polimi.ShaderEvo.Core.Refine
 {

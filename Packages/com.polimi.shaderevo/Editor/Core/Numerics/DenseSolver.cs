@@ -1,11 +1,12 @@
 #nullable enable
 using System;
 
-namespace Polimi.ShaderEvo.Core.Refine
+namespace Polimi.ShaderEvo.Core.Numerics
 {
     /// <summary>
-    /// Gaussian elimination with partial pivoting for the preference model's small dense systems (a few hundred
-    /// unknowns at most): no library, and the same operations in the same order on every runtime.
+    /// Gaussian elimination with partial pivoting for the preference models' small dense systems (a few hundred
+    /// unknowns at most: the pre-screen's Newton steps, the refine's Laplace approximation): no library (the core
+    /// may use only what Unity has), and the same operations in the same order on every runtime.
     /// </summary>
     internal sealed class DenseSolver
     {
@@ -25,7 +26,7 @@ namespace Polimi.ShaderEvo.Core.Refine
                 int best = k;
                 for (int i = k + 1; i < n; i++)
                     if (Math.Abs(lu[i, k]) > Math.Abs(lu[best, k])) best = i;
-                if (Math.Abs(lu[best, k]) < 1e-300) throw new InvalidOperationException("the preference model's system is singular");
+                if (Math.Abs(lu[best, k]) < 1e-300) throw new InvalidOperationException("the system is singular");
                 if (best != k)
                 {
                     for (int j = 0; j < n; j++) (lu[k, j], lu[best, j]) = (lu[best, j], lu[k, j]);
