@@ -47,7 +47,8 @@ def main():
         only_this = sum(1 for k in keys if rows[k][0] and not steady[k][0])
         only_default = sum(1 for k in keys if steady[k][0] and not rows[k][0])
         ratio = statistics.mean(baseline[k][1] for k in keys) / statistics.mean(seconds)
-        compare = "–" if name == "defaults" else f"{only_this} / {only_default}, {mcnemar(only_this, only_default):.3f}"
+        p = mcnemar(only_this, only_default)
+        compare = "–" if name == "defaults" else f"{only_this} / {only_default}, {p:.3f}" if p >= 0.001 else f"{only_this} / {only_default}, {p:.1e}"
         print(f"| {name} | {within120}/{n} ({100 * within120 / n:.0f}%) | {within300}/{n} ({100 * within300 / n:.0f}%) | {first} | {statistics.median(seconds):.1f} | {statistics.mean(seconds):.1f} | {compare} | {ratio:.2f} |")
 
 
