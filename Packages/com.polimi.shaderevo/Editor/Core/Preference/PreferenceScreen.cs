@@ -7,7 +7,6 @@ using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Genome;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Preview;
-using Polimi.ShaderEvo.Core.Preview.Metrics;
 
 namespace Polimi.ShaderEvo.Core.Preference
 {
@@ -65,7 +64,7 @@ namespace Polimi.ShaderEvo.Core.Preference
             for (int rank = 0; rank < ranked.Count && chosen.Count < count; rank++)
             {
                 var preview = judge.Preview(ranked[rank].Candidate.Graph, ranked[rank].Candidate.Fingerprint);
-                if (chosen.All(c => ImageMetrics.Distance(preview, judge.Preview(c.Candidate.Graph, c.Candidate.Fingerprint)) >= round.Settings.Steady.LookAlikeDistance))
+                if (chosen.All(c => !PreviewJudge.LookAlike(preview, judge.Preview(c.Candidate.Graph, c.Candidate.Fingerprint), round.Settings)))
                     chosen.Add((ranked[rank].Candidate, rank, ranked[rank].Utility));
             }
             for (int rank = 0; rank < ranked.Count && chosen.Count < count; rank++)

@@ -100,10 +100,17 @@ namespace Polimi.ShaderEvo.Core.Preview
             }
             if (ImageMetrics.Degenerate(image, settings.Steady.FlatSpread) is string wasted) return ($"its preview is wasted: {wasted}", true, nearest);
             bool local = settings.Steady.LookAlike == LookAlikeMeasure.LargestLocalChange;
-            if (closest != null && nearest < (local ? settings.Steady.LocalLookAlike : settings.Steady.LookAlikeDistance))
+            if (closest != null && nearest < LookAlikeBelow(settings))
                 return ($"its preview looks like {closest}'s ({(local ? "largest local change" : "distance")} {nearest.ToString("0.####", System.Globalization.CultureInfo.InvariantCulture)}{(local ? " ΔE" : "")})", false, nearest);
             return (null, false, nearest);
         }
+
+        /// <summary>Whether previews <paramref name="a"/> and <paramref name="b"/> are the same picture by <paramref name="settings"/>' look-alike rule.</summary>
+        public static bool LookAlike(PreviewImage a, PreviewImage b, EvolutionSettings settings) => Difference(a, b, settings.Steady.LookAlike) < LookAlikeBelow(settings);
+
+        /// <summary>The difference, by the settings' measure, below which two previews look alike.</summary>
+        private static double LookAlikeBelow(EvolutionSettings settings) =>
+            settings.Steady.LookAlike == LookAlikeMeasure.LargestLocalChange ? settings.Steady.LocalLookAlike : settings.Steady.LookAlikeDistance;
 
         /// <summary>How different two previews are by <paramref name="measure"/>: the tile's image distance, or the largest local change in ΔE.</summary>
         public static double Difference(PreviewImage a, PreviewImage b, LookAlikeMeasure measure) =>
