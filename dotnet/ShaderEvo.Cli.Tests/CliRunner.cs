@@ -1,5 +1,6 @@
 using System;
 using System.IO;
+using NUnit.Framework;
 
 namespace Polimi.ShaderEvo.Cli.Tests
 {
@@ -29,6 +30,22 @@ namespace Polimi.ShaderEvo.Cli.Tests
                     Console.SetError(oldError);
                 }
             }
+        }
+
+        /// <summary>Runs <c>shaderevo</c> with <paramref name="args"/>, which must succeed.</summary>
+        public static (int Exit, string Out, string Error) Ok(params string[] args)
+        {
+            var result = Run(args);
+            Assert.That(result.Exit, Is.EqualTo(0), $"shaderevo {string.Join(" ", args)}: {result.Error}");
+            return result;
+        }
+
+        /// <summary>Runs <c>shaderevo</c> with <paramref name="args"/>, which must fail; returns what it printed as the error.</summary>
+        public static string Fails(params string[] args)
+        {
+            var (exit, output, error) = Run(args);
+            Assert.That(exit, Is.Not.EqualTo(0), $"shaderevo {string.Join(" ", args)} should fail: {output}");
+            return error;
         }
 
         public static string LastLine(string text)

@@ -26,12 +26,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
         [TearDown]
         public void RemoveFolder() => Directory.Delete(folder, true);
 
-        private static string Ok(params string[] args)
-        {
-            var (exit, output, error) = CliRunner.Run(args);
-            Assert.That(exit, Is.EqualTo(0), error);
-            return output;
-        }
+        private static string Ok(params string[] args) => CliRunner.Ok(args).Out;
 
         private static string Fails(params string[] args)
         {

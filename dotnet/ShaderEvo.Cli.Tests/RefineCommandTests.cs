@@ -25,59 +25,45 @@ namespace Polimi.ShaderEvo.Cli.Tests
         [TearDown]
         public void RemoveFolder() => Directory.Delete(folder, true);
 
-        private static (int Exit, string Out, string Error) Ok(params string[] args)
-        {
-            var result = CliRunner.Run(args);
-            Assert.That(result.Exit, Is.EqualTo(0), $"shaderevo {string.Join(" ", args)}: {result.Error}");
-            return result;
-        }
-
-        private static string Fails(params string[] args)
-        {
-            var (exit, output, error) = CliRunner.Run(args);
-            Assert.That(exit, Is.Not.EqualTo(0), $"shaderevo {string.Join(" ", args)} should fail: {output}");
-            return error;
-        }
-
         [Test]
         public void ARefineFromTheCommandLine()
         {
-            Ok("init", Session, "--seed", Corpus.SeedGraph, "--population", "5", "--rng", "2");
-            Assert.That(Fails("refine", Session), Does.Contain("no refine is open"));
-            var opened = Ok("refine", Session, "3", "--strip", "4").Out;
+            CliRunner.Ok("init", Session, "--seed", Corpus.SeedGraph, "--population", "5", "--rng", "2");
+            Assert.That(CliRunner.Fails("refine", Session), Does.Contain("no refine is open"));
+            var opened = CliRunner.Ok("refine", Session, "3", "--strip", "4").Out;
             Assert.That(opened, Does.Contain("refine of #3: round 1, 0 picks"));
             Assert.That(opened, Does.Contain("refine/variant-4.shadergraph"));
             Assert.That(File.ReadAllText(Path.Combine(Session, "refine", "variant-1.shadergraph")),
                 Is.EqualTo(File.ReadAllText(Path.Combine(Session, "population", "individual-0003.shadergraph"))), "variant 1 is the tile");
-            Assert.That(Fails("breed", Session), Does.Contain("refine of #3 is open"));
-            Assert.That(Fails("refine", Session, "--pick", "5"), Does.Contain("variant 5 is not one of the strip's 1 to 4"));
-            Assert.That(Fails("refine", Session, "--pick", "2", "--finish"), Does.Contain("give one of"));
-            string text = Ok("refine", Session, "--pick", "2", "--json").Out;
+            Assert.That(CliRunner.Fails("breed", Session), Does.Contain("refine of #3 is open"));
+            Assert.That(CliRunner.Fails("refine", Session, "--pick", "5"), Does.Contain("variant 5 is not one of the strip's 1 to 4"));
+            Assert.That(CliRunner.Fails("refine", Session, "--pick", "2", "--finish"), Does.Contain("give one of"));
+            string text = CliRunner.Ok("refine", Session, "--pick", "2", "--json").Out;
             var picked = (JsonObject)JsonParser.ParseValue(new JsonSource(text, "output"), 0, text.Length, "the command's JSON");
             Assert.That(picked["picks"]!.ToString(), Is.EqualTo("1"));
-            Assert.That(Ok("list", Session).Out, Does.Contain("refining #3: round 2"));
-            Assert.That(Ok("list", Session, "--json").Out, Does.Contain("\"refine\": {"));
+            Assert.That(CliRunner.Ok("list", Session).Out, Does.Contain("refining #3: round 2"));
+            Assert.That(CliRunner.Ok("list", Session, "--json").Out, Does.Contain("\"refine\": {"));
             Assert.That(((JsonArray)picked["variants"]!).Count, Is.EqualTo(4));
-            Assert.That(Ok("refine", Session, "--undo").Out, Does.Contain("round 1, 0 picks"));
-            Ok("refine", Session, "--pick", "3");
-            var finished = Ok("refine", Session, "--finish").Out;
+            Assert.That(CliRunner.Ok("refine", Session, "--undo").Out, Does.Contain("round 1, 0 picks"));
+            CliRunner.Ok("refine", Session, "--pick", "3");
+            var finished = CliRunner.Ok("refine", Session, "--finish").Out;
             Assert.That(finished, Does.Contain("added #6"));
             Assert.That(finished, Does.Contain("refine of #3: 1 pick"));
             Assert.That(finished, Does.Contain("removed #3"));
             Assert.That(Directory.Exists(Path.Combine(Session, "refine")), Is.False, "the strip's files go with the refine");
-            Assert.That(Ok("list", Session).Out, Does.Contain("population/individual-0006.shadergraph").And.Not.Contain("refining"));
-            Ok("breed", Session);
+            Assert.That(CliRunner.Ok("list", Session).Out, Does.Contain("population/individual-0006.shadergraph").And.Not.Contain("refining"));
+            CliRunner.Ok("breed", Session);
         }
 
         [Test]
         public void JitterIsOffUnlessAskedAndKeptInTheSession()
         {
-            Ok("init", Session, "--seed", Corpus.SeedGraph, "--population", "5");
+            CliRunner.Ok("init", Session, "--seed", Corpus.SeedGraph, "--population", "5");
             Assert.That(File.ReadAllText(Path.Combine(Session, "population.json")), Does.Not.Contain("jitterConstants"));
             string other = Path.Combine(folder, "jitter");
-            Ok("init", other, "--seed", Corpus.SeedGraph, "--population", "5", "--jitter", "on");
+            CliRunner.Ok("init", other, "--seed", Corpus.SeedGraph, "--population", "5", "--jitter", "on");
             Assert.That(File.ReadAllText(Path.Combine(other, "population.json")), Does.Contain("\"jitterConstants\": true"));
-            Assert.That(Fails("init", Path.Combine(folder, "bad"), "--seed", Corpus.SeedGraph, "--jitter", "maybe"), Does.Contain("maybe"));
+            Assert.That(CliRunner.Fails("init", Path.Combine(folder, "bad"), "--seed", Corpus.SeedGraph, "--jitter", "maybe"), Does.Contain("maybe"));
         }
     }
 }

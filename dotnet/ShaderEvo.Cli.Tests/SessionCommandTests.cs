@@ -27,27 +27,13 @@ namespace Polimi.ShaderEvo.Cli.Tests
         [TearDown]
         public void RemoveFolder() => Directory.Delete(folder, true);
 
-        private static (int Exit, string Out, string Error) Ok(params string[] args)
-        {
-            var result = CliRunner.Run(args);
-            Assert.That(result.Exit, Is.EqualTo(0), $"shaderevo {string.Join(" ", args)}: {result.Error}");
-            return result;
-        }
-
-        private static string Fails(params string[] args)
-        {
-            var (exit, output, error) = CliRunner.Run(args);
-            Assert.That(exit, Is.Not.EqualTo(0), $"shaderevo {string.Join(" ", args)} should fail: {output}");
-            return error;
-        }
-
-        private void Init(params string[] more) => Ok(new[] { "init", Session, "--seed", Corpus.SeedGraph, "--population", "6", "--rng", "4" }.Concat(more).ToArray());
+        private void Init(params string[] more) => CliRunner.Ok(new[] { "init", Session, "--seed", Corpus.SeedGraph, "--population", "6", "--rng", "4" }.Concat(more).ToArray());
 
         [Test]
         public void ASessionFromTheCommandLine()
         {
             Init("--strength", "high", "--tournament", "2");
-            var list = JsonParse(Ok("list", Session, "--json").Out);
+            var list = JsonParse(CliRunner.Ok("list", Session, "--json").Out);
             var individuals = (JsonArray)list["individuals"]!;
             Assert.That(individuals.Count, Is.EqualTo(6));
             foreach (var member in individuals.Items.Cast<JsonObject>())
@@ -55,61 +41,61 @@ namespace Polimi.ShaderEvo.Cli.Tests
                     Assert.That(member[key], Is.Not.Null, key);
             Assert.That(((JsonObject)list["settings"]!)["strength"]!.ToString(), Is.EqualTo("\"high\""));
 
-            Assert.That(Ok("rate", Session, "2", "up").Out.Trim(), Is.EqualTo("#2: score 1"));
-            Ok("rate", Session, "#2", "up");
-            Ok("rate", Session, "3", "down");
-            var step = JsonParse(Ok("breed", Session, "--parents", "2,3", "--json").Out);
+            Assert.That(CliRunner.Ok("rate", Session, "2", "up").Out.Trim(), Is.EqualTo("#2: score 1"));
+            CliRunner.Ok("rate", Session, "#2", "up");
+            CliRunner.Ok("rate", Session, "3", "down");
+            var step = JsonParse(CliRunner.Ok("breed", Session, "--parents", "2,3", "--json").Out);
             Assert.That(step["selection"]!.ToString(), Is.EqualTo("\"user\""));
             Assert.That(((JsonArray)step["added"]!).Count, Is.EqualTo(2));
             var removed = ((JsonArray)step["removed"]!).Items.Select(x => x.ToString()).ToList();
             Assert.That(removed, Does.Not.Contain("2").And.Not.Contain("3"));
 
-            var text = Ok("breed", Session, "--offspring", "1", "--mutations", "3", "--no-expand").Out;
+            var text = CliRunner.Ok("breed", Session, "--offspring", "1", "--mutations", "3", "--no-expand").Out;
             Assert.That(text, Does.StartWith("step 2: parents #"));
             Assert.That(text, Does.Contain("(tournament)").And.Contain("added #9"));
-            Assert.That(JsonParse(Ok("list", Session, "--json").Out)["individuals"] is JsonArray after && after.Count == 6, Is.True, "the size stays");
-            Assert.That(((JsonObject)JsonParse(Ok("list", Session, "--json").Out)["settings"]!)["offspringPerStep"]!.ToString(), Is.EqualTo("2"), "overrides are for one step");
+            Assert.That(JsonParse(CliRunner.Ok("list", Session, "--json").Out)["individuals"] is JsonArray after && after.Count == 6, Is.True, "the size stays");
+            Assert.That(((JsonObject)JsonParse(CliRunner.Ok("list", Session, "--json").Out)["settings"]!)["offspringPerStep"]!.ToString(), Is.EqualTo("2"), "overrides are for one step");
 
-            string saved = Ok("save", Session, "9", "--to", Path.Combine(folder, "Assets")).Out;
+            string saved = CliRunner.Ok("save", Session, "9", "--to", Path.Combine(folder, "Assets")).Out;
             Assert.That(saved, Does.Contain("ShaderEvo 0009.shadergraph"));
-            Assert.That(CliRunner.LastLine(Ok("check", Path.Combine(folder, "Assets")).Out), Is.EqualTo("check: 1 files, 1 valid, 0 invalid, 0 unreadable"));
+            Assert.That(CliRunner.LastLine(CliRunner.Ok("check", Path.Combine(folder, "Assets")).Out), Is.EqualTo("check: 1 files, 1 valid, 0 invalid, 0 unreadable"));
 
-            Assert.That(Fails("undo", Session), Does.Contain("cannot undo step 2").And.Contain("saved elite"));
-            Ok("breed", Session);
-            Assert.That(Ok("undo", Session).Out, Does.StartWith("undid step 3"));
+            Assert.That(CliRunner.Fails("undo", Session), Does.Contain("cannot undo step 2").And.Contain("saved elite"));
+            CliRunner.Ok("breed", Session);
+            Assert.That(CliRunner.Ok("undo", Session).Out, Does.StartWith("undid step 3"));
 
-            string lineage = Ok("lineage", Session, "9").Out;
+            string lineage = CliRunner.Ok("lineage", Session, "9").Out;
             Assert.That(lineage, Does.StartWith("#9 (born in step 2, score 0, saved)"));
             Assert.That(lineage, Does.Contain("crossover of #").And.Contain("#1 (born in step 0"));
-            Assert.That(Ok("list", Session).Out, Does.Contain("population/individual-0009.shadergraph"));
-            Assert.That(CliRunner.LastLine(Ok("check", Path.Combine(Session, "population")).Out), Is.EqualTo("check: 6 files, 6 valid, 0 invalid, 0 unreadable"));
+            Assert.That(CliRunner.Ok("list", Session).Out, Does.Contain("population/individual-0009.shadergraph"));
+            Assert.That(CliRunner.LastLine(CliRunner.Ok("check", Path.Combine(Session, "population")).Out), Is.EqualTo("check: 6 files, 6 valid, 0 invalid, 0 unreadable"));
         }
 
         [Test]
         public void ScreeningFromTheCommandLine()
         {
             Init("--screen", "4");
-            var list = JsonParse(Ok("list", Session, "--json").Out);
+            var list = JsonParse(CliRunner.Ok("list", Session, "--json").Out);
             var screening = (JsonObject)list["screening"]!;
             Assert.That(screening["on"]!.ToString(), Is.EqualTo("true"));
             Assert.That(screening["candidates"]!.ToString(), Is.EqualTo("4"));
             Assert.That(screening["accuracy"]!.ToString(), Is.EqualTo("null"), "no votes yet");
             Assert.That(screening["screensNextStep"]!.ToString(), Is.EqualTo("false"));
             Assert.That(((JsonObject)list["settings"]!)["screen"]!.ToString(), Is.EqualTo("4"));
-            Ok("rate", Session, "2", "up");
-            Assert.That(((JsonObject)JsonParse(Ok("list", Session, "--json").Out)["screening"]!)["preferences"]!.ToString(), Is.EqualTo("5"), "#2 beats the five others");
-            Assert.That(Ok("list", Session).Out, Does.Contain("screening 4 candidates per offspring: too few votes yet"));
-            Ok("breed", Session, "--screen", "off");
-            Assert.That(((JsonObject)JsonParse(Ok("list", Session, "--json").Out)["screening"]!)["on"]!.ToString(), Is.EqualTo("true"), "an override is for one step");
-            Assert.That(Fails("breed", Session, "--screen", "1"), Does.Contain("the screen breeds 2 to 16 candidates per offspring, or is off (is 1)"));
-            Assert.That(Fails("breed", Session, "--screen", "many"), Does.Contain("--screen many: expected a number of candidates per offspring (2 to 16) or off"));
+            CliRunner.Ok("rate", Session, "2", "up");
+            Assert.That(((JsonObject)JsonParse(CliRunner.Ok("list", Session, "--json").Out)["screening"]!)["preferences"]!.ToString(), Is.EqualTo("5"), "#2 beats the five others");
+            Assert.That(CliRunner.Ok("list", Session).Out, Does.Contain("screening 4 candidates per offspring: too few votes yet"));
+            CliRunner.Ok("breed", Session, "--screen", "off");
+            Assert.That(((JsonObject)JsonParse(CliRunner.Ok("list", Session, "--json").Out)["screening"]!)["on"]!.ToString(), Is.EqualTo("true"), "an override is for one step");
+            Assert.That(CliRunner.Fails("breed", Session, "--screen", "1"), Does.Contain("the screen breeds 2 to 16 candidates per offspring, or is off (is 1)"));
+            Assert.That(CliRunner.Fails("breed", Session, "--screen", "many"), Does.Contain("--screen many: expected a number of candidates per offspring (2 to 16) or off"));
         }
 
         [Test]
         public void WithoutScreeningTheSettingsSayNothingOfIt()
         {
             Init();
-            var list = JsonParse(Ok("list", Session, "--json").Out);
+            var list = JsonParse(CliRunner.Ok("list", Session, "--json").Out);
             Assert.That(((JsonObject)list["settings"]!)["screen"], Is.Null, "the setting is written only when on, so files stay as they were");
             Assert.That(((JsonObject)list["screening"]!)["on"]!.ToString(), Is.EqualTo("false"));
             Assert.That(File.ReadAllText(Path.Combine(Session, "population.json")), Does.Not.Contain("\"screen\""));
@@ -119,14 +105,14 @@ namespace Polimi.ShaderEvo.Cli.Tests
         public void ABaselineSessionFromTheCommandLine()
         {
             Init("--mode", "baseline");
-            var settings = (JsonObject)JsonParse(Ok("list", Session, "--json").Out)["settings"]!;
+            var settings = (JsonObject)JsonParse(CliRunner.Ok("list", Session, "--json").Out)["settings"]!;
             Assert.That(settings["mode"]!.ToString(), Is.EqualTo("\"baseline\""));
             Assert.That(settings["strength"]!.ToString(), Is.EqualTo("\"low\""), "the baseline's strength unless told: the original's default, Low");
-            Assert.That(Ok("list", Session).Out, Does.Contain("6 members, baseline mode"));
-            Ok("rate", Session, "3", "up");
-            Ok("rate", Session, "5", "up");
+            Assert.That(CliRunner.Ok("list", Session).Out, Does.Contain("6 members, baseline mode"));
+            CliRunner.Ok("rate", Session, "3", "up");
+            CliRunner.Ok("rate", Session, "5", "up");
 
-            var step = JsonParse(Ok("breed", Session, "--json").Out);
+            var step = JsonParse(CliRunner.Ok("breed", Session, "--json").Out);
             Assert.That(step["selection"]!.ToString(), Is.EqualTo("\"marks\""));
             Assert.That(((JsonArray)step["parents"]!).Items.Select(p => p.ToString()), Is.EqualTo(new[] { "3", "5" }), "the thumbs up are the marks");
             Assert.That(((JsonArray)step["removed"]!).Items.Select(p => p.ToString()), Is.EqualTo(new[] { "1", "2", "3", "4", "5", "6" }), "the whole population is replaced");
@@ -137,20 +123,20 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(Directory.GetFiles(Path.Combine(Session, "population"), "*.shadergraph").Select(Path.GetFileName),
                 Is.EquivalentTo(Enumerable.Range(7, 6).Select(id => $"individual-{id:D4}.shadergraph")), "the new generation's graphs, and no other");
 
-            string text = Ok("breed", Session, "--parents", "8").Out;
+            string text = CliRunner.Ok("breed", Session, "--parents", "8").Out;
             Assert.That(text, Does.StartWith("step 2: baseline generation from #8 (chosen)"));
-            Assert.That(Ok("breed", Session).Out, Does.StartWith("step 3: baseline generation, none marked: a fresh population"));
-            Assert.That(Ok("undo", Session).Out, Does.StartWith("undid step 3"));
-            Assert.That(Fails("breed", Session, "--parents", "2"), Does.Contain("#2 is not in the population"));
-            Assert.That(Fails("init", Path.Combine(folder, "other"), "--random", "--mode", "baseline"), Does.Contain("the baseline mode starts from seed graphs"));
-            Assert.That(Fails("init", Path.Combine(folder, "other"), "--seed", Corpus.SeedGraph, "--mode", "fast"), Does.Contain("fast"));
+            Assert.That(CliRunner.Ok("breed", Session).Out, Does.StartWith("step 3: baseline generation, none marked: a fresh population"));
+            Assert.That(CliRunner.Ok("undo", Session).Out, Does.StartWith("undid step 3"));
+            Assert.That(CliRunner.Fails("breed", Session, "--parents", "2"), Does.Contain("#2 is not in the population"));
+            Assert.That(CliRunner.Fails("init", Path.Combine(folder, "other"), "--random", "--mode", "baseline"), Does.Contain("the baseline mode starts from seed graphs"));
+            Assert.That(CliRunner.Fails("init", Path.Combine(folder, "other"), "--seed", Corpus.SeedGraph, "--mode", "fast"), Does.Contain("fast"));
         }
 
         [Test]
         public void ARandomStart()
         {
-            Ok("init", Session, "--random", "--unlit", "--target", "builtin", "--population", "4");
-            var individuals = (JsonArray)JsonParse(Ok("list", Session, "--json").Out)["individuals"]!;
+            CliRunner.Ok("init", Session, "--random", "--unlit", "--target", "builtin", "--population", "4");
+            var individuals = (JsonArray)JsonParse(CliRunner.Ok("list", Session, "--json").Out)["individuals"]!;
             Assert.That(individuals.Items.Cast<JsonObject>().All(i => i["operations"]!.ToString().Contains("random unlit Built-in graph")), Is.True);
         }
 
@@ -158,36 +144,36 @@ namespace Polimi.ShaderEvo.Cli.Tests
         public void EveryErrorIsAClearMessageAndANonZeroExit()
         {
             string none = Path.Combine(folder, "none");
-            Assert.That(Fails("list", none), Does.Contain("no such session folder"));
-            Assert.That(Fails("init", Session), Does.Contain("give either --seed FILE... or --random"));
-            Assert.That(Fails("init", Session, "--random", "--seed", Corpus.SeedGraph), Does.Contain("give either"));
-            Assert.That(Fails("init", Session, "--seed", Path.Combine(folder, "missing.shadergraph")), Does.Contain("no such file"));
-            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--unlit"), Does.Contain("only apply to --random"));
-            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--population", "2"), Does.Contain("population size must be at least"));
-            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--expand", "1.5"), Does.Contain("expansion probability must be between 0 and 1"));
-            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--expand", "0.5", "--no-expand"), Does.Contain("not both"));
-            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--strength", "huge"), Does.Contain("huge"));
-            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph, "--tournament", "0"), Does.Contain("tournament size must be between 1 and"));
+            Assert.That(CliRunner.Fails("list", none), Does.Contain("no such session folder"));
+            Assert.That(CliRunner.Fails("init", Session), Does.Contain("give either --seed FILE... or --random"));
+            Assert.That(CliRunner.Fails("init", Session, "--random", "--seed", Corpus.SeedGraph), Does.Contain("give either"));
+            Assert.That(CliRunner.Fails("init", Session, "--seed", Path.Combine(folder, "missing.shadergraph")), Does.Contain("no such file"));
+            Assert.That(CliRunner.Fails("init", Session, "--seed", Corpus.SeedGraph, "--unlit"), Does.Contain("only apply to --random"));
+            Assert.That(CliRunner.Fails("init", Session, "--seed", Corpus.SeedGraph, "--population", "2"), Does.Contain("population size must be at least"));
+            Assert.That(CliRunner.Fails("init", Session, "--seed", Corpus.SeedGraph, "--expand", "1.5"), Does.Contain("expansion probability must be between 0 and 1"));
+            Assert.That(CliRunner.Fails("init", Session, "--seed", Corpus.SeedGraph, "--expand", "0.5", "--no-expand"), Does.Contain("not both"));
+            Assert.That(CliRunner.Fails("init", Session, "--seed", Corpus.SeedGraph, "--strength", "huge"), Does.Contain("huge"));
+            Assert.That(CliRunner.Fails("init", Session, "--seed", Corpus.SeedGraph, "--tournament", "0"), Does.Contain("tournament size must be between 1 and"));
             Assert.That(Directory.Exists(Session), Is.False, "no refused init leaves a folder");
 
             Init();
-            Assert.That(Fails("init", Session, "--seed", Corpus.SeedGraph), Does.Contain("already holds files"));
-            Assert.That(Fails("rate", Session, "42", "up"), Does.Contain("no individual #42"));
-            Assert.That(Fails("rate", Session, "x", "up"), Does.Contain("'x' is not an individual id"));
-            Assert.That(Fails("rate", Session, "2", "sideways"), Does.Contain("sideways"));
-            Assert.That(Fails("breed", Session, "--parents", "2"), Does.Contain("--parents takes two ids"));
-            Assert.That(Fails("breed", Session, "--parents", "2,2"), Does.Contain("two different parents"));
-            Assert.That(Fails("breed", Session, "--parents", "2,77"), Does.Contain("#77 is not in the population"));
-            Assert.That(Fails("breed", Session, "--offspring", "5"), Does.Contain("population size must be at least offspring per step + 2"));
-            Assert.That(Fails("save", Session, "42", "--to", folder), Does.Contain("no individual #42"));
-            Assert.That(Fails("save", Session, "2"), Does.Contain("--to"));
+            Assert.That(CliRunner.Fails("init", Session, "--seed", Corpus.SeedGraph), Does.Contain("already holds files"));
+            Assert.That(CliRunner.Fails("rate", Session, "42", "up"), Does.Contain("no individual #42"));
+            Assert.That(CliRunner.Fails("rate", Session, "x", "up"), Does.Contain("'x' is not an individual id"));
+            Assert.That(CliRunner.Fails("rate", Session, "2", "sideways"), Does.Contain("sideways"));
+            Assert.That(CliRunner.Fails("breed", Session, "--parents", "2"), Does.Contain("--parents takes two ids"));
+            Assert.That(CliRunner.Fails("breed", Session, "--parents", "2,2"), Does.Contain("two different parents"));
+            Assert.That(CliRunner.Fails("breed", Session, "--parents", "2,77"), Does.Contain("#77 is not in the population"));
+            Assert.That(CliRunner.Fails("breed", Session, "--offspring", "5"), Does.Contain("population size must be at least offspring per step + 2"));
+            Assert.That(CliRunner.Fails("save", Session, "42", "--to", folder), Does.Contain("no individual #42"));
+            Assert.That(CliRunner.Fails("save", Session, "2"), Does.Contain("--to"));
             File.WriteAllText(Path.Combine(folder, "a-file"), "x");
-            Assert.That(Fails("save", Session, "2", "--to", Path.Combine(folder, "a-file")), Does.Contain("is a file"));
-            Assert.That(Fails("undo", Session), Does.Contain("nothing to undo"));
-            Assert.That(Fails("lineage", Session, "42"), Does.Contain("no individual #42"));
-            Assert.That(Fails("list", folder), Does.Contain("has no population.json"));
+            Assert.That(CliRunner.Fails("save", Session, "2", "--to", Path.Combine(folder, "a-file")), Does.Contain("is a file"));
+            Assert.That(CliRunner.Fails("undo", Session), Does.Contain("nothing to undo"));
+            Assert.That(CliRunner.Fails("lineage", Session, "42"), Does.Contain("no individual #42"));
+            Assert.That(CliRunner.Fails("list", folder), Does.Contain("has no population.json"));
             File.WriteAllText(Path.Combine(Session, "population.json"), "{ \"format\": ");
-            Assert.That(Fails("list", Session), Does.Contain("population.json").And.Contain("damaged"));
+            Assert.That(CliRunner.Fails("list", Session), Does.Contain("population.json").And.Contain("damaged"));
         }
 
         [Test]
@@ -206,7 +192,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(text, Does.Contain("sheet:   " + sheet), "the demo ends with the contact sheet");
             Assert.That(System.Text.RegularExpressions.Regex.Matches(File.ReadAllText(sheet), "<img alt=\"preview of #").Count, Is.EqualTo(8), "its grid shows the population's previews");
             Assert.That(text, Does.Contain("(up").Or.Contain("(down"), "the simulated user votes on what the previews show");
-            Assert.That(Fails("demo", "--out", output), Does.Contain("already holds files"));
+            Assert.That(CliRunner.Fails("demo", "--out", output), Does.Contain("already holds files"));
         }
 
         [Test]
@@ -235,10 +221,10 @@ namespace Polimi.ShaderEvo.Cli.Tests
                 records = session.Records.Count;
                 foreach (var member in session.Members) Assert.That(File.Exists(session.FileOf(member.Id)), Is.True);
             }
-            Assert.That(CliRunner.LastLine(Ok("check", Path.Combine(Session, "population")).Out), Is.EqualTo("check: 6 files, 6 valid, 0 invalid, 0 unreadable"));
+            Assert.That(CliRunner.LastLine(CliRunner.Ok("check", Path.Combine(Session, "population")).Out), Is.EqualTo("check: 6 files, 6 valid, 0 invalid, 0 unreadable"));
             Assert.That(killed, Is.GreaterThan(0), "some breeds were killed");
             // However many of them finished (that depends on the machine's speed), the session goes on.
-            Ok("breed", Session);
+            CliRunner.Ok("breed", Session);
             Assert.That(EvolutionSession.Open(Session).Records.Count, Is.EqualTo(records + 2));
             Assert.That(members, Is.Not.Empty);
         }
@@ -250,20 +236,20 @@ namespace Polimi.ShaderEvo.Cli.Tests
         public void LocksAreSetAtInitAndChangedWithAStep()
         {
             string seed = Corpus.SeedGraph;
-            Assert.That(Fails("init", Session, "--seed", seed, "--lock", "BaseColour"),
+            Assert.That(CliRunner.Fails("init", Session, "--seed", seed, "--lock", "BaseColour"),
                 Does.Contain("'BaseColour' is not a block of these graphs").And.Contain("BaseColor, NormalTS"));
             Assert.That(Directory.Exists(Session), Is.False);
-            var (_, started, _) = Ok("init", Session, "--seed", seed, "--population", "4", "--lock", "basecolor,Smoothness");
+            var (_, started, _) = CliRunner.Ok("init", Session, "--seed", seed, "--population", "4", "--lock", "basecolor,Smoothness");
             Assert.That(started, Does.Contain("locked: BaseColor, Smoothness"));
-            Assert.That(Ok("info", seed).Out, Does.Contain("fragment BaseColor").And.Contain("fragment Smoothness"), "locks name blocks as info prints them");
-            var (_, bred, _) = Ok("breed", Session, "--lock", "Metallic");
+            Assert.That(CliRunner.Ok("info", seed).Out, Does.Contain("fragment BaseColor").And.Contain("fragment Smoothness"), "locks name blocks as info prints them");
+            var (_, bred, _) = CliRunner.Ok("breed", Session, "--lock", "Metallic");
             Assert.That(bred, Does.Contain("locked: Metallic"));
-            Assert.That(Ok("list", Session).Out, Does.Contain("locked: Metallic"), "a lock given with a step is kept");
-            Ok("breed", Session, "--lock", "none");
-            Assert.That(Ok("list", Session).Out, Does.Not.Contain("locked:"));
+            Assert.That(CliRunner.Ok("list", Session).Out, Does.Contain("locked: Metallic"), "a lock given with a step is kept");
+            CliRunner.Ok("breed", Session, "--lock", "none");
+            Assert.That(CliRunner.Ok("list", Session).Out, Does.Not.Contain("locked:"));
             var all = string.Join(",", new[] { "Position", "Normal", "Tangent", "BaseColor", "NormalTS", "Metallic", "Smoothness", "Emission", "Occlusion" });
-            Assert.That(Fails("breed", Session, "--lock", all), Does.Contain("every block is locked"));
-            Assert.That(Ok("list", Session, "--json").Out, Does.Contain("\"locks\": []"), "the failed step changed no setting");
+            Assert.That(CliRunner.Fails("breed", Session, "--lock", all), Does.Contain("every block is locked"));
+            Assert.That(CliRunner.Ok("list", Session, "--json").Out, Does.Contain("\"locks\": []"), "the failed step changed no setting");
         }
     }
 }
