@@ -17,19 +17,20 @@ namespace Polimi.ShaderEvo.Bench
     /// offspring, each through the filters, ranked by the model refitted to the session's preferences) against the same
     /// step unscreened, on a session of 8 whose votes (a user who likes bright tiles) have made the model confident.
     /// The window's caches are warm, as in an open session: members' previews and features are known; each step's
-    /// candidates are new, so their previews are rendered. Seeds: a small, the median and the largest corpus shader graph.
+    /// candidates are new, so their previews are rendered (a fresh judge and screen per iteration, warmed on the members).
+    /// Each iteration measures the same <see cref="Draws"/> steps, one per random draw, so runs compare the same work.
+    /// Seeds: a small, the median and the largest corpus shader graph.
     /// </summary>
     [MemoryDiagnoser]
     public class ScreenBenchmarks
     {
         private const int K = 4;
-        private readonly PreviewJudge judge = new PreviewJudge();
+        private const int Draws = 4;
+        private PreviewJudge judge = new PreviewJudge();
         private readonly EvolutionSettings screened = new EvolutionSettings { PopulationSize = 8, Steady = { Screen = K } };
         private EvolutionSettings unscreened = new EvolutionSettings();
         private EvolutionSession session = null!;
         private SteadyScheme scheme = null!;
-        private Random random = new Random(1);
-        private int round;
 
         /// <summary>Corpus seed, relative to <c>shared/corpus/files</c>.</summary>
         [Params(
@@ -54,13 +55,24 @@ namespace Polimi.ShaderEvo.Bench
                 if (step == 12) throw new InvalidOperationException($"{Seed}: the model never screened ({session.Screening})");
                 session.Breed();
             }
-            var history = session.Screens;
-            scheme = new SteadyScheme(NodeCatalog.Default, judge, new PreferenceScreen(judge, () => history, session.Store.LoadRecord));
+            IterationSetup();
+            var check = Fresh();
+            if (!scheme.Breed(check, screened, null, new Random(1)).Added.All(id => check.Member(id)!.Operations.Last().StartsWith("chosen by the preference model", StringComparison.Ordinal)))
+                throw new InvalidOperationException($"{Seed}: the screened step was not screened");
             unscreened = screened.Clone();
             unscreened.Steady.Screen = null;
-            var check = Fresh();
-            if (!scheme.Breed(check, screened, null, random).Added.All(id => check.Member(id)!.Operations.Last().StartsWith("chosen by the preference model", StringComparison.Ordinal)))
-                throw new InvalidOperationException($"{Seed}: the screened step was not screened");
+        }
+
+        /// <summary>A judge and a screen knowing the members' previews and features only, as the open session's do.</summary>
+        [IterationSetup]
+        public void IterationSetup()
+        {
+            judge = new PreviewJudge();
+            var history = session.Screens;
+            var screen = new PreferenceScreen(judge, () => history, session.Store.LoadRecord);
+            scheme = new SteadyScheme(NodeCatalog.Default, judge, screen);
+            foreach (var member in session.Members) judge.Preview(member.Document!, member.Fingerprint);
+            screen.Confidence(Fresh());
         }
 
         private double Brightness(Individual member)
@@ -71,7 +83,7 @@ namespace Polimi.ShaderEvo.Bench
             return sum;
         }
 
-        /// <summary>The session's population, rebuilt for every step measured (members with their graphs, votes and fingerprints; removed ones as records), each step with another random draw.</summary>
+        /// <summary>The session's population, rebuilt for every step measured (members with their graphs, votes and fingerprints; removed ones as records).</summary>
         private Population Fresh()
         {
             var population = new Population(session.Step);
@@ -79,16 +91,22 @@ namespace Polimi.ShaderEvo.Bench
                 population.Add(new Individual(member.Id, member.Document, member.Parents, member.Operations, member.Born) { View = member.View, Ups = member.Ups, Downs = member.Downs });
             foreach (var record in session.Records.Where(r => population.Member(r.Id) == null))
                 population.AddRecord(new Individual(record.Id, null, record.Parents, record.Operations, record.Born));
-            random = new Random(++round);
             return population;
         }
 
+        private int Steps(EvolutionSettings settings)
+        {
+            int added = 0;
+            for (int draw = 1; draw <= Draws; draw++) added += scheme.Breed(Fresh(), settings, null, new Random(draw)).Added.Count;
+            return added;
+        }
+
         /// <summary>The step unscreened: two offspring, each the first attempt through the copy, validity and look checks.</summary>
-        [Benchmark(Baseline = true)]
-        public int Unscreened() => scheme.Breed(Fresh(), unscreened, null, random).Added.Count;
+        [Benchmark(Baseline = true, OperationsPerInvoke = Draws)]
+        public int Unscreened() => Steps(unscreened);
 
         /// <summary>The step screened at K = 4: eight candidates through the same checks, the model refitted and the best two shown.</summary>
-        [Benchmark]
-        public int Screened() => scheme.Breed(Fresh(), screened, null, random).Added.Count;
+        [Benchmark(OperationsPerInvoke = Draws)]
+        public int Screened() => Steps(screened);
     }
 }

@@ -1,5 +1,6 @@
 #nullable enable
 using System.Collections.Generic;
+using System.Linq;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Preview.Metrics;
@@ -28,6 +29,7 @@ namespace Polimi.ShaderEvo.Core.Preview
         private readonly PreviewResources resources;
         private readonly PreviewSettings tile = new PreviewSettings { Size = TileSize };
         private readonly Dictionary<string, (PreviewImage Image, bool Exact, bool Animated)> previews = new Dictionary<string, (PreviewImage, bool, bool)>(System.StringComparer.Ordinal);
+        private readonly Dictionary<(string Fingerprint, float Time), PreviewImage> moments = new Dictionary<(string, float), PreviewImage>();
 
         /// <summary>A judge rendering with <paramref name="resources"/> (the project's textures and sub-graphs; none by default).</summary>
         public PreviewJudge(PreviewResources? resources = null) => this.resources = resources ?? PreviewResources.None;
@@ -39,22 +41,33 @@ namespace Polimi.ShaderEvo.Core.Preview
         public bool Animated(GraphDocument document, string fingerprint) => Rendered(document, fingerprint).Animated;
 
         /// <summary>
-        /// The tile-size preview of <paramref name="document"/> at <paramref name="time"/> seconds: the kept one at 0,
-        /// otherwise rendered anew on each call (only animated graphs need other frames; their callers keep what they measure).
+        /// The tile-size preview of <paramref name="document"/> at <paramref name="time"/> seconds: the one at 0 when the
+        /// graph does not move (the judge's scene has no moving light), otherwise rendered once per time and kept.
         /// </summary>
-        public PreviewImage PreviewAt(GraphDocument document, string fingerprint, float time)
-        {
-            if (time == 0) return Preview(document, fingerprint);
-            return new PreviewRenderer(document, resources).Render(new PreviewSettings { Size = TileSize, Time = time });
-        }
+        public PreviewImage PreviewAt(GraphDocument document, string fingerprint, float time) =>
+            time == 0 || !Animated(document, fingerprint) ? Preview(document, fingerprint) : FramesAt(document, fingerprint, new[] { time })[0];
 
         /// <summary>What a person watching the tile of <paramref name="document"/> sees: its previews at <see cref="Frames"/> when it moves, else the one at time 0.</summary>
         public IReadOnlyList<PreviewImage> Watched(GraphDocument document, string fingerprint)
         {
             if (!Animated(document, fingerprint)) return new[] { Preview(document, fingerprint) };
-            var frames = new PreviewImage[Frames.Count];
-            for (int f = 0; f < frames.Length; f++) frames[f] = PreviewAt(document, fingerprint, Frames[f]);
+            var frames = new List<PreviewImage> { Preview(document, fingerprint) };
+            frames.AddRange(FramesAt(document, fingerprint, Frames.Where(t => t != 0).ToList()));
             return frames;
+        }
+
+        /// <summary>The moving graph's previews at <paramref name="times"/> (none 0), those not kept rendered by one renderer (compiled once).</summary>
+        private IReadOnlyList<PreviewImage> FramesAt(GraphDocument document, string fingerprint, IReadOnlyList<float> times)
+        {
+            PreviewRenderer? renderer = null;
+            var images = new PreviewImage[times.Count];
+            for (int i = 0; i < images.Length; i++)
+                if (!moments.TryGetValue((fingerprint, times[i]), out images[i]))
+                {
+                    renderer ??= new PreviewRenderer(document, resources);
+                    moments[(fingerprint, times[i])] = images[i] = renderer.Render(new PreviewSettings { Size = TileSize, Time = times[i], Mesh = tile.Mesh });
+                }
+            return images;
         }
 
         private (PreviewImage Image, bool Exact, bool Animated) Rendered(GraphDocument document, string fingerprint)

@@ -160,10 +160,19 @@ namespace Polimi.ShaderEvo.Core.Preview.Metrics
         /// <summary>sRGB luma (Rec. 709 weights on the encoded values) per pixel, NaN as 0, and 0 outside <paramref name="mask"/> when there is one.</summary>
         private static double[] Luma(PreviewImage image, bool[]? mask)
         {
+            var luma = image.Luma ??= LumaOf(image);
+            if (mask == null) return luma;
+            var masked = new double[luma.Length];
+            for (int p = 0; p < luma.Length; p++)
+                if (mask[p]) masked[p] = luma[p];
+            return masked;
+        }
+
+        private static double[] LumaOf(PreviewImage image)
+        {
             var luma = new double[image.Width * image.Height];
             for (int p = 0; p < luma.Length; p++)
-                if (mask == null || mask[p])
-                    luma[p] = 0.2126 * Encoded(image.Pixels[p * 4]) + 0.7152 * Encoded(image.Pixels[p * 4 + 1]) + 0.0722 * Encoded(image.Pixels[p * 4 + 2]);
+                luma[p] = 0.2126 * Encoded(image.Pixels[p * 4]) + 0.7152 * Encoded(image.Pixels[p * 4 + 1]) + 0.0722 * Encoded(image.Pixels[p * 4 + 2]);
             return luma;
         }
 
@@ -215,8 +224,10 @@ namespace Polimi.ShaderEvo.Core.Preview.Metrics
             return false;
         }
 
-        /// <summary>CIELAB (D65) of every pixel's linear RGB (clamped to [0, 1]), three values per pixel.</summary>
-        internal static double[] Lab(PreviewImage image)
+        /// <summary>CIELAB (D65) of every pixel's linear RGB (clamped to [0, 1]), three values per pixel; computed once per image, not to be changed.</summary>
+        internal static double[] Lab(PreviewImage image) => image.Lab ??= LabOf(image);
+
+        private static double[] LabOf(PreviewImage image)
         {
             int count = image.Width * image.Height;
             var lab = new double[count * 3];

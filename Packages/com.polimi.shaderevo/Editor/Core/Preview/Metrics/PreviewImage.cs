@@ -28,6 +28,12 @@ namespace Polimi.ShaderEvo.Core.Preview.Metrics
         public bool[] Covered { get; }
 
         /// <summary>
+        /// What the metrics derive from the pixels (CIELAB, luma), computed when the image is first measured and kept:
+        /// a preview is compared with many others, and its pixels are final by then.
+        /// </summary>
+        internal double[]? Lab, Luma;
+
+        /// <summary>
         /// The pixels as 8-bit sRGB RGBA (what a linear project shows on screen), NaN as black, top row
         /// first, or bottom row first as Unity's textures hold them when <paramref name="bottomRowFirst"/>.
         /// </summary>
