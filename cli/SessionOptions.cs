@@ -29,7 +29,7 @@ namespace Polimi.ShaderEvo.Cli
         public Option<double?> LookAlike { get; } = new Option<double?>("--look-alike") { Description = "Preview distance below which two tiles look alike (0 to 1; default 0.01)" };
         public Option<string?> LookAlikeMeasure { get; } = new Option<string?>("--look-alike-measure")
         {
-            Description = "How the look check calls two tiles the same picture: tile (default: the whole tile's distance under --look-alike) or local (no 8x8 patch differs by --local-look-alike ΔE or more)",
+            Description = "How the look check calls two tiles the same picture: local (default: no 8x8 patch differs by --local-look-alike ΔE or more) or tile (the whole tile's distance under --look-alike)",
         };
         public Option<double?> LocalLookAlike { get; } = new Option<double?>("--local-look-alike") { Description = "With --look-alike-measure local: the largest local change, in mean ΔE over an 8x8 patch, below which two tiles look alike (default 8)" };
         public Option<string?> Replace { get; } = new Option<string?>("--replace")
@@ -39,7 +39,7 @@ namespace Polimi.ShaderEvo.Cli
         public Option<int?> LikeOffspring { get; } = new Option<int?>("--like-offspring") { Description = "Offspring of a \"more like this\" step (breed --like; default: population size - 2, fewer when fewer members may leave)" };
         public Option<string?> Screen { get; } = new Option<string?>("--screen")
         {
-            Description = "K (2 to 16) or off (default): breed K candidates per offspring and show those the preference model, fitted to the votes, ranks best (while it predicts the latest votes well)",
+            Description = $"K (2 to 16; default {SteadyOptions.DefaultScreen}) or off: breed K candidates per offspring and show those the preference model, fitted to the votes, ranks best (while it predicts the latest votes well)",
         };
         public Option<string?> Jitter { get; } = new Option<string?>("--jitter")
         {
@@ -87,9 +87,17 @@ namespace Polimi.ShaderEvo.Cli
             if (result.GetValue(LocalLookAlike) is double local) settings.Steady.LocalLookAlike = local;
             if (result.GetValue(Replace) is string replace) settings.Steady.Replacement = ReplacementRules.FromName(replace) ?? settings.Steady.Replacement;
             if (result.GetValue(LikeOffspring) is int like) settings.Steady.LikeOffspring = like;
-            if (result.GetValue(Screen) is string screen) settings.Steady.Screen = ParseScreen(screen);
+            if (result.GetValue(Screen) is string screen)
+            {
+                settings.Steady.Screen = ParseScreen(screen);
+                if (settings.Mode == SessionMode.Baseline && settings.Steady.Screen != null)
+                    throw new EvolutionException($"--screen {screen}: the baseline mode has no pre-screen of offspring (the original tool had none)");
+            }
             if (result.GetValue(Jitter) is string jitter) settings.Steady.JitterConstants = jitter == "on";
         }
+
+        /// <summary>How <c>--screen</c> spells <paramref name="screen"/>: the candidates per offspring, or off.</summary>
+        public static string ScreenName(int? screen) => screen?.ToString(System.Globalization.CultureInfo.InvariantCulture) ?? "off";
 
         /// <summary>A <c>--screen</c> value: candidates per offspring, or null for off.</summary>
         public static int? ParseScreen(string text)

@@ -19,6 +19,7 @@ namespace Polimi.ShaderEvo.Cli
         public static readonly double[] SuiteNoises = { 0, 0.03 };
 
         private static readonly UserTime Defaults = new UserTime();
+        private static readonly SteadyOptions Session = new SteadyOptions();
 
         private readonly Option<double>? noise;
         private readonly Option<double[]>? noises;
@@ -29,18 +30,23 @@ namespace Polimi.ShaderEvo.Cli
         private readonly Option<double> newTile = Seconds("--time-new-tile", "Seconds to inspect a tile not seen before", Defaults.NewTile);
         private readonly Option<double> seenTile = Seconds("--time-seen-tile", "Seconds to glance at a tile seen before", Defaults.SeenTile);
 
-        private readonly Option<double?> likeMargin = new Option<double?>("--like-margin")
+        private readonly Option<string> likeMargin = new Option<string>("--like-margin")
         {
-            Description = "The user says \"more like this\" of the tile it ranks first when its perceived distance beats the second's by this much (steady mode; default: never)",
+            Description = $"The user says \"more like this\" of the tile it ranks first when its perceived distance beats the second's by this much, or off (never) (steady mode) [default: {Number(UserRule.DefaultLikeMargin)}]",
         };
-        private readonly Option<string> replace = new Option<string>("--replace")
+        private readonly Option<string?> replace = new Option<string?>("--replace")
         {
-            Description = "Steady-state replacement: random (default) or worst (the lowest-scored unsaved non-parents leave first)", DefaultValueFactory = _ => "random",
+            Description = $"Steady-state replacement: random or worst (the lowest-scored unsaved non-parents leave first) [default: {ReplacementRules.Name(Session.Replacement)}]",
         };
 
-        private readonly Option<string> screen = new Option<string>("--screen")
+        private readonly Option<string?> screen = new Option<string?>("--screen")
         {
-            Description = "Steady-state steps pre-screened by the preference model: K candidates per offspring, or off (default)", DefaultValueFactory = _ => "off",
+            Description = $"Steady-state steps pre-screened by the preference model: K candidates per offspring, or off [default: {SessionOptions.ScreenName(Session.Screen)}]",
+        };
+
+        private readonly Option<string?> lookAlikeMeasure = new Option<string?>("--look-alike-measure")
+        {
+            Description = $"How steady-state sessions' look check calls two tiles the same picture: tile or local [default: {LookAlikeMeasures.Name(Session.LookAlike)}]",
         };
 
         private readonly Option<bool> jitter = new Option<bool>("--jitter")
@@ -57,6 +63,7 @@ namespace Polimi.ShaderEvo.Cli
         public SimulateUserOptions(bool severalNoises)
         {
             replace.AcceptOnlyFromAmong("random", "worst");
+            lookAlikeMeasure.AcceptOnlyFromAmong("tile", "local");
             if (severalNoises)
                 noises = new Option<double[]>("--noise")
                 {
@@ -77,15 +84,19 @@ namespace Polimi.ShaderEvo.Cli
         private static Option<double> Seconds(string name, string description, double value) => new Option<double>(name) { Description = description, DefaultValueFactory = _ => value };
 
         /// <summary>The options, to add to a command.</summary>
-        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, refineWithin, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring, screen, jitter };
+        public IEnumerable<Option> All => new Option[] { (Option?)noise ?? noises!, noiseRng, refineWithin, pointing, pressing, thinking, newTile, seenTile, likeMargin, replace, likeOffspring, screen, lookAlikeMeasure, jitter };
 
-        /// <summary>The steady-state sessions' options these options set: the replacement rule, the offspring of a "more like this", the pre-screen and the jitter.</summary>
+        /// <summary>
+        /// The steady-state sessions' options these options set, each left at the session's default unless given: the
+        /// replacement rule, the offspring of a "more like this", the pre-screen, the look-alike measure and the jitter.
+        /// </summary>
         public void ApplySession(ParseResult result, SteadyOptions steady)
         {
-            steady.Replacement = ReplacementRules.FromName(result.GetValue(replace)!) ?? ReplacementRule.Random;
-            steady.LikeOffspring = result.GetValue(likeOffspring);
-            steady.Screen = SessionOptions.ParseScreen(result.GetValue(screen)!);
-            steady.JitterConstants = result.GetValue(jitter);
+            if (result.GetValue(replace) is string rule) steady.Replacement = ReplacementRules.FromName(rule) ?? steady.Replacement;
+            if (result.GetValue(likeOffspring) is int offspring) steady.LikeOffspring = offspring;
+            if (result.GetValue(screen) is string k) steady.Screen = SessionOptions.ParseScreen(k);
+            if (result.GetValue(lookAlikeMeasure) is string measure) steady.LookAlike = LookAlikeMeasures.FromName(measure) ?? steady.LookAlike;
+            if (result.GetValue(jitter)) steady.JitterConstants = true;
         }
 
         /// <summary>
@@ -96,7 +107,7 @@ namespace Polimi.ShaderEvo.Cli
         {
             rule.Noise = level ?? Noises(result)[0];
             rule.NoiseSeed = result.GetValue(noiseRng) ?? rng;
-            rule.LikeMargin = result.GetValue(likeMargin);
+            rule.LikeMargin = ParseLikeMargin(result.GetValue(likeMargin));
             rule.RefineWithin = result.GetValue(refineWithin);
             rule.Time = new UserTime
             {
@@ -104,6 +115,17 @@ namespace Polimi.ShaderEvo.Cli
                 NewTile = result.GetValue(newTile), SeenTile = result.GetValue(seenTile),
             };
         }
+
+        /// <summary>A <c>--like-margin</c> value: a distance, off (null), or the user's default when not given.</summary>
+        private static double? ParseLikeMargin(string? text)
+        {
+            if (text == null) return UserRule.DefaultLikeMargin;
+            if (text == "off") return null;
+            if (double.TryParse(text, System.Globalization.NumberStyles.Float, System.Globalization.CultureInfo.InvariantCulture, out double margin)) return margin;
+            throw new EvolutionException($"--like-margin {text}: expected a distance (above 0, at most 1) or off");
+        }
+
+        private static string Number(double? value) => value?.ToString(System.Globalization.CultureInfo.InvariantCulture) ?? "off";
 
         /// <summary>The time constants as JSON, printed with every result.</summary>
         public static JObject Json(UserTime time) => new JObject

@@ -74,14 +74,14 @@ namespace Polimi.ShaderEvo.Cli.Tests
         [Test]
         public void ScreeningFromTheCommandLine()
         {
-            Init("--screen", "4");
+            Init();
             var list = JsonParse(CliRunner.Ok("list", Session, "--json").Out);
             var screening = (JsonObject)list["screening"]!;
             Assert.That(screening["on"]!.ToString(), Is.EqualTo("true"));
             Assert.That(screening["candidates"]!.ToString(), Is.EqualTo("4"));
             Assert.That(screening["accuracy"]!.ToString(), Is.EqualTo("null"), "no votes yet");
             Assert.That(screening["screensNextStep"]!.ToString(), Is.EqualTo("false"));
-            Assert.That(((JsonObject)list["settings"]!)["screen"]!.ToString(), Is.EqualTo("4"));
+            Assert.That(((JsonObject)list["settings"]!)["screen"]!.ToString(), Is.EqualTo("4"), "on by default, at K = 4");
             CliRunner.Ok("rate", Session, "2", "up");
             Assert.That(((JsonObject)JsonParse(CliRunner.Ok("list", Session, "--json").Out)["screening"]!)["preferences"]!.ToString(), Is.EqualTo("5"), "#2 beats the five others");
             Assert.That(CliRunner.Ok("list", Session).Out, Does.Contain("screening 4 candidates per offspring: too few votes yet"));
@@ -94,9 +94,9 @@ namespace Polimi.ShaderEvo.Cli.Tests
         [Test]
         public void WithoutScreeningTheSettingsSayNothingOfIt()
         {
-            Init();
+            Init("--screen", "off");
             var list = JsonParse(CliRunner.Ok("list", Session, "--json").Out);
-            Assert.That(((JsonObject)list["settings"]!)["screen"], Is.Null, "the setting is written only when on, so files stay as they were");
+            Assert.That(((JsonObject)list["settings"]!)["screen"], Is.Null, "the setting is written only when on, so files from before it existed read as off");
             Assert.That(((JsonObject)list["screening"]!)["on"]!.ToString(), Is.EqualTo("false"));
             Assert.That(File.ReadAllText(Path.Combine(Session, "population.json")), Does.Not.Contain("\"screen\""));
         }
@@ -109,6 +109,8 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(settings["mode"]!.ToString(), Is.EqualTo("\"baseline\""));
             Assert.That(settings["strength"]!.ToString(), Is.EqualTo("\"low\""), "the baseline's strength unless told: the original's default, Low");
             Assert.That(CliRunner.Ok("list", Session).Out, Does.Contain("6 members, baseline mode"));
+            Assert.That(settings["screen"], Is.Null, "the baseline has no pre-screen");
+            Assert.That(CliRunner.Fails("breed", Session, "--screen", "4"), Does.Contain("--screen 4: the baseline mode has no pre-screen of offspring"));
             CliRunner.Ok("rate", Session, "3", "up");
             CliRunner.Ok("rate", Session, "5", "up");
 

@@ -43,6 +43,10 @@ namespace Polimi.ShaderEvo.Editor.Window
         {
             tooltip = "Add to the mutations one that moves every unlocked constant at once; its step grows after a thumbs up on a jittered tile and shrinks after a down (off by default)",
         };
+        private readonly IntegerField screen = new IntegerField("Pre-screen candidates")
+        {
+            tooltip = "Candidates bred per offspring (2 to 16, 0: off), of which the preference model, once it predicts your latest votes, shows the best; the status line says when it screens",
+        };
         private readonly FloatField probability = new FloatField("Expansion probability") { tooltip = "How likely a mutation grows the graph (0 to 1)" };
         private readonly IntegerField tournament = new IntegerField("Tournament size");
         private readonly TextField locks = new TextField("Locked blocks");
@@ -108,6 +112,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             Bind(offspring, s => s.Steady.OffspringPerStep, (s, v) => s.Steady.OffspringPerStep = v);
             Bind(mutations, s => s.MutationsPerOffspring, (s, v) => s.MutationsPerOffspring = v);
             Bind(tournament, s => s.Steady.TournamentSize, (s, v) => s.Steady.TournamentSize = v);
+            Bind(screen, s => s.Steady.Screen ?? 0, (s, v) => s.Steady.Screen = v == 0 ? (int?)null : v);
             strength.tooltip = "Low: small steps of constants, more on the low-impact blocks. Medium: node swaps, noise and animation anywhere. High: subtrees grow and shrink on every block.";
             strength.RegisterValueChangedCallback(change => Change(s => s.Strength = (MutationStrength)change.newValue));
             expansion.RegisterValueChangedCallback(change => Change(s => s.Expansion = change.newValue));
@@ -122,6 +127,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             breeding.Add(strength);
             breeding.Add(expansion);
             breeding.Add(jitter);
+            breeding.Add(screen);
             breeding.Add(probability);
             breeding.Add(tournament);
             breeding.Add(locks);
@@ -175,6 +181,7 @@ namespace Polimi.ShaderEvo.Editor.Window
             strength.SetValueWithoutNotify(settings.Strength);
             expansion.SetValueWithoutNotify(settings.Expansion);
             jitter.SetValueWithoutNotify(settings.Steady.JitterConstants);
+            screen.SetValueWithoutNotify(settings.Steady.Screen ?? 0);
             probability.SetValueWithoutNotify((float)settings.ExpansionProbability);
             tournament.SetValueWithoutNotify(settings.Steady.TournamentSize);
             locks.SetValueWithoutNotify(string.Join(", ", settings.Steady.Locks));

@@ -57,7 +57,6 @@ namespace Polimi.ShaderEvo.Core.Evolution
             var problems = settings.Problems().ToList();
             if (settings.Start == StartMode.Random) problems.Add("the baseline mode starts from seed graphs, not at random");
             if (settings.Steady.Locks.Count > 0) problems.Add("the baseline mode has no block locks (the original tool had none)");
-            if (settings.Steady.Screen != null) problems.Add("the baseline mode has no pre-screen of offspring (the original tool had none)");
             if (settings.Steady.JitterConstants) problems.Add("the baseline mode has no constant jitter (the original tool's mutations are its own)");
             return problems;
         }

@@ -48,6 +48,9 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>The steady state's own options (a baseline session keeps them for its replacements).</summary>
         public SteadyOptions Steady { get; private set; } = new SteadyOptions();
 
+        /// <summary>The pre-screen's candidates per offspring as this mode breeds: <see cref="SteadyOptions.Screen"/> in the steady mode, none in the baseline (the original tool had none).</summary>
+        public int? ScreenInEffect => Mode == SessionMode.Steady ? Steady.Screen : null;
+
         /// <summary>A copy, to override for one step.</summary>
         public EvolutionSettings Clone()
         {

@@ -31,8 +31,11 @@ namespace Polimi.ShaderEvo.Core.Evolution
         /// <summary>Previews closer than this (the preview's image distance, 0..1) look alike; 0.01 is about a mean ΔE of 0.5 over the tile.</summary>
         public double LookAlikeDistance { get; set; } = 0.01;
 
-        /// <summary>How two previews are judged the same picture (default: <see cref="LookAlikeMeasure.TileDistance"/>, the rule before there was a choice).</summary>
-        public LookAlikeMeasure LookAlike { get; set; } = LookAlikeMeasure.TileDistance;
+        /// <summary>
+        /// How two previews are judged the same picture. The default, <see cref="LookAlikeMeasure.LargestLocalChange"/>, is the
+        /// rule that matched a person's judgement (docs/look-alike.md); a session file without it uses the tile distance, the rule before there was a choice.
+        /// </summary>
+        public LookAlikeMeasure LookAlike { get; set; } = LookAlikeMeasure.LargestLocalChange;
 
         /// <summary>
         /// With <see cref="LookAlikeMeasure.LargestLocalChange"/>: previews whose largest 8x8-window mean ΔE is under this look alike
@@ -54,9 +57,13 @@ namespace Polimi.ShaderEvo.Core.Evolution
 
         /// <summary>
         /// The pre-screen (<see cref="IOffspringScreen"/>): how many candidates a step breeds per offspring wanted, of
-        /// which the preference model shows the best; null (the default) breeds each offspring once, unscreened.
+        /// which the preference model shows the best (default <see cref="DefaultScreen"/>, the benchmark's choice); null breeds
+        /// each offspring once, unscreened, as a session file without it does.
         /// </summary>
-        public int? Screen { get; set; }
+        public int? Screen { get; set; } = DefaultScreen;
+
+        /// <summary>The pre-screen's candidates per offspring unless told (docs/thumbs-to-target.md, the ablation).</summary>
+        public const int DefaultScreen = 4;
 
         /// <summary>The fewest and most candidates per offspring <see cref="Screen"/> may ask for.</summary>
         public const int MinScreen = 2, MaxScreen = 16;

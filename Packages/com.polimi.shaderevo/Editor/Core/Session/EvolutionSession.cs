@@ -68,7 +68,7 @@ namespace Polimi.ShaderEvo.Core.Session
         /// (<see cref="ModelConfidence"/>; null while screening is off, as it costs a preview of every individual voted on).
         /// </summary>
         public ScreeningStatus Screening =>
-            new ScreeningStatus(state.Settings.Steady.Screen, state.Settings.Steady.Screen == null ? null : screen.Confidence(state.Population));
+            new ScreeningStatus(state.Settings.ScreenInEffect, state.Settings.ScreenInEffect == null ? null : screen.Confidence(state.Population));
 
         /// <summary>The session's screens as the preference model reads them (<see cref="SessionHistory"/>), the current one last.</summary>
         internal IReadOnlyList<ScreenRecord> Screens => SessionHistory.Screens(state);

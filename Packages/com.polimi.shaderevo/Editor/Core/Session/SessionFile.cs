@@ -121,13 +121,14 @@ namespace Polimi.ShaderEvo.Core.Session
                 ["pipeline"] = RenderPipelineNames.Key(settings.Pipeline),
                 ["rngSeed"] = settings.RngSeed,
             };
-            // Written only when set: a session that uses none of them keeps the bytes it had before they existed.
+            // Written only when not what a file without them means (as before they existed): random replacement, the
+            // population's like offspring, the tile distance, no screen, no jitter. Such a session keeps the bytes it had.
             var steady = settings.Steady;
             if (steady.Replacement != ReplacementRule.Random) json["replacement"] = ReplacementRules.Name(steady.Replacement);
             if (steady.LikeOffspring is int like) json["likeOffspring"] = like;
             if (steady.LookAlike != LookAlikeMeasure.TileDistance) json["lookAlikeMeasure"] = LookAlikeMeasures.Name(steady.LookAlike);
             if (steady.LocalLookAlike != new SteadyOptions().LocalLookAlike) json["localLookAlike"] = PlainJson.Number(steady.LocalLookAlike);
-            if (steady.Screen is int k) json["screen"] = k;
+            if (settings.ScreenInEffect is int k) json["screen"] = k;
             if (steady.JitterConstants) json["jitterConstants"] = true;
             return json;
         }
@@ -377,7 +378,7 @@ namespace Polimi.ShaderEvo.Core.Session
                 LookCheck = version >= 3 && reader.Boolean(json, "lookCheck", "settings"),
                 LookAlikeDistance = version >= 3 ? reader.Number(json, "lookAlikeDistance", "settings") : new SteadyOptions().LookAlikeDistance,
                 FlatSpread = version >= 3 ? reader.Number(json, "flatSpread", "settings") : new SteadyOptions().FlatSpread,
-                // Optional: absent in sessions that never set them (and in those from before they existed).
+                // Optional: absent in sessions from before they existed, and where a session has what that meant (see WriteSettings).
                 Replacement = json["replacement"] == null ? ReplacementRule.Random
                     : ReplacementRules.FromName(reader.String(json, "replacement", "settings")) is ReplacementRule rule
                         ? rule : throw reader.Fail("settings.replacement", $"expected random or worst, found {json["replacement"]}"),

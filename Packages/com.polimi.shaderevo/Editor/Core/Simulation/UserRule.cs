@@ -29,11 +29,14 @@ namespace Polimi.ShaderEvo.Core.Simulation
         public int MaxSteps { get; set; } = 60;
 
         /// <summary>
-        /// When set, the user says "more like this" (one action, <see cref="Session.EvolutionSession.BreedLike"/>) of the tile it ranks
-        /// first whenever that tile's perceived distance beats the second's by at least this much, instead of voting or
-        /// picking on that screen; null (the default): never.
+        /// When set (default <see cref="DefaultLikeMargin"/>), the user says "more like this" (one action,
+        /// <see cref="Session.EvolutionSession.BreedLike"/>) of the tile it ranks first whenever that tile's perceived distance
+        /// beats the second's by at least this much, instead of voting or picking on that screen; null: never.
         /// </summary>
-        public double? LikeMargin { get; set; }
+        public double? LikeMargin { get; set; } = DefaultLikeMargin;
+
+        /// <summary>The like margin unless told: the margin of the suite's ablation (docs/thumbs-to-target.md).</summary>
+        public const double DefaultLikeMargin = 0.03;
 
         /// <summary>
         /// Refine (<see cref="Session.EvolutionSession.StartRefine"/>) the tile it ranks first when it is this close to the target

@@ -79,6 +79,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Evolution
             var settings = new EvolutionSettings { PopulationSize = 6 };
             var breeder = new SteadyScheme(NodeCatalog.Default, new PreviewJudge());
             var (population, _) = breeder.Start(settings, new[] { (LegacyUpgrader.LoadMultiJson(Corpus.PathOf(seed)), seed) }, new Random(3));
+            settings.Steady.LookAlike = LookAlikeMeasure.TileDistance;
             settings.Steady.LookAlikeDistance = 1.0;
             var outcome = breeder.Breed(population, settings, null, new Random(8));
             Assert.That(outcome.Added, Has.Count.EqualTo(2));

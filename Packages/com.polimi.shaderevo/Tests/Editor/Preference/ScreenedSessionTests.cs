@@ -171,10 +171,19 @@ namespace Polimi.ShaderEvo.Core.Tests.Preference
         [Test]
         public void TheBaselineHasNoScreen()
         {
-            var settings = Settings(4);
+            // The pre-screen is on by default; a baseline session breeds its generations as the original did, and says so.
+            using var temp = new TempFolder("baseline");
+            var settings = Settings(SteadyOptions.DefaultScreen);
             settings.Mode = SessionMode.Baseline;
-            Assert.That(() => EvolutionSession.InMemory("baseline", settings, new[] { (GraphDocument.Load(Corpus.SeedGraph), "seed") }, new PreviewJudge()),
-                Throws.TypeOf<EvolutionException>().With.Message.Contains("no pre-screen"));
+            settings.Strength = BreedingSchemes.DefaultStrength(SessionMode.Baseline);
+            var session = EvolutionSession.Create(temp["session"], settings, new[] { Corpus.SeedGraph });
+            Assert.That(session.Screening.On, Is.False);
+            Assert.That(session.Screening.ToString(), Is.EqualTo("screening off"));
+            session.Rate(session.Members[0].Id, Vote.Up);
+            var outcome = session.Breed();
+            Assert.That(outcome.Added.Select(id => session.Member(id).Operations.Last()), Has.None.StartsWith("chosen by the preference model"));
+            Assert.That(File.ReadAllText(Path.Combine(temp["session"], "population.json")), Does.Not.Contain("\"screen\""));
+            Assert.That(new EvolutionSettings().ScreenInEffect, Is.EqualTo(SteadyOptions.DefaultScreen), "the steady mode screens unless told");
         }
 
         private static void Copy(string from, string to)

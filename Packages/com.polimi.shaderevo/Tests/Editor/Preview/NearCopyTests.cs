@@ -59,10 +59,15 @@ namespace Polimi.ShaderEvo.Core.Tests.Preview
         [Test]
         public void TheLocalMeasureKeepsTheIssuesNearCopiesOffTheScreen()
         {
-            var today = NearCopies(_ => { }, 2);
-            Assert.That(today.Count, Is.GreaterThanOrEqualTo(5), "the default rule shows near-copies: " + string.Join(", ", today));
-            var proposed = NearCopies(s => s.LookAlike = LookAlikeMeasure.LargestLocalChange, 2);
-            Assert.That(proposed, Is.Empty, "the largest local change under 8 ΔE keeps them off");
+            var before = NearCopies(s => { s.LookAlike = LookAlikeMeasure.TileDistance; s.Screen = null; }, 2);
+            Assert.That(before.Count, Is.GreaterThanOrEqualTo(5), "the issue's defaults (the tile distance, no pre-screen) show near-copies: " + string.Join(", ", before));
+            var tileOnly = NearCopies(s => s.LookAlike = LookAlikeMeasure.TileDistance, 2);
+            Assert.That(tileOnly, Is.Not.Empty, "the pre-screen alone does not keep them off: " + string.Join(", ", tileOnly));
+            Assert.That(new SteadyOptions().LookAlike, Is.EqualTo(LookAlikeMeasure.LargestLocalChange));
+            // With today's defaults one tile under 1% mean RGB of its parent reaches the screen: #49 gains a highlight its
+            // parent #37 lacks (smoothness 0.31 -> 0.60, largest local change 14.8 ΔE), which a person sees (by eye, docs/look-alike.md).
+            var defaults = NearCopies(_ => { }, 2);
+            Assert.That(defaults, Is.SubsetOf(new[] { "#49 of #37" }), "today's defaults, the largest local change under 8 ΔE, keep the same pictures off");
         }
 
         /// <summary>A 48x48 tile of one grey, all object; <paramref name="change"/> edits its linear pixels.</summary>

@@ -97,11 +97,17 @@ namespace Polimi.ShaderEvo.Core.Tests.Session
         public void DefaultSettingsWriteNoneOfTheNewFieldsAndOldFilesLoad()
         {
             using var temp = new TempFolder("like");
-            var session = New(temp);
+            // What a file without the fields means: the settings before they existed.
+            var before = Settings();
+            before.Steady.LookAlike = LookAlikeMeasure.TileDistance;
+            before.Steady.Screen = null;
+            var session = New(temp, settings: before);
             session.Breed();
             string text = File.ReadAllText(Path.Combine(session.Folder, "population.json"));
-            foreach (var field in new[] { "replacement", "likeOffspring", "lookAlikeMeasure", "localLookAlike", "\"like\"" })
+            foreach (var field in new[] { "replacement", "likeOffspring", "lookAlikeMeasure", "localLookAlike", "\"like\"", "\"screen\"" })
                 Assert.That(text, Does.Not.Contain(field), "a session using none of them keeps its bytes");
+            string defaults = File.ReadAllText(Path.Combine(New(temp, "defaults").Folder, "population.json"));
+            Assert.That(defaults, Does.Contain("\"lookAlikeMeasure\": \"local\"").And.Contain("\"screen\": 4"), "today's defaults are written, so the file means the same to every version");
             var settings = Settings();
             settings.Steady.Replacement = ReplacementRule.Worst;
             settings.Steady.LikeOffspring = 4;

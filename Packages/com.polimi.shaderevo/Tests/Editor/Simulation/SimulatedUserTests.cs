@@ -57,7 +57,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
         {
             var ranked = Ranked();
             var session = Screen(SessionMode.Steady);
-            var result = Run(session, new UserRule { Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 10, MaxSteps = 0 });
+            var result = Run(session, new UserRule { LikeMargin = null, Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 10, MaxSteps = 0 });
             Assert.That(Votes(session, ranked[0].Id), Is.EqualTo((1, 0, false)));
             Assert.That(Votes(session, ranked[1].Id), Is.EqualTo((1, 0, false)));
             Assert.That(Votes(session, ranked[2].Id), Is.EqualTo((0, 0, false)));
@@ -76,7 +76,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
         public void NeverVotesTwiceTheSameWayOnATile()
         {
             var session = Screen(SessionMode.Steady);
-            var result = Run(session, new UserRule { Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 40, MaxSteps = 4 });
+            var result = Run(session, new UserRule { LikeMargin = null, Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 40, MaxSteps = 4 });
             Assert.That(result.Steps, Is.EqualTo(4), "the session bred through every screen");
             Assert.That(session.Records.All(r => r.Ups <= 1 && r.Downs <= 1), Is.True, "a tile that stays on screen is not voted on again");
             Assert.That(result.Screens.Sum(s => s.Actions), Is.EqualTo(session.Records.Sum(r => r.Ups + r.Downs)), "every action is a vote the session recorded");
@@ -88,7 +88,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
             var ranked = Ranked();
             var session = Screen(SessionMode.Baseline);
             Assert.That(session.Scheme.TakesDownVotes, Is.False);
-            Run(session, new UserRule { Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 10, MaxSteps = 0 });
+            Run(session, new UserRule { LikeMargin = null, Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 10, MaxSteps = 0 });
             Assert.That(session.Members.Where(m => m.Ups > 0).Select(m => m.Id), Is.EquivalentTo(new[] { ranked[0].Id, ranked[1].Id }));
             Assert.That(session.Members.Sum(m => m.Downs), Is.EqualTo(0));
         }
@@ -98,7 +98,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
         {
             var ranked = Ranked();
             var session = Screen(SessionMode.Steady);
-            var result = Run(session, new UserRule { Votes = 1, PickEvery = 1, Threshold = 0, SaveDistance = 0, Budget = 20, MaxSteps = 1 });
+            var result = Run(session, new UserRule { LikeMargin = null, Votes = 1, PickEvery = 1, Threshold = 0, SaveDistance = 0, Budget = 20, MaxSteps = 1 });
             Assert.That(session.Steps[1].Parents, Is.EqualTo(new[] { ranked[0].Id, ranked[1].Id }));
             Assert.That(session.Steps[1].ChosenByUser, Is.True);
             Assert.That(session.Records.Sum(r => r.Ups + r.Downs), Is.EqualTo(0), "a pick screen has no votes");
@@ -121,14 +121,15 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
             Assert.That(result.Screens[0].Actions, Is.EqualTo(1), "one action, instead of the pick's two");
             Assert.That(session.Records.Sum(r => r.Ups + r.Downs), Is.EqualTo(0), "and no votes on that screen");
 
-            foreach (var rule in new[] { new UserRule { LikeMargin = gap * 2 }, new UserRule() })
+            Assert.That(new UserRule().LikeMargin, Is.EqualTo(UserRule.DefaultLikeMargin), "on by default");
+            foreach (var rule in new[] { new UserRule { LikeMargin = gap * 2 }, new UserRule { LikeMargin = null } })
             {
                 var other = Screen(SessionMode.Steady);
                 rule.PickEvery = 1;
                 rule.Threshold = rule.SaveDistance = 0;
                 rule.MaxSteps = 1;
                 Run(other, rule);
-                Assert.That(other.Steps[1].Liked, Is.False, rule.LikeMargin == null ? "off by default" : "not when the lead is under the margin");
+                Assert.That(other.Steps[1].Liked, Is.False, rule.LikeMargin == null ? "not when off" : "not when the lead is under the margin");
                 Assert.That(other.Steps[1].Parents, Is.EqualTo(new[] { ranked[0].Id, ranked[1].Id }));
             }
             var baseline = Screen(SessionMode.Baseline);
@@ -141,7 +142,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
         {
             var ranked = Ranked();
             var session = Screen(SessionMode.Steady);
-            var result = Run(session, new UserRule { Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 3, MaxSteps = 10 });
+            var result = Run(session, new UserRule { LikeMargin = null, Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 3, MaxSteps = 10 });
             Assert.That(new[] { ranked[0].Id, ranked[1].Id, ranked[3].Id, ranked[4].Id }.Select(id => Votes(session, id)),
                 Is.EqualTo(new[] { (1, 0, false), (1, 0, false), (0, 0, false), (0, 1, false) }), "the farthest is voted down first");
             Assert.That(result.Actions, Is.EqualTo(3));
@@ -155,13 +156,13 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
         {
             var ranked = Ranked();
             var saving = Screen(SessionMode.Steady);
-            var saved = Run(saving, new UserRule { Votes = 1, PickEvery = 100, Threshold = 0, SaveDistance = ranked[0].Distance, Budget = 10, MaxSteps = 1 });
+            var saved = Run(saving, new UserRule { LikeMargin = null, Votes = 1, PickEvery = 100, Threshold = 0, SaveDistance = ranked[0].Distance, Budget = 10, MaxSteps = 1 });
             Assert.That(Votes(saving, ranked[0].Id), Is.EqualTo((1, 0, true)));
             Assert.That(saving.Records.Count(r => r.Saved), Is.EqualTo(1), "saved once, not again on the next screen");
             Assert.That(saved.Screens[0].Actions, Is.EqualTo(3), "a save, a thumbs up and a thumbs down");
 
             var reaching = Screen(SessionMode.Steady);
-            var result = Run(reaching, new UserRule { Votes = 1, PickEvery = 100, Threshold = ranked[0].Distance, SaveDistance = ranked[0].Distance, Budget = 10, MaxSteps = 5 });
+            var result = Run(reaching, new UserRule { LikeMargin = null, Votes = 1, PickEvery = 100, Threshold = ranked[0].Distance, SaveDistance = ranked[0].Distance, Budget = 10, MaxSteps = 5 });
             Assert.That(Votes(reaching, ranked[0].Id), Is.EqualTo((0, 0, true)));
             Assert.That(result.Reached, Is.True);
             Assert.That(result.Actions, Is.EqualTo(1));
@@ -172,7 +173,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
         public void UserSecondsFollowTheKeystrokeLevelModel()
         {
             var session = Screen(SessionMode.Steady);
-            var result = Run(session, new UserRule { Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 40, MaxSteps = 2 });
+            var result = Run(session, new UserRule { LikeMargin = null, Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 40, MaxSteps = 2 });
             Assert.That(result.Steps, Is.EqualTo(2));
             // Five seeds, then the two offspring of each steady-state step.
             Assert.That(result.Screens.Select(s => s.NewTiles), Is.EqualTo(new[] { 5, 2, 2 }));
@@ -198,7 +199,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
             int[] Ups(double noise, int seed)
             {
                 var session = Screen(SessionMode.Steady);
-                Run(session, new UserRule { Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 10, MaxSteps = 0, Noise = noise, NoiseSeed = seed });
+                Run(session, new UserRule { LikeMargin = null, Votes = 2, PickEvery = 100, Threshold = 0, SaveDistance = 0, Budget = 10, MaxSteps = 0, Noise = noise, NoiseSeed = seed });
                 return session.Members.Where(m => m.Ups > 0).Select(m => m.Id).OrderBy(id => id).ToArray();
             }
             var exact = new[] { ranked[0].Id, ranked[1].Id }.OrderBy(id => id).ToArray();
@@ -217,7 +218,7 @@ namespace Polimi.ShaderEvo.Core.Tests.Simulation
                 var judge = new PreviewJudge();
                 var settings = new EvolutionSettings { PopulationSize = 4, Strength = BreedingSchemes.DefaultStrength(mode), Mode = mode, RngSeed = 5 };
                 var session = EvolutionSession.InMemory("simulated", settings, new[] { (Load("DiffuseLight"), "DiffuseLight") }, judge, new[] { Load("LightingExample") });
-                var result = new SimulatedUser(Load(Target), judge, new UserRule { Threshold = 0.01, SaveDistance = 0.01, Budget = 8, MaxSteps = 3, Noise = 0.03, NoiseSeed = 9 }).Run(session);
+                var result = new SimulatedUser(Load(Target), judge, new UserRule { LikeMargin = null, Threshold = 0.01, SaveDistance = 0.01, Budget = 8, MaxSteps = 3, Noise = 0.03, NoiseSeed = 9 }).Run(session);
                 return string.Join("\n", result.Screens.Select(s => $"{s.Step} {s.Actions} {s.TotalActions} {s.Best:R} {s.ClosestOnScreen:R} {s.TotalSeconds:R}"))
                     + $"\n{result.Stop} {result.BestId} {result.Best.ToText().Length}";
             }

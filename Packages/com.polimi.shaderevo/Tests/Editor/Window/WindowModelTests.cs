@@ -354,6 +354,8 @@ namespace Polimi.ShaderEvo.Core.Tests.Window
         {
             using var temp = new TempFolder("window");
             var model = Model(temp);
+            Assert.That(model.ScreeningText, Does.StartWith("screening 4 candidates per offspring: too few votes yet (0 preferences"), "on by default");
+            model.ChangeSettings(s => s.Steady.Screen = null);
             Assert.That(model.ScreeningText, Is.EqualTo("screening off"));
             model.ChangeSettings(s => s.Steady.Screen = 4);
             Assert.That(model.ScreeningText, Does.StartWith("screening 4 candidates per offspring: too few votes yet (0 preferences"));
