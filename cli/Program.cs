@@ -28,6 +28,7 @@ namespace Polimi.ShaderEvo.Cli
             root.Subcommands.Add(DemoCommand.Create());
             root.Subcommands.Add(SimulateCommand.Create());
             root.Subcommands.Add(SimulateSuiteCommand.Create());
+            root.Subcommands.Add(SimulateCompareCommand.Create());
             return root.Parse(args).Invoke();
         }
     }

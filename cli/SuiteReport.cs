@@ -196,10 +196,13 @@ namespace Polimi.ShaderEvo.Cli
 
         private static string Q(List<double> values, double q) => PairedComparison.Quantile(values, q).ToString("0.#", CultureInfo.InvariantCulture);
 
-        private static string Share(int count, int of) => of == 0 ? "–" : $"{count}/{of} ({100.0 * count / of:0}%)";
+        /// <summary>A count out of a total and its percentage, as the tables print them.</summary>
+        internal static string Share(int count, int of) => of == 0 ? "–" : $"{count}/{of} ({100.0 * count / of:0}%)";
 
-        private static string R(double ratio) => ratio.ToString("0.00", CultureInfo.InvariantCulture);
+        /// <summary>A ratio, as the tables print it.</summary>
+        internal static string R(double ratio) => ratio.ToString("0.00", CultureInfo.InvariantCulture);
 
-        private static string P(double p) => p < 0.001 ? p.ToString("0.0e0", CultureInfo.InvariantCulture) : p.ToString("0.000", CultureInfo.InvariantCulture);
+        /// <summary>A p-value, as the tables print it.</summary>
+        internal static string P(double p) => p < 0.001 ? p.ToString("0.0e0", CultureInfo.InvariantCulture) : p.ToString("0.000", CultureInfo.InvariantCulture);
     }
 }

@@ -68,7 +68,11 @@ namespace Polimi.ShaderEvo.Cli.Tests
             string plain = Path.Combine(folder, "plain");
             Ok("init", plain, "--seed", Corpus.SeedGraph, "--population", "6");
             var defaults = (JObject)JObject.Parse(Ok("list", plain, "--json"))["settings"]!;
-            Assert.That(defaults.Properties().Select(p => p.Name), Has.None.AnyOf("replacement", "likeOffspring", "lookAlikeMeasure", "localLookAlike"), "off by default, and not written");
+            Assert.That(defaults.Properties().Select(p => p.Name), Has.None.AnyOf("replacement", "likeOffspring", "localLookAlike"), "off by default, and not written");
+            Assert.That((string?)defaults["lookAlikeMeasure"], Is.EqualTo("local"), "the default measure, written so that the file means the same to every version");
+            string tile = Path.Combine(folder, "tile");
+            Ok("init", tile, "--seed", Corpus.SeedGraph, "--population", "6", "--look-alike-measure", "tile");
+            Assert.That(((JObject)JObject.Parse(Ok("list", tile, "--json"))["settings"]!)["lookAlikeMeasure"], Is.Null, "the tile distance is what a file without the field means");
         }
 
         [Test]
@@ -78,8 +82,16 @@ namespace Polimi.ShaderEvo.Cli.Tests
             string[] Simulate(params string[] more) => new[] { "simulate", "--target", Graph("SpecularLight"), "--seed", Graph("DiffuseLight"), "--budget", "4",
                 "--population", "5", "--rng", "3", "--threshold", "0.01", "--out", folder, "--json" }.Concat(more).ToArray();
             var liking = JObject.Parse(Ok(Simulate("--like-margin", "0.000001", "--replace", "worst")));
-            var plain = JObject.Parse(Ok(Simulate()));
+            var plain = JObject.Parse(Ok(Simulate("--like-margin", "off")));
             Assert.That(liking["screens"]!.Count(), Is.GreaterThan(plain["screens"]!.Count()), "a \"more like this\" is one action a screen, where the votes are several");
+            JObject WithoutFile(string json)
+            {
+                var result = JObject.Parse(json);
+                result.Remove("best"); // a free name in --out, another each run
+                return result;
+            }
+            Assert.That(JToken.DeepEquals(WithoutFile(Ok(Simulate())), WithoutFile(Ok(Simulate("--like-margin", "0.03")))), Is.True, "the user's margin unless told: 0.03");
+            Assert.That(Fails(Simulate("--like-margin", "often")), Does.Contain("--like-margin often: expected a distance (above 0, at most 1) or off"));
             Assert.That(Fails(Simulate("--like-margin", "0")), Does.Contain("the like margin must be above 0"));
             Assert.That(Fails(Simulate("--replace", "best")), Does.Contain("best"));
         }

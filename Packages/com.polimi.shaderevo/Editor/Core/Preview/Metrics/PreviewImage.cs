@@ -28,10 +28,13 @@ namespace Polimi.ShaderEvo.Core.Preview.Metrics
         public bool[] Covered { get; }
 
         /// <summary>
-        /// What the metrics derive from the pixels (CIELAB, luma), computed when the image is first measured and kept:
-        /// a preview is compared with many others, and its pixels are final by then.
+        /// The CIELAB of every pixel, computed by the metrics when the image is first measured and kept: a preview is
+        /// compared with many others, and its pixels are final by then.
         /// </summary>
-        internal double[]? Lab, Luma;
+        internal double[]? Lab { get; set; }
+
+        /// <summary>The sRGB luma of every pixel, kept as <see cref="Lab"/> is.</summary>
+        internal double[]? Luma { get; set; }
 
         /// <summary>
         /// The pixels as 8-bit sRGB RGBA (what a linear project shows on screen), NaN as black, top row
