@@ -20,7 +20,7 @@ namespace Polimi.ShaderEvo.Cli
         public static Command Create()
         {
             var baseRuns = new Argument<string>("BASE") { Description = "The runs.tsv of a full simulate-suite run (steady and baseline sessions)" };
-            var named = new Argument<string[]>("NAME=RUNS") { Description = "Steady-only runs.tsv files to compare, each named as its row", Arity = ArgumentArity.ZeroOrMore };
+            var named = new Argument<string[]>("NAME=RUNS") { Description = "Steady-only runs.tsv files to compare, each named as its row (split at the last =)", Arity = ArgumentArity.ZeroOrMore };
             var noise = new Option<double>("--noise") { Description = "The noise level compared", DefaultValueFactory = _ => 0.03 };
             var command = new Command("simulate-compare", "Compares steady-only simulate-suite runs, each with a setting changed, with a full run: success and user-seconds, paired with its steady sessions (McNemar) and its baseline sessions (ratios, projects resampled).")
             {
@@ -45,7 +45,7 @@ namespace Polimi.ShaderEvo.Cli
             var runs = new List<(string Name, IReadOnlyList<SuiteRunsFile.Row> Rows)> { ("defaults", steady.Values.ToList()) };
             foreach (var argument in named)
             {
-                int equals = argument.IndexOf('=');
+                int equals = argument.LastIndexOf('='); // a name may hold one ("K = 8")
                 if (equals < 1) throw new EvolutionException($"{argument}: expected NAME=RUNS (a row's name, then a runs.tsv)");
                 string path = argument.Substring(equals + 1);
                 var rows = SuiteRunsFile.Read(path).Where(r => r.Noise == noise && r.Mode == SessionMode.Steady).ToList();

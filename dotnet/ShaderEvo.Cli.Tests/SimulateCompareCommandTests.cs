@@ -48,6 +48,7 @@ namespace Polimi.ShaderEvo.Cli.Tests
             Assert.That(table, Does.Contain("| better | 3/4 (75%) | 4/4 (100%) | 1 | 80.0 | 107.5 | 2 / 0, p = 0.500 |"));
             Assert.That(table, Does.Contain("| 3.75 ("), "the baseline's median 300 over 80");
             Assert.That(table, Does.Contain("| 2.33 ("), "the baseline's mean 250 over 107.5");
+            Assert.That(CliRunner.Ok("simulate-compare", Base(), "K = 8=" + candidate).Out, Does.Contain("| K = 8 | 3/4 (75%) |"), "a name may hold an =");
             Assert.That(CliRunner.Ok("simulate-compare", Base(), "--noise", "0").Out, Does.Contain("| defaults | 0/1 (0%) | 0/1 (0%) | 0 | 300.0 | 300.0 | – |"));
         }
 
