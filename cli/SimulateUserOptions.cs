@@ -9,7 +9,8 @@ namespace Polimi.ShaderEvo.Cli
 {
     /// <summary>
     /// The simulated user's options <c>simulate</c> and <c>simulate-suite</c> share: its noise (one level, or for the
-    /// suite several, run in turn), the constants of its modelled time, its "more like this" margin, and the sessions' replacement rule.
+    /// suite several, run in turn), the constants of its modelled time, its "more like this" margin, and the steady-state
+    /// sessions' options it is tried with (replacement, pre-screen, look-alike measure, jitter).
     /// </summary>
     internal sealed class SimulateUserOptions
     {
@@ -30,9 +31,9 @@ namespace Polimi.ShaderEvo.Cli
         private readonly Option<double> newTile = Seconds("--time-new-tile", "Seconds to inspect a tile not seen before", Defaults.NewTile);
         private readonly Option<double> seenTile = Seconds("--time-seen-tile", "Seconds to glance at a tile seen before", Defaults.SeenTile);
 
-        private readonly Option<string> likeMargin = new Option<string>("--like-margin")
+        private readonly Option<string?> likeMargin = new Option<string?>("--like-margin")
         {
-            Description = $"The user says \"more like this\" of the tile it ranks first when its perceived distance beats the second's by this much, or off (never) (steady mode) [default: {Number(UserRule.DefaultLikeMargin)}]",
+            Description = $"The user says \"more like this\" of the tile it ranks first when its perceived distance beats the second's by this much, or off (never) (steady mode) [default: {UserRule.DefaultLikeMargin.ToString(System.Globalization.CultureInfo.InvariantCulture)}]",
         };
         private readonly Option<string?> replace = new Option<string?>("--replace")
         {
@@ -124,8 +125,6 @@ namespace Polimi.ShaderEvo.Cli
             if (double.TryParse(text, System.Globalization.NumberStyles.Float, System.Globalization.CultureInfo.InvariantCulture, out double margin)) return margin;
             throw new EvolutionException($"--like-margin {text}: expected a distance (above 0, at most 1) or off");
         }
-
-        private static string Number(double? value) => value?.ToString(System.Globalization.CultureInfo.InvariantCulture) ?? "off";
 
         /// <summary>The time constants as JSON, printed with every result.</summary>
         public static JObject Json(UserTime time) => new JObject
