@@ -28,8 +28,11 @@ namespace Polimi.ShaderEvo.Core.Preview
 
         private readonly PreviewResources resources;
         private readonly PreviewSettings tile = new PreviewSettings { Size = TileSize };
-        private readonly Dictionary<string, (PreviewImage Image, bool Exact, bool Animated)> previews = new Dictionary<string, (PreviewImage, bool, bool)>(System.StringComparer.Ordinal);
-        private readonly Dictionary<(string Fingerprint, float Time), PreviewImage> moments = new Dictionary<(string, float), PreviewImage>();
+        /// <summary>How many previews the judge keeps, and as many moving graphs' other frames: a few steps' candidates besides the members (about 0.1 MB each).</summary>
+        public const int Kept = 256;
+
+        private readonly LeastRecentlyUsed<string, (PreviewImage Image, bool Exact, bool Animated)> previews = new LeastRecentlyUsed<string, (PreviewImage, bool, bool)>(Kept, System.StringComparer.Ordinal);
+        private readonly LeastRecentlyUsed<(string Fingerprint, float Time), PreviewImage> moments = new LeastRecentlyUsed<(string, float), PreviewImage>(Kept);
 
         /// <summary>A judge rendering with <paramref name="resources"/> (the project's textures and sub-graphs; none by default).</summary>
         public PreviewJudge(PreviewResources? resources = null) => this.resources = resources ?? PreviewResources.None;
@@ -42,7 +45,7 @@ namespace Polimi.ShaderEvo.Core.Preview
 
         /// <summary>
         /// The tile-size preview of <paramref name="document"/> at <paramref name="time"/> seconds: the one at 0 when the
-        /// graph does not move (the judge's scene has no moving light), otherwise rendered once per time and kept.
+        /// graph does not move (the judge's scene has no moving light), otherwise rendered once per time and kept (<see cref="Kept"/>).
         /// </summary>
         public PreviewImage PreviewAt(GraphDocument document, string fingerprint, float time) =>
             time == 0 || !Animated(document, fingerprint) ? Preview(document, fingerprint) : FramesAt(document, fingerprint, new[] { time })[0];
@@ -62,21 +65,22 @@ namespace Polimi.ShaderEvo.Core.Preview
             PreviewRenderer? renderer = null;
             var images = new PreviewImage[times.Count];
             for (int i = 0; i < images.Length; i++)
-                if (!moments.TryGetValue((fingerprint, times[i]), out images[i]))
+                if (!moments.TryGet((fingerprint, times[i]), out images[i]))
                 {
                     renderer ??= new PreviewRenderer(document, resources);
-                    moments[(fingerprint, times[i])] = images[i] = renderer.Render(new PreviewSettings { Size = TileSize, Time = times[i], Mesh = tile.Mesh });
+                    images[i] = renderer.Render(new PreviewSettings { Size = TileSize, Time = times[i], Mesh = tile.Mesh });
+                    moments.Set((fingerprint, times[i]), images[i]);
                 }
             return images;
         }
 
         private (PreviewImage Image, bool Exact, bool Animated) Rendered(GraphDocument document, string fingerprint)
         {
-            if (!previews.TryGetValue(fingerprint, out var rendered))
+            if (!previews.TryGet(fingerprint, out var rendered))
             {
                 var renderer = new PreviewRenderer(document, resources);
                 rendered = (renderer.Render(tile), renderer.Warnings.Count == 0, renderer.Animated);
-                previews[fingerprint] = rendered;
+                previews.Set(fingerprint, rendered);
             }
             return rendered;
         }
