@@ -44,13 +44,9 @@ namespace Polimi.ShaderEvo.Core.Preview
         public bool Animated(GraphDocument document, string fingerprint) => Rendered(document, fingerprint).Animated;
 
         /// <summary>
-        /// The tile-size preview of <paramref name="document"/> at <paramref name="time"/> seconds: the one at 0 when the
-        /// graph does not move (the judge's scene has no moving light), otherwise rendered once per time and kept (<see cref="Kept"/>).
+        /// What a person watching the tile of <paramref name="document"/> sees: its previews at <see cref="Frames"/> when it moves
+        /// (the other frames rendered once and kept, <see cref="Kept"/>), else the one at time 0 (the judge's scene has no moving light).
         /// </summary>
-        public PreviewImage PreviewAt(GraphDocument document, string fingerprint, float time) =>
-            time == 0 || !Animated(document, fingerprint) ? Preview(document, fingerprint) : FramesAt(document, fingerprint, new[] { time })[0];
-
-        /// <summary>What a person watching the tile of <paramref name="document"/> sees: its previews at <see cref="Frames"/> when it moves, else the one at time 0.</summary>
         public IReadOnlyList<PreviewImage> Watched(GraphDocument document, string fingerprint)
         {
             if (!Animated(document, fingerprint)) return new[] { Preview(document, fingerprint) };
