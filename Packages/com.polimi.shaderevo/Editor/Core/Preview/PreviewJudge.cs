@@ -1,6 +1,5 @@
 #nullable enable
 using System.Collections.Generic;
-using System.Linq;
 using Polimi.ShaderEvo.Core.Evolution;
 using Polimi.ShaderEvo.Core.Graph;
 using Polimi.ShaderEvo.Core.Preview.Metrics;
@@ -28,6 +27,7 @@ namespace Polimi.ShaderEvo.Core.Preview
 
         private readonly PreviewResources resources;
         private readonly PreviewSettings tile = new PreviewSettings { Size = TileSize };
+
         /// <summary>How many previews the judge keeps, and as many moving graphs' other frames: a few steps' candidates besides the members (about 0.1 MB each).</summary>
         public const int Kept = 256;
 
@@ -49,25 +49,22 @@ namespace Polimi.ShaderEvo.Core.Preview
         /// </summary>
         public IReadOnlyList<PreviewImage> Watched(GraphDocument document, string fingerprint)
         {
-            if (!Animated(document, fingerprint)) return new[] { Preview(document, fingerprint) };
-            var frames = new List<PreviewImage> { Preview(document, fingerprint) };
-            frames.AddRange(FramesAt(document, fingerprint, Frames.Where(t => t != 0).ToList()));
-            return frames;
-        }
-
-        /// <summary>The moving graph's previews at <paramref name="times"/> (none 0), those not kept rendered by one renderer (compiled once).</summary>
-        private IReadOnlyList<PreviewImage> FramesAt(GraphDocument document, string fingerprint, IReadOnlyList<float> times)
-        {
-            PreviewRenderer? renderer = null;
-            var images = new PreviewImage[times.Count];
-            for (int i = 0; i < images.Length; i++)
-                if (!moments.TryGet((fingerprint, times[i]), out images[i]))
+            var still = Preview(document, fingerprint);
+            if (!Animated(document, fingerprint)) return new[] { still };
+            PreviewRenderer? renderer = null; // compiled once, for the frames not kept
+            var frames = new PreviewImage[Frames.Count];
+            for (int f = 0; f < frames.Length; f++)
+            {
+                float time = Frames[f];
+                if (time == 0) frames[f] = still;
+                else if (!moments.TryGet((fingerprint, time), out frames[f]))
                 {
                     renderer ??= new PreviewRenderer(document, resources);
-                    images[i] = renderer.Render(new PreviewSettings { Size = TileSize, Time = times[i], Mesh = tile.Mesh });
-                    moments.Set((fingerprint, times[i]), images[i]);
+                    frames[f] = renderer.Render(new PreviewSettings { Size = TileSize, Time = time, Mesh = tile.Mesh });
+                    moments.Set((fingerprint, time), frames[f]);
                 }
-            return images;
+            }
+            return frames;
         }
 
         private (PreviewImage Image, bool Exact, bool Animated) Rendered(GraphDocument document, string fingerprint)
